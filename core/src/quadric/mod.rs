@@ -1,0 +1,265 @@
+//! The second-order intensity surface (2) and its six-node fit.
+//!
+//! Within one triangle the intensity is modelled by
+//! `I(u, v) = A u^2 + B v^2 + C u v + D u + E v + F`, formula (2), where
+//! `u, v` are whole pixels counted from a local origin pixel (the corner of
+//! the triangle's clipped bounding box), so that `u = 0, v = 0` is the
+//! centre of that pixel. Local coordinates keep every term small: for a
+//! target of up to 8192 x 8192 pixels no coefficient times its monomial
+//! leaves `i64`, and inside a triangle the terms stay near the intensity
+//! range.
+//!
+//! The fit is the quadratic Lagrange (P2) element of METHOD.md section 2,
+//! written out with integer edge functions: with `e_i` the edge function
+//! opposite vertex `i` and `S = e_0 + e_1 + e_2` (twice the signed area),
+//! `w_i = e_i / S` and
+//!
+//! `S^2 I = sum_i I_i (2 e_i^2 - S e_i) + 4 sum_{i<j} I_ij e_i e_j`.
+//!
+//! Each `e_i` is affine in `(u, v)`, so the right side is a polynomial whose
+//! six coefficients are exact `i128` integers; one rounded division by `S^2`
+//! per coefficient gives A..F in Q16.16. Coefficients are rounded half up,
+//! so each carries at most half an ulp (2^-17 LSB) of quantisation error.
+
+mod eval;
+
+pub use eval::{direct, horner};
+
+use crate::intensity::Intensity;
+use crate::point::{SubpixelPoint, SUBPIXEL_ONE};
+
+/// Why a triangle has no quadric.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitError {
+    /// The three vertices are collinear (or repeated): no surface exists.
+    ZeroArea,
+    /// A coefficient does not fit Q16.16 (a sliver or sub-pixel triangle
+    /// with steep lighting) or an intermediate left `i128`.
+    OutOfRange,
+}
+
+/// The six coefficients of formula (2), each Q16.16 in LSB per pixel^p.
+///
+/// `a` is in LSB/px^2 and so on; `f` is the intensity at the centre of the
+/// origin pixel. All are raw bits of [`fixed::types::I16F16`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Quadric {
+    /// Coefficient of u^2.
+    pub a: i32,
+    /// Coefficient of v^2.
+    pub b: i32,
+    /// Coefficient of u v.
+    pub c: i32,
+    /// Coefficient of u.
+    pub d: i32,
+    /// Coefficient of v.
+    pub e: i32,
+    /// Constant term.
+    pub f: i32,
+}
+
+/// The six node intensities of one triangle: vertices 0, 1, 2, then the
+/// midpoints of edges 01, 12 and 20.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Nodes {
+    /// Intensities at vertices 0, 1, 2.
+    pub vertex: [Intensity; 3],
+    /// Intensities at the midpoints of edges 01, 12, 20.
+    pub midpoint: [Intensity; 3],
+}
+
+/// An affine function `a u + b v + c` with exact integer coefficients.
+#[derive(Clone, Copy)]
+struct Affine {
+    a: i128,
+    b: i128,
+    c: i128,
+}
+
+/// The six coefficients [uu, vv, uv, u, v, 1] of a polynomial of degree 2.
+type Poly = [i128; 6];
+
+/// The three edge functions of a triangle in local pixel coordinates, and
+/// their sum `S`.
+fn edge_functions(v: &[SubpixelPoint; 3], origin: (i32, i32)) -> ([Affine; 3], i128) {
+    let sx = i128::from(origin.0) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
+    let sy = i128::from(origin.1) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
+    let one = i128::from(SUBPIXEL_ONE);
+    let mut e = [Affine { a: 0, b: 0, c: 0 }; 3];
+    for (i, ei) in e.iter_mut().enumerate() {
+        let pj = v[(i + 1) % 3];
+        let pk = v[(i + 2) % 3];
+        let (dx, dy) = (i128::from(pk.x - pj.x), i128::from(pk.y - pj.y));
+        // e_i(p) = (pk - pj) x (p - pj), one pixel step is SUBPIXEL_ONE units.
+        *ei = Affine {
+            a: -dy * one,
+            b: dx * one,
+            c: dx * (sy - i128::from(pj.y)) - dy * (sx - i128::from(pj.x)),
+        };
+    }
+    let s = e[0].c + e[1].c + e[2].c;
+    (e, s)
+}
+
+/// `p += k * e_i * e_j`, checked.
+fn add_product(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
+    let terms = [
+        x.a.checked_mul(y.a)?,
+        x.b.checked_mul(y.b)?,
+        x.a.checked_mul(y.b)?.checked_add(x.b.checked_mul(y.a)?)?,
+        x.a.checked_mul(y.c)?.checked_add(x.c.checked_mul(y.a)?)?,
+        x.b.checked_mul(y.c)?.checked_add(x.c.checked_mul(y.b)?)?,
+        x.c.checked_mul(y.c)?,
+    ];
+    for (acc, t) in p.iter_mut().zip(terms) {
+        *acc = acc.checked_add(t.checked_mul(k)?)?;
+    }
+    Some(())
+}
+
+/// `p += k * e`, checked (the linear part of a polynomial).
+fn add_affine(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
+    p[3] = p[3].checked_add(x.a.checked_mul(k)?)?;
+    p[4] = p[4].checked_add(x.b.checked_mul(k)?)?;
+    p[5] = p[5].checked_add(x.c.checked_mul(k)?)?;
+    Some(())
+}
+
+/// `round(num / den)` half up, `den > 0`, as Q16.16 raw bits if it fits.
+fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
+    let q = num.div_euclid(den);
+    let r = num.rem_euclid(den);
+    let q = if r >= den - r { q + 1 } else { q };
+    i32::try_from(q).ok()
+}
+
+/// The numerators of A..F: `sum_i I_i (2 e_i^2 - S e_i) + 4 sum I_ij e_i e_j`.
+fn six_node_numerators(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
+    let mut p: Poly = [0; 6];
+    for i in 0..3 {
+        let ii = i128::from(nodes.vertex[i].to_bits());
+        add_product(&mut p, 2 * ii, e[i], e[i])?;
+        add_affine(&mut p, (-s).checked_mul(ii)?, e[i])?;
+        let j = (i + 1) % 3;
+        let iij = i128::from(nodes.midpoint[i].to_bits());
+        add_product(&mut p, 4 * iij, e[i], e[j])?;
+    }
+    Some(p)
+}
+
+fn coefficients(p: &Poly, den: i128) -> Result<Quadric, FitError> {
+    let mut c = [0i32; 6];
+    for (out, &num) in c.iter_mut().zip(p) {
+        *out = rounded_quotient(num, den).ok_or(FitError::OutOfRange)?;
+    }
+    Ok(Quadric {
+        a: c[0],
+        b: c[1],
+        c: c[2],
+        d: c[3],
+        e: c[4],
+        f: c[5],
+    })
+}
+
+impl Quadric {
+    /// Fits the surface through the six nodes of a triangle (METHOD.md
+    /// section 2), in pixel coordinates local to `origin`.
+    ///
+    /// Integer arithmetic only. Works for either winding.
+    ///
+    /// # Errors
+    /// [`FitError::ZeroArea`] for collinear vertices,
+    /// [`FitError::OutOfRange`] when a coefficient leaves Q16.16.
+    ///
+    /// ```
+    /// use quadshade::{Intensity, Nodes, Quadric, SubpixelPoint};
+    /// let tri = [SubpixelPoint::new(0, 0), SubpixelPoint::new(4096, 0), SubpixelPoint::new(0, 4096)];
+    /// let flat = Intensity::from_lsb(100);
+    /// let q = Quadric::fit(&tri, (0, 0), &Nodes { vertex: [flat; 3], midpoint: [flat; 3] }).unwrap();
+    /// assert_eq!((q.a, q.b, q.c, q.d, q.e, q.f), (0, 0, 0, 0, 0, 100 << 16));
+    /// ```
+    pub fn fit(
+        v: &[SubpixelPoint; 3],
+        origin: (i32, i32),
+        nodes: &Nodes,
+    ) -> Result<Quadric, FitError> {
+        let (e, s) = edge_functions(v, origin);
+        if s == 0 {
+            return Err(FitError::ZeroArea);
+        }
+        let p = six_node_numerators(&e, s, nodes).ok_or(FitError::OutOfRange)?;
+        let den = s.checked_mul(s).ok_or(FitError::OutOfRange)?;
+        coefficients(&p, den)
+    }
+
+    /// Fits the plane through the three vertex intensities (Gouraud's linear
+    /// interpolation), `I = sum_i I_i e_i / S`; `a = b = c = 0`.
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`].
+    pub fn fit_linear(
+        v: &[SubpixelPoint; 3],
+        origin: (i32, i32),
+        vertex: &[Intensity; 3],
+    ) -> Result<Quadric, FitError> {
+        let (e, s) = edge_functions(v, origin);
+        if s == 0 {
+            return Err(FitError::ZeroArea);
+        }
+        let (e, s) = if s < 0 {
+            (
+                e.map(|x| Affine {
+                    a: -x.a,
+                    b: -x.b,
+                    c: -x.c,
+                }),
+                -s,
+            )
+        } else {
+            (e, s)
+        };
+        let mut p: Poly = [0; 6];
+        for i in 0..3 {
+            add_affine(&mut p, i128::from(vertex[i].to_bits()), e[i])
+                .ok_or(FitError::OutOfRange)?;
+        }
+        coefficients(&p, s)
+    }
+
+    /// A constant surface (flat shading).
+    #[must_use]
+    pub const fn constant(i: Intensity) -> Quadric {
+        Quadric {
+            a: 0,
+            b: 0,
+            c: 0,
+            d: 0,
+            e: 0,
+            f: i.to_bits(),
+        }
+    }
+
+    /// Exact value of formula (2) at `(u, v)` from the quantised
+    /// coefficients, raw Q16.16 in `i64`.
+    ///
+    /// Exact (no rounding, no overflow) for `|u|, |v| <= 2^14`.
+    #[must_use]
+    #[inline]
+    pub fn value_wide(&self, u: i32, v: i32) -> i64 {
+        debug_assert!(u.unsigned_abs() <= 1 << 14 && v.unsigned_abs() <= 1 << 14);
+        let (u, v) = (i64::from(u), i64::from(v));
+        i64::from(self.a) * u * u
+            + i64::from(self.b) * v * v
+            + i64::from(self.c) * u * v
+            + i64::from(self.d) * u
+            + i64::from(self.e) * v
+            + i64::from(self.f)
+    }
+
+    /// True when the curvature terms are all zero (a plane).
+    #[must_use]
+    pub const fn is_linear(&self) -> bool {
+        self.a == 0 && self.b == 0 && self.c == 0
+    }
+}

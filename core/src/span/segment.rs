@@ -1,0 +1,173 @@
+//! Digital segments of length 2^k: end points by the jump formula, inside
+//! filled linearly (the paper's scheme) or by bisection.
+//!
+//! The jump formula (METHOD.md section 3),
+//!
+//! `I(x + 2^k) = I(x) + 2^(k+1) A x + 2^(2k) A + 2^k C y + 2^k D`,
+//!
+//! is split into a part that changes along the row, `2^(k+1) (A x)`, and a
+//! constant `2^(2k) A + 2^k C y + 2^k D` computed once per span. `A x` is
+//! kept up to date by adding `2^k A` per segment, so the span needs no
+//! multiply at all after its seed (the paper multiplies `A x` once per
+//! segment). Segments are laid from the first pixel of the span; the last
+//! one may reach past the span's end, its end point is then computed but
+//! only the pixels inside the span are written.
+
+use crate::alu::Alu;
+use crate::intensity::Intensity;
+use crate::quadric::{horner, Quadric};
+
+/// Largest segment exponent: segments of up to 2^12 = 4096 pixels.
+pub const MAX_K: u32 = 12;
+
+/// The per-span constants of the jump formula for segments of 2^k pixels.
+#[derive(Clone, Copy, Debug)]
+pub struct Jump {
+    k: u32,
+    /// `2^k A`, the change of `A x` from one segment to the next.
+    a_step: i32,
+    /// `2^(2k) A + 2^k C y + 2^k D`.
+    constant: i32,
+}
+
+impl Jump {
+    /// The constants for row `v` (`cv = C v`). 3 shifts, 2 adds, plus one
+    /// shift for `a_step`.
+    #[inline(always)]
+    pub fn new<A: Alu>(alu: &mut A, q: &Quadric, cv: i32, k: u32) -> Self {
+        debug_assert!(k <= MAX_K);
+        let a2k = alu.shl(q.a, 2 * k);
+        let cvk = alu.shl(cv, k);
+        let dk = alu.shl(q.d, k);
+        let s = alu.add(a2k, cvk);
+        Jump {
+            k,
+            a_step: alu.shl(q.a, k),
+            constant: alu.add(s, dk),
+        }
+    }
+
+    /// `I(x + 2^k)` from `I(x)` and `ax = A x`. 1 shift, 2 adds.
+    #[inline(always)]
+    pub fn next<A: Alu>(&self, alu: &mut A, i: i32, ax: i32) -> i32 {
+        let t = alu.shl(ax, self.k + 1);
+        let s = alu.add(i, t);
+        alu.add(s, self.constant)
+    }
+
+    /// `A (x + 2^k)` from `A x`. 1 add.
+    #[inline(always)]
+    pub fn advance<A: Alu>(&self, alu: &mut A, ax: i32) -> i32 {
+        alu.add(ax, self.a_step)
+    }
+}
+
+/// Walks the segments of a span: calls `fill(alu, start, left, right)` for
+/// each, with the end-point intensities of the segment `[start, start+2^k)`.
+#[inline(always)]
+fn for_each_segment<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    u0: i32,
+    v: i32,
+    k: u32,
+    n: usize,
+    mut fill: impl FnMut(&mut A, usize, i32, i32),
+) {
+    let cv = alu.mul(q.c, v);
+    let jump = Jump::new(alu, q, cv, k);
+    let mut left = horner(alu, q, u0, v, cv);
+    let mut ax = alu.mul(q.a, u0);
+    let len = 1usize << k;
+    let mut start = 0;
+    while start < n {
+        let right = jump.next(alu, left, ax);
+        fill(alu, start, left, right);
+        ax = jump.advance(alu, ax);
+        left = right;
+        start += len;
+    }
+}
+
+/// Segments of 2^k pixels, linear inside: `I_j = I_l + floor((I_r - I_l) j / 2^k)`
+/// by an exact integer DDA (quotient and remainder, no multiply).
+pub fn fill_segments<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    u0: i32,
+    v: i32,
+    k: u32,
+    out: &mut [Intensity],
+) {
+    let len = 1i32 << k;
+    for_each_segment(alu, q, u0, v, k, out.len(), |alu, start, left, right| {
+        let diff = alu.sub(right, left);
+        let step = alu.shr(diff, k);
+        let whole = alu.shl(step, k);
+        let rem = alu.sub(diff, whole);
+        let (mut value, mut err) = (left, 0);
+        let end = (start + len as usize).min(out.len());
+        for slot in &mut out[start..end] {
+            *slot = Intensity::from_bits(value);
+            value = alu.add(value, step);
+            err = alu.add(err, rem);
+            if alu.ge(err, len) {
+                value = alu.add(value, 1);
+                err = alu.sub(err, len);
+            }
+        }
+    });
+}
+
+/// Segments of 2^k pixels, filled by recursive midpoints, the general form
+/// of (6): `I(m) = (I(l) + I(r)) / 2 - A (h/2)^2` for a segment of length
+/// `h = 2^j`. `I(l) + I(r) = 2 I(m) + 2 A (h/2)^2` is always even, so the
+/// halving is exact and the whole span is bit-exact.
+pub fn fill_bisection<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    u0: i32,
+    v: i32,
+    k: u32,
+    out: &mut [Intensity],
+) {
+    let n = out.len();
+    for_each_segment(alu, q, u0, v, k, n, |alu, start, left, right| {
+        bisect(alu, q.a, out, start, left, right, k);
+    });
+}
+
+/// Writes `out[start .. start + 2^level)` (the part inside `out`) of the
+/// segment from `left` (at `start`) to `right` (at `start + 2^level`).
+/// Recursion depth is `level <= MAX_K`.
+fn bisect<A: Alu>(
+    alu: &mut A,
+    a: i32,
+    out: &mut [Intensity],
+    start: usize,
+    left: i32,
+    right: i32,
+    level: u32,
+) {
+    if start >= out.len() {
+        return;
+    }
+    if level == 0 {
+        out[start] = Intensity::from_bits(left);
+        return;
+    }
+    let sum = alu.add(left, right);
+    let half_sum = alu.shr(sum, 1);
+    let a_t2 = alu.shl(a, 2 * (level - 1));
+    let mid = alu.sub(half_sum, a_t2);
+    bisect(alu, a, out, start, left, mid, level - 1);
+    bisect(
+        alu,
+        a,
+        out,
+        start + (1 << (level - 1)),
+        mid,
+        right,
+        level - 1,
+    );
+}
