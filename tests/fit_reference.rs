@@ -79,9 +79,18 @@ proptest! {
 fn zero_area_and_repeated_vertices_are_refused() {
     let n = Nodes::default();
     let p = SubpixelPoint::new;
-    assert_eq!(Quadric::fit(&[p(0, 0), p(256, 256), p(512, 512)], (0, 0), &n), Err(FitError::ZeroArea));
-    assert_eq!(Quadric::fit(&[p(7, 7), p(7, 7), p(300, 9)], (0, 0), &n), Err(FitError::ZeroArea));
-    assert_eq!(Quadric::fit_linear(&[p(7, 7), p(7, 7), p(7, 7)], (0, 0), &n.vertex), Err(FitError::ZeroArea));
+    assert_eq!(
+        Quadric::fit(&[p(0, 0), p(256, 256), p(512, 512)], (0, 0), &n),
+        Err(FitError::ZeroArea)
+    );
+    assert_eq!(
+        Quadric::fit(&[p(7, 7), p(7, 7), p(300, 9)], (0, 0), &n),
+        Err(FitError::ZeroArea)
+    );
+    assert_eq!(
+        Quadric::fit_linear(&[p(7, 7), p(7, 7), p(7, 7)], (0, 0), &n.vertex),
+        Err(FitError::ZeroArea)
+    );
 }
 
 #[test]
@@ -89,13 +98,19 @@ fn the_fit_is_independent_of_winding_and_vertex_order() {
     let p = SubpixelPoint::new;
     let t = [p(100, 40), p(9000, 700), p(3000, 8000)];
     let i = |x: i16| Intensity::from_lsb(x);
-    let n = Nodes { vertex: [i(10), i(200), i(90)], midpoint: [i(120), i(180), i(60)] };
+    let n = Nodes {
+        vertex: [i(10), i(200), i(90)],
+        midpoint: [i(120), i(180), i(60)],
+    };
     let q = Quadric::fit(&t, (0, 0), &n).unwrap();
     // Reversed: vertices 0, 2, 1; midpoints 02 (= 20), 21 (= 12), 10 (= 01).
     let r = Quadric::fit(
         &[t[0], t[2], t[1]],
         (0, 0),
-        &Nodes { vertex: [n.vertex[0], n.vertex[2], n.vertex[1]], midpoint: [n.midpoint[2], n.midpoint[1], n.midpoint[0]] },
+        &Nodes {
+            vertex: [n.vertex[0], n.vertex[2], n.vertex[1]],
+            midpoint: [n.midpoint[2], n.midpoint[1], n.midpoint[0]],
+        },
     )
     .unwrap();
     assert_eq!(q, r);
@@ -107,7 +122,10 @@ fn linear_nodes_give_a_plane_and_the_linear_fit_agrees() {
     let t = [p(0, 0), p(16 * 256, 0), p(0, 16 * 256)];
     let i = |x: i16| Intensity::from_lsb(x);
     // Midpoints exactly the averages of their vertices.
-    let n = Nodes { vertex: [i(0), i(64), i(128)], midpoint: [i(32), i(96), i(64)] };
+    let n = Nodes {
+        vertex: [i(0), i(64), i(128)],
+        midpoint: [i(32), i(96), i(64)],
+    };
     let q = Quadric::fit(&t, (0, 0), &n).unwrap();
     assert!(q.is_linear(), "{q:?}");
     let l = Quadric::fit_linear(&t, (0, 0), &n.vertex).unwrap();
@@ -122,7 +140,10 @@ fn huge_coordinates_do_not_overflow() {
     let p = SubpixelPoint::new;
     let big = 32767 * 256;
     let t = [p(-big, -big), p(big, -big), p(0, big)];
-    let n = Nodes { vertex: [Intensity::FULL; 3], midpoint: [Intensity::ZERO; 3] };
+    let n = Nodes {
+        vertex: [Intensity::FULL; 3],
+        midpoint: [Intensity::ZERO; 3],
+    };
     // Either a quadric or a clear error; never a panic or a wrapped value.
     match Quadric::fit(&t, (0, 0), &n) {
         Ok(q) => assert!(q.value_wide(0, 0).abs() < 256 << 16),

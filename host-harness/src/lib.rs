@@ -4,5 +4,10 @@
 //! reports, charts and the command line. Everything measured here runs the
 //! core's own code; the references are written once, in f64, here.
 
+pub mod framebuffer;
+pub mod mesh;
+pub mod obj;
 pub mod ops;
 pub mod reference;
+pub mod render;
+pub mod scenes;

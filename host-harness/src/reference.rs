@@ -93,18 +93,28 @@ pub struct ScreenTri {
 /// Barycentric weights of `q`; `None` for a zero-area triangle.
 #[must_use]
 pub fn barycentric(p: &[[f64; 2]; 3], q: [f64; 2]) -> Option<[f64; 3]> {
-    let edge = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]);
+    let edge =
+        |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]);
     let s = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
     if s == 0.0 {
         return None;
     }
-    Some([edge(p[1], p[2]) / s, edge(p[2], p[0]) / s, edge(p[0], p[1]) / s])
+    Some([
+        edge(p[1], p[2]) / s,
+        edge(p[2], p[0]) / s,
+        edge(p[0], p[1]) / s,
+    ])
 }
 
 /// The six-node quadric (P2 element) at `q`, from vertex values and
 /// midpoint values (edges 01, 12, 20).
 #[must_use]
-pub fn quadric_value(p: &[[f64; 2]; 3], vertex: [f64; 3], midpoint: [f64; 3], q: [f64; 2]) -> Option<f64> {
+pub fn quadric_value(
+    p: &[[f64; 2]; 3],
+    vertex: [f64; 3],
+    midpoint: [f64; 3],
+    q: [f64; 2],
+) -> Option<f64> {
     let w = barycentric(p, q)?;
     let mut i = 0.0;
     for k in 0..3 {
@@ -130,12 +140,7 @@ pub fn node_intensities(t: &ScreenTri, l: &Lighting) -> ([f64; 3], [f64; 3]) {
 #[must_use]
 pub fn phong_value(t: &ScreenTri, l: &Lighting, q: [f64; 2]) -> Option<f64> {
     let w = barycentric(&t.p, q)?;
-    let mut n = [0.0; 3];
-    for k in 0..3 {
-        for c in 0..3 {
-            n[c] += w[k] * t.n[k][c];
-        }
-    }
+    let n: Vec3 = core::array::from_fn(|c| w[0] * t.n[0][c] + w[1] * t.n[1][c] + w[2] * t.n[2][c]);
     Some(l.intensity(normalise(n)))
 }
 

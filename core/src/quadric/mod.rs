@@ -22,8 +22,10 @@
 //! so each carries at most half an ulp (2^-17 LSB) of quantisation error.
 
 mod eval;
+mod plane;
 
 pub use eval::{direct, horner};
+pub use plane::Plane;
 
 use crate::intensity::Intensity;
 use crate::point::{SubpixelPoint, SUBPIXEL_ONE};
@@ -70,10 +72,10 @@ pub struct Nodes {
 
 /// An affine function `a u + b v + c` with exact integer coefficients.
 #[derive(Clone, Copy)]
-struct Affine {
-    a: i128,
-    b: i128,
-    c: i128,
+pub(crate) struct Affine {
+    pub(crate) a: i128,
+    pub(crate) b: i128,
+    pub(crate) c: i128,
 }
 
 /// The six coefficients [uu, vv, uv, u, v, 1] of a polynomial of degree 2.
@@ -81,7 +83,7 @@ type Poly = [i128; 6];
 
 /// The three edge functions of a triangle in local pixel coordinates, and
 /// their sum `S`.
-fn edge_functions(v: &[SubpixelPoint; 3], origin: (i32, i32)) -> ([Affine; 3], i128) {
+pub(crate) fn edge_functions(v: &[SubpixelPoint; 3], origin: (i32, i32)) -> ([Affine; 3], i128) {
     let sx = i128::from(origin.0) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
     let sy = i128::from(origin.1) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
     let one = i128::from(SUBPIXEL_ONE);
@@ -126,7 +128,7 @@ fn add_affine(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
 }
 
 /// `round(num / den)` half up, `den > 0`, as Q16.16 raw bits if it fits.
-fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
+pub(crate) fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
     let q = num.div_euclid(den);
     let r = num.rem_euclid(den);
     let q = if r >= den - r { q + 1 } else { q };
@@ -203,28 +205,13 @@ impl Quadric {
         origin: (i32, i32),
         vertex: &[Intensity; 3],
     ) -> Result<Quadric, FitError> {
-        let (e, s) = edge_functions(v, origin);
-        if s == 0 {
-            return Err(FitError::ZeroArea);
-        }
-        let (e, s) = if s < 0 {
-            (
-                e.map(|x| Affine {
-                    a: -x.a,
-                    b: -x.b,
-                    c: -x.c,
-                }),
-                -s,
-            )
-        } else {
-            (e, s)
-        };
-        let mut p: Poly = [0; 6];
-        for i in 0..3 {
-            add_affine(&mut p, i128::from(vertex[i].to_bits()), e[i])
-                .ok_or(FitError::OutOfRange)?;
-        }
-        coefficients(&p, s)
+        let p = Plane::fit(v, origin, vertex.map(Intensity::to_bits))?;
+        Ok(Quadric {
+            d: p.d,
+            e: p.e,
+            f: p.f,
+            ..Quadric::default()
+        })
     }
 
     /// A constant surface (flat shading).

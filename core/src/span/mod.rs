@@ -311,6 +311,33 @@ pub fn fill_span(
     }
 }
 
+/// Fills one span of a linear surface (Gouraud), guarded like
+/// [`fill_span`].
+///
+/// # Errors
+/// As [`fill_span`].
+///
+/// # Panics
+/// In debug builds, when `q` is not linear.
+pub fn fill_linear(
+    q: &Quadric,
+    u0: i32,
+    v: i32,
+    out: &mut [Intensity],
+) -> Result<SpanPath, SpanError> {
+    let last = check_domain(SpanMethod::Direct, u0, v, out.len())?;
+    if out.is_empty() {
+        return Ok(SpanPath::Fast);
+    }
+    if parabola_in_range(q, u0, last, v) {
+        recurrence::fill_linear(&mut Wrapping, q, u0, v, out);
+        Ok(SpanPath::Fast)
+    } else {
+        fill_saturated(q, u0, v, out);
+        Ok(SpanPath::Guarded)
+    }
+}
+
 /// A quadric proven in range over a whole rectangle `[0, w] x [0, h]` of
 /// local coordinates, so its spans need no per-span guard.
 #[derive(Clone, Copy, Debug)]
@@ -346,6 +373,34 @@ impl CheckedQuadric {
         &self.quadric
     }
 
+    /// Fills one span of a linear surface (Gouraud), unguarded inside the
+    /// checked rectangle.
+    ///
+    /// # Errors
+    /// As [`fill_span`].
+    #[inline]
+    pub fn fill_linear(
+        &self,
+        u0: i32,
+        v: i32,
+        out: &mut [Intensity],
+    ) -> Result<SpanPath, SpanError> {
+        if self.contains(SpanMethod::Direct, u0, v, out.len()) && self.quadric.is_linear() {
+            recurrence::fill_linear(&mut Wrapping, &self.quadric, u0, v, out);
+            Ok(SpanPath::Fast)
+        } else {
+            fill_linear(&self.quadric, u0, v, out)
+        }
+    }
+
+    fn contains(&self, method: SpanMethod, u0: i32, v: i32, n: usize) -> bool {
+        let reach = n + method.overhang(n);
+        u0 >= 0
+            && (0..=self.h).contains(&v)
+            && i64::from(u0) + reach as i64 <= i64::from(self.w) + 1
+            && method.segment_exponent().is_none_or(|k| k <= MAX_K)
+    }
+
     /// Fills one span; the per-span guard runs only when the span (with its
     /// overhang) leaves the checked rectangle.
     ///
@@ -359,12 +414,7 @@ impl CheckedQuadric {
         v: i32,
         out: &mut [Intensity],
     ) -> Result<SpanPath, SpanError> {
-        let reach = out.len() + method.overhang(out.len());
-        let inside = u0 >= 0
-            && (0..=self.h).contains(&v)
-            && i64::from(u0) + reach as i64 <= i64::from(self.w) + 1
-            && method.segment_exponent().is_none_or(|k| k <= MAX_K);
-        if inside {
+        if self.contains(method, u0, v, out.len()) {
             run_method(&mut Wrapping, &self.quadric, method, u0, v, out);
             Ok(SpanPath::Fast)
         } else {

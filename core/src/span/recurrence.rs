@@ -227,3 +227,18 @@ pub fn fill_forward_difference<A: Alu>(
         }
     }
 }
+
+/// Linear interpolation (Gouraud): `I += D`, 1 add per pixel; `q` must be
+/// linear (`a = b = c = 0`).
+pub fn fill_linear<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
+    debug_assert!(q.is_linear());
+    let cv = alu.mul(q.c, v);
+    let mut i = horner(alu, q, u0, v, cv);
+    if let Some((first, rest)) = out.split_first_mut() {
+        *first = Intensity::from_bits(i);
+        for slot in rest {
+            i = alu.add(i, q.d);
+            *slot = Intensity::from_bits(i);
+        }
+    }
+}

@@ -1,0 +1,190 @@
+//! Lighting at a point, formula (1), in fixed point.
+//!
+//! `I = ka + kd max(0, N.L) + ks max(0, c)^n`, the specular term only where
+//! `N.L > 0`, with `c = N.H` (Blinn, `H` once per frame) or `c = R.V`
+//! (Phong, `R.V = 2 (N.L) N_z - L_z` for the viewer at `V = (0, 0, 1)`).
+//! Vectors are in the screen frame: x right, y down, z towards the viewer.
+//!
+//! # Accuracy against f64
+//!
+//! - directions are unit vectors in Q4.28 ([`crate::vector`]), each
+//!   component within about 2^-27 of the f64 unit vector;
+//! - dot products are truncated to Q4.28: error below 2^-26;
+//! - the power `c^n` is taken by repeated squaring in Q4.28 with
+//!   truncation: relative error below `2 n 2^-28` (3e-6 at n = 200);
+//! - the sum is rounded once to Q16.16 LSB units.
+//!
+//! In output LSB that is below 1e-3 LSB for `n <= 1000`: node intensities
+//! are effectively exact at 8-bit output.
+//!
+//! No float runs here once a [`Material`] exists (its constructor converts
+//! from `f32` once), so this runs on FPU-less cores with the same bits.
+
+use crate::intensity::{Intensity, FRAC_BITS};
+use crate::vector::{Vec3q, VEC_FRAC, VEC_ONE};
+
+/// The reflection model of the specular term.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ReflectionModel {
+    /// `N . H`, H the half vector of L and V.
+    Blinn,
+    /// `R . V`, R the reflection of L about N.
+    Phong,
+}
+
+/// Why a material was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MaterialError {
+    /// A coefficient is NaN or outside [0, 1].
+    Coefficient,
+    /// The shininess is NaN or outside [0, 10000].
+    Shininess,
+}
+
+/// Largest accepted specular exponent.
+pub const MAX_SHININESS: u16 = 10_000;
+
+/// A material: ambient, diffuse, specular coefficients (each Q4.28 in
+/// [0, 1]), an integer specular exponent, and an RGB colour that the light
+/// intensity scales.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Material {
+    ka: i32,
+    kd: i32,
+    ks: i32,
+    shininess: u16,
+    /// Colour at full intensity, 8 bits per channel.
+    pub colour: [u8; 3],
+}
+
+impl Material {
+    /// A material from `f32` coefficients; the exponent is rounded to the
+    /// nearest integer.
+    ///
+    /// # Errors
+    /// A coefficient outside [0, 1] or an exponent outside [0, 10000].
+    ///
+    /// ```
+    /// use quadshade::light::{Material, MaterialError};
+    /// assert!(Material::new(0.1, 0.6, 0.3, 20.0, [255, 255, 255]).is_ok());
+    /// assert_eq!(Material::new(f32::NAN, 0.6, 0.3, 20.0, [0; 3]), Err(MaterialError::Coefficient));
+    /// assert_eq!(Material::new(0.1, 0.6, 0.3, 1e5, [0; 3]), Err(MaterialError::Shininess));
+    /// ```
+    pub fn new(
+        ka: f32,
+        kd: f32,
+        ks: f32,
+        shininess: f32,
+        colour: [u8; 3],
+    ) -> Result<Material, MaterialError> {
+        let coef = |k: f32| {
+            if (0.0..=1.0).contains(&k) {
+                Ok(libm::roundf(k * VEC_ONE as f32) as i32)
+            } else {
+                Err(MaterialError::Coefficient)
+            }
+        };
+        if !(0.0..=f32::from(MAX_SHININESS)).contains(&shininess) {
+            return Err(MaterialError::Shininess);
+        }
+        Ok(Material {
+            ka: coef(ka)?,
+            kd: coef(kd)?,
+            ks: coef(ks)?,
+            shininess: libm::roundf(shininess) as u16,
+            colour,
+        })
+    }
+
+    /// The specular exponent.
+    #[must_use]
+    pub const fn shininess(&self) -> u16 {
+        self.shininess
+    }
+}
+
+/// `c^n` for `c` in [0, 1] Q4.28, by repeated squaring.
+#[must_use]
+pub fn power(c: i32, n: u16) -> i32 {
+    let c = i64::from(c.clamp(0, VEC_ONE));
+    let mut base = c;
+    let mut acc = i64::from(VEC_ONE);
+    let mut e = n;
+    while e > 0 {
+        if e & 1 == 1 {
+            acc = (acc * base) >> VEC_FRAC;
+        }
+        e >>= 1;
+        if e > 0 {
+            base = (base * base) >> VEC_FRAC;
+        }
+    }
+    acc as i32
+}
+
+/// One frame's lighting: the light, the half vector, the material.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Lighting {
+    light: Vec3q,
+    half: Vec3q,
+    model: ReflectionModel,
+    material: Material,
+}
+
+impl Lighting {
+    /// Lighting by a directional light towards `light` (screen frame, any
+    /// length). `None` for a zero direction.
+    #[must_use]
+    pub fn new(light: Vec3q, model: ReflectionModel, material: Material) -> Option<Lighting> {
+        let light = light.normalised()?;
+        let half = light
+            .saturating_add(Vec3q([0, 0, VEC_ONE]))
+            .normalised()
+            // L = -V: no half vector; N.H is then taken as 0.
+            .unwrap_or(Vec3q::ZERO);
+        Some(Lighting {
+            light,
+            half,
+            model,
+            material,
+        })
+    }
+
+    /// The material.
+    #[must_use]
+    pub const fn material(&self) -> &Material {
+        &self.material
+    }
+
+    /// Formula (1) at the unit normal `n`. A zero normal (no direction)
+    /// gets the ambient term only.
+    #[must_use]
+    pub fn intensity(&self, n: Vec3q) -> Intensity {
+        let m = &self.material;
+        let nl = n.dot(self.light);
+        let mut i = i64::from(m.ka);
+        if nl > 0 {
+            i += (i64::from(m.kd) * i64::from(nl)) >> VEC_FRAC;
+            let c = match self.model {
+                ReflectionModel::Blinn => n.dot(self.half),
+                ReflectionModel::Phong => {
+                    let two_nl_nz = (2 * i64::from(nl) * i64::from(n.0[2])) >> VEC_FRAC;
+                    (two_nl_nz - i64::from(self.light.0[2])) as i32
+                }
+            };
+            if c > 0 || m.shininess == 0 {
+                i += (i64::from(m.ks) * i64::from(power(c, m.shininess))) >> VEC_FRAC;
+            }
+        }
+        // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
+        let shift = VEC_FRAC - FRAC_BITS;
+        Intensity::from_bits(((i * 255 + (1 << (shift - 1))) >> shift) as i32)
+    }
+
+    /// The intensity at an edge midpoint: the normal is the normalised sum
+    /// of the two vertex normals (METHOD.md section 2).
+    #[must_use]
+    pub fn midpoint_intensity(&self, a: Vec3q, b: Vec3q) -> Intensity {
+        self.intensity(a.saturating_add(b).normalised().unwrap_or(Vec3q::ZERO))
+    }
+}

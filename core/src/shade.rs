@@ -1,0 +1,207 @@
+//! The shading modes, all through the one rasteriser so comparisons are
+//! fair: per triangle a [`ShadedTriangle`] (raster setup, depth plane and
+//! the mode's surface), per row [`ShadedTriangle::shade_row`].
+//!
+//! | mode                | setup per triangle            | per pixel                       |
+//! |---------------------|-------------------------------|---------------------------------|
+//! | `Flat`              | 1 lighting (mean normal)      | none (a constant)               |
+//! | `Gouraud`           | plane through 3 vertex values | 1 add                           |
+//! | `Phong`             | 3 planes of normal components | 3 adds, normalise, formula (1)  |
+//! | `Quadric(method)`   | six-node fit (2)              | the span method                 |
+//!
+//! When a fit leaves Q16.16 (slivers, sub-pixel triangles) the triangle
+//! falls back, quadric to Gouraud to flat, and the fallback is counted.
+
+use crate::intensity::Intensity;
+use crate::light::Lighting;
+use crate::quadric::{Nodes, Plane, Quadric};
+use crate::raster::{Cull, Reject, Setup};
+use crate::scene::TriangleNodes;
+use crate::span::{CheckedQuadric, SpanMethod, SpanPath, MAX_K};
+use crate::vector::Vec3q;
+
+/// How triangles are shaded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ShadingMode {
+    /// One intensity per triangle, lit at the normalised mean normal.
+    Flat,
+    /// Vertex intensities interpolated linearly.
+    Gouraud,
+    /// Per-pixel normal interpolation, normalisation and lighting.
+    Phong,
+    /// The six-node quadric, filled by a span method.
+    Quadric(SpanMethod),
+}
+
+/// What a triangle's surface ended up as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fallback {
+    /// The mode's own surface.
+    None,
+    /// The fit left Q16.16: Gouraud instead.
+    Linear,
+    /// No plane either: flat instead.
+    Constant,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Surface {
+    Constant(Intensity),
+    Linear(CheckedQuadric),
+    Quadric(CheckedQuadric, SpanMethod),
+    Phong([Plane; 3]),
+}
+
+/// One triangle ready to shade rows.
+#[derive(Clone, Copy, Debug)]
+pub struct ShadedTriangle {
+    /// The raster setup.
+    pub raster: Setup,
+    origin: (i32, i32),
+    depth: Plane,
+    surface: Surface,
+    /// What the surface fell back to, if anything.
+    pub fallback: Fallback,
+}
+
+/// One row of a triangle: the first column and the count of pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Row {
+    /// First covered column.
+    pub x: i32,
+    /// Covered pixels.
+    pub len: usize,
+    /// Depth at the first pixel, Q15.16.
+    pub depth: i32,
+    /// Depth change per column, Q15.16.
+    pub depth_step: i32,
+    /// Whether the span guard fired.
+    pub path: SpanPath,
+}
+
+fn flat_intensity(n: &TriangleNodes, lighting: &Lighting) -> Intensity {
+    let sum = n.normal[0]
+        .saturating_add(n.normal[1])
+        .saturating_add(n.normal[2]);
+    lighting.intensity(sum.normalised().unwrap_or(Vec3q::ZERO))
+}
+
+impl ShadedTriangle {
+    /// Sets up one triangle. `midpoints` is asked only by quadric modes.
+    ///
+    /// # Errors
+    /// [`Reject`] when the triangle has no pixels.
+    pub fn new(
+        nodes: &TriangleNodes,
+        midpoints: impl FnOnce() -> [Intensity; 3],
+        lighting: &Lighting,
+        mode: ShadingMode,
+        size: (u32, u32),
+        cull: Cull,
+    ) -> Result<ShadedTriangle, Reject> {
+        let raster = Setup::new(&nodes.position, size.0, size.1, cull)?;
+        let origin = (raster.x_first, raster.y_first);
+        let v = &nodes.position;
+        let (w, h) = (
+            raster.x_last - raster.x_first,
+            raster.y_last - raster.y_first,
+        );
+        let depth = Plane::fit(v, origin, nodes.depth).unwrap_or(Plane {
+            d: 0,
+            e: 0,
+            f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
+        });
+        let linear = || {
+            Quadric::fit_linear(v, origin, &nodes.vertex)
+                .ok()
+                .and_then(|q| CheckedQuadric::new(q, w + 1, h))
+        };
+        let constant = || Surface::Constant(flat_intensity(nodes, lighting));
+        let (surface, fallback) = match mode {
+            ShadingMode::Flat => (constant(), Fallback::None),
+            ShadingMode::Gouraud => match linear() {
+                Some(q) => (Surface::Linear(q), Fallback::None),
+                None => (constant(), Fallback::Constant),
+            },
+            ShadingMode::Phong => {
+                let plane = |c: usize| Plane::fit(v, origin, nodes.normal.map(|n| n.0[c])).ok();
+                match (plane(0), plane(1), plane(2)) {
+                    (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
+                    _ => (constant(), Fallback::Constant),
+                }
+            }
+            ShadingMode::Quadric(method) => {
+                let six = Nodes {
+                    vertex: nodes.vertex,
+                    midpoint: midpoints(),
+                };
+                let overhang = 1 << method.segment_exponent().unwrap_or(0).min(MAX_K);
+                match Quadric::fit(v, origin, &six)
+                    .ok()
+                    .and_then(|q| CheckedQuadric::new(q, w + overhang + 1, h))
+                {
+                    Some(q) => (Surface::Quadric(q, method), Fallback::None),
+                    None => match linear() {
+                        Some(q) => (Surface::Linear(q), Fallback::Linear),
+                        None => (constant(), Fallback::Constant),
+                    },
+                }
+            }
+        };
+        Ok(ShadedTriangle {
+            raster,
+            origin,
+            depth,
+            surface,
+            fallback,
+        })
+    }
+
+    /// Shades row `py` into `out[..len]`; `None` when the row is empty.
+    /// `out` must hold the target's width.
+    pub fn shade_row(&self, py: i32, lighting: &Lighting, out: &mut [Intensity]) -> Option<Row> {
+        let (x0, x1) = self.raster.row_span(py)?;
+        let len = (x1 - x0 + 1) as usize;
+        let out = out.get_mut(..len)?;
+        let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
+        let path = match &self.surface {
+            Surface::Constant(i) => {
+                out.fill(*i);
+                Ok(SpanPath::Fast)
+            }
+            Surface::Linear(q) => q.fill_linear(u0, v, out),
+            Surface::Quadric(q, method) => q.fill(*method, u0, v, out),
+            Surface::Phong(planes) => {
+                phong_row(planes, lighting, u0, v, out);
+                Ok(SpanPath::Fast)
+            }
+        };
+        // Local coordinates stay within the target, so the domain holds.
+        let path = path.ok()?;
+        let depth = self.depth.value_wide(u0, v).clamp(0, i64::from(i32::MAX)) as i32;
+        Some(Row {
+            x: x0,
+            len,
+            depth,
+            depth_step: self.depth.d,
+            path,
+        })
+    }
+}
+
+/// Per-pixel Phong: each normal component stepped linearly along the row,
+/// normalised, lit.
+fn phong_row(planes: &[Plane; 3], lighting: &Lighting, u0: i32, v: i32, out: &mut [Intensity]) {
+    let mut n = planes.map(|p| {
+        p.value_wide(u0, v)
+            .clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
+    });
+    let step = planes.map(|p| p.d);
+    for slot in out.iter_mut() {
+        let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);
+        *slot = lighting.intensity(unit);
+        for c in 0..3 {
+            n[c] = n[c].saturating_add(step[c]);
+        }
+    }
+}

@@ -1,0 +1,6 @@
+//! Where pixels go: strips with a depth buffer, and the embedded-graphics
+//! adapter.
+
+#[cfg(feature = "embedded-graphics")]
+pub mod embedded_graphics;
+pub mod strip;

@@ -1,0 +1,152 @@
+//! A small Wavefront OBJ reader: `v`, `vn` and `f` (any of `i`, `i/t`,
+//! `i//n`, `i/t/n`, negative indices relative to the end), polygons fanned
+//! into triangles; other statements are ignored. Every error names the
+//! file and the line.
+//!
+//! Written here rather than taken from `tobj` so that a malformed line is
+//! reported with its number, as the harness promises.
+
+use std::collections::HashMap;
+use std::fmt;
+
+/// A parsed OBJ: positions, optional normals, triangles of
+/// (position, normal) index pairs.
+#[derive(Debug, Default, Clone)]
+pub struct Obj {
+    /// `v` lines.
+    pub positions: Vec<[f32; 3]>,
+    /// `vn` lines.
+    pub normals: Vec<[f32; 3]>,
+    /// Corners: (position index, normal index if given).
+    pub triangles: Vec<[Corner; 3]>,
+}
+
+/// An error at a line of a named file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseError {
+    /// File name as given.
+    pub file: String,
+    /// 1-based line number (0: the file as a whole).
+    pub line: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.line == 0 {
+            write!(f, "{}: {}", self.file, self.message)
+        } else {
+            write!(f, "{}:{}: {}", self.file, self.line, self.message)
+        }
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+fn vec3(parts: &[&str], what: &str) -> Result<[f32; 3], String> {
+    if parts.len() < 3 {
+        return Err(format!("{what} needs 3 numbers, found {}", parts.len()));
+    }
+    let mut v = [0f32; 3];
+    for (o, p) in v.iter_mut().zip(parts) {
+        let x: f32 = p
+            .parse()
+            .map_err(|_| format!("{what}: '{p}' is not a number"))?;
+        if !x.is_finite() {
+            return Err(format!("{what}: '{p}' is not finite"));
+        }
+        *o = x;
+    }
+    Ok(v)
+}
+
+fn index(token: &str, count: usize, what: &str) -> Result<usize, String> {
+    let i: i64 = token
+        .parse()
+        .map_err(|_| format!("face: '{token}' is not a {what} index"))?;
+    let resolved = if i < 0 { count as i64 + i } else { i - 1 };
+    if i == 0 || resolved < 0 || resolved >= count as i64 {
+        return Err(format!(
+            "face: {what} index {i} out of range (have {count})"
+        ));
+    }
+    Ok(resolved as usize)
+}
+
+/// Parses OBJ text; `file` names it in errors.
+///
+/// # Errors
+/// The first malformed line, with its number.
+pub fn parse(text: &str, file: &str) -> Result<Obj, ParseError> {
+    let mut obj = Obj::default();
+    for (n, raw) in text.lines().enumerate() {
+        let at = |message: String| ParseError {
+            file: file.to_string(),
+            line: n + 1,
+            message,
+        };
+        let line = raw.split('#').next().unwrap_or("").trim();
+        let mut parts = line.split_whitespace();
+        let Some(tag) = parts.next() else { continue };
+        let rest: Vec<&str> = parts.collect();
+        match tag {
+            "v" => obj.positions.push(vec3(&rest, "vertex").map_err(at)?),
+            "vn" => obj.normals.push(vec3(&rest, "normal").map_err(at)?),
+            "f" => {
+                if rest.len() < 3 {
+                    return Err(at(format!("face needs 3 corners, found {}", rest.len())));
+                }
+                let mut corners = Vec::with_capacity(rest.len());
+                for c in &rest {
+                    let mut fields = c.split('/');
+                    let p = index(fields.next().unwrap_or(""), obj.positions.len(), "vertex")
+                        .map_err(at)?;
+                    let _texture = fields.next();
+                    let normal = match fields.next() {
+                        Some(t) if !t.is_empty() => {
+                            Some(index(t, obj.normals.len(), "normal").map_err(at)?)
+                        }
+                        _ => None,
+                    };
+                    corners.push((p, normal));
+                }
+                for k in 1..corners.len() - 1 {
+                    obj.triangles.push([corners[0], corners[k], corners[k + 1]]);
+                }
+            }
+            _ => {}
+        }
+    }
+    if obj.triangles.is_empty() {
+        return Err(ParseError {
+            file: file.to_string(),
+            line: 0,
+            message: "no faces".to_string(),
+        });
+    }
+    Ok(obj)
+}
+
+/// A face corner: position index and normal index if given.
+pub type Corner = (usize, Option<usize>);
+
+/// Unique corners as vertices: the corners, and each triangle as vertex
+/// indices.
+pub(crate) fn unify(obj: &Obj) -> (Vec<Corner>, Vec<[usize; 3]>) {
+    let mut ids: HashMap<Corner, usize> = HashMap::new();
+    let mut corners = Vec::new();
+    let tris = obj
+        .triangles
+        .iter()
+        .map(|t| {
+            t.map(|c| {
+                *ids.entry(c).or_insert_with(|| {
+                    corners.push(c);
+                    corners.len() - 1
+                })
+            })
+        })
+        .collect();
+    (corners, tris)
+}

@@ -1,0 +1,104 @@
+//! Renders a scene with the core, the way a display would get it, and the
+//! probe render the metrics use: the same `render_strip`, with a colour map
+//! that keeps the raw Q16.16 intensity and the triangle of each pixel.
+
+use crate::scenes::Scene;
+use quadshade::prelude::*;
+use quadshade::raster::Cull;
+use quadshade::scene::SceneError;
+use quadshade::target::strip::ColourMap;
+
+/// One probed pixel: the raw intensity and the triangle, or nothing.
+pub type Probe = Option<(Intensity, u32)>;
+
+/// The probe colour map.
+#[derive(Debug, Clone, Copy)]
+pub struct ProbeMap;
+
+impl ColourMap for ProbeMap {
+    type Colour = Probe;
+    fn colour(&self, i: Intensity, triangle: u32) -> Probe {
+        Some((i, triangle))
+    }
+    fn background(&self) -> Probe {
+        None
+    }
+}
+
+/// The per-frame storage a host render needs.
+#[derive(Debug)]
+pub struct HostStorage {
+    /// Vertex nodes.
+    pub vertices: Vec<VertexNode>,
+    /// Midpoint intensities.
+    pub midpoints: Vec<Intensity>,
+}
+
+impl HostStorage {
+    /// Storage for the scene's mesh.
+    #[must_use]
+    pub fn for_scene(scene: &Scene) -> HostStorage {
+        HostStorage {
+            vertices: vec![VertexNode::default(); scene.mesh.positions.len()],
+            midpoints: vec![Intensity::ZERO; scene.mesh.edges],
+        }
+    }
+}
+
+/// Prepares the scene's frame (projection, lighting of all nodes).
+///
+/// # Errors
+/// What the core refuses.
+pub fn prepare<'s>(
+    scene: &'s Scene,
+    camera: &Camera,
+    storage: &'s mut HostStorage,
+) -> Result<Frame<'s, 's>, SceneError> {
+    Frame::prepare(
+        scene.mesh.core()?,
+        Some(&scene.mesh.edge_map),
+        camera,
+        scene.light,
+        scene.model,
+        scene.material(),
+        FrameStorage {
+            vertices: &mut storage.vertices,
+            midpoints: &mut storage.midpoints,
+        },
+    )
+}
+
+/// Renders a prepared frame into a full-frame buffer of `M::Colour`,
+/// `strip_rows` rows at a time.
+pub fn render_frame<M: ColourMap>(
+    frame: &Frame<'_, '_>,
+    mode: ShadingMode,
+    map: &M,
+    strip_rows: u32,
+) -> (Vec<M::Colour>, RenderStats) {
+    let (w, h) = (frame.width(), frame.height());
+    let rows = strip_rows.clamp(1, h.max(1));
+    let mut colour = vec![map.background(); (w * rows) as usize];
+    let mut depth = vec![0u16; (w * rows) as usize];
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let mut out = Vec::with_capacity((w * h) as usize);
+    let mut stats = RenderStats::default();
+    let style = Style {
+        mode,
+        cull: Cull::Back,
+        palette: map,
+    };
+    let mut y0 = 0;
+    while y0 < h {
+        let n = rows.min(h - y0);
+        let mut buf = StripBuffers {
+            colour: &mut colour,
+            depth: &mut depth,
+            row: &mut row,
+        };
+        render_strip(frame, &style, y0, n, &mut buf, &mut stats);
+        out.extend_from_slice(&colour[..(w * n) as usize]);
+        y0 += n;
+    }
+    (out, stats)
+}

@@ -1,0 +1,210 @@
+//! The built-in scenes: icospheres, a torus, the Stanford bunny; and the
+//! scene setup (camera, light, material) shared by every command.
+
+use crate::mesh::HostMesh;
+use crate::obj;
+use quadshade::camera::Camera;
+use quadshade::light::{Material, ReflectionModel};
+use std::collections::HashMap;
+
+/// The bunny, from the project's assets.
+const BUNNY_OBJ: &str = include_str!("../../assets/bunny.obj");
+
+/// Names of the built-in scenes.
+pub const BUILT_IN: [&str; 5] = [
+    "icosphere-1",
+    "icosphere-2",
+    "icosphere-3",
+    "torus",
+    "bunny",
+];
+
+/// A scene: a mesh and how it is seen and lit.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The mesh.
+    pub mesh: HostMesh,
+    /// Direction towards the light, world space.
+    pub light: [f32; 3],
+    /// Reflection model.
+    pub model: ReflectionModel,
+    /// ka, kd, ks, shininess.
+    pub coefficients: [f32; 4],
+    /// Colour of the material.
+    pub colour: [u8; 3],
+}
+
+impl Scene {
+    /// The standard setup around a mesh: Blinn, ka 0.1, kd 0.6, ks 0.3,
+    /// n 40, light from upper right front.
+    #[must_use]
+    pub fn standard(mesh: HostMesh) -> Scene {
+        Scene {
+            mesh,
+            light: [0.5, 0.6, 1.0],
+            model: ReflectionModel::Blinn,
+            coefficients: [0.1, 0.6, 0.3, 40.0],
+            colour: [255, 196, 128],
+        }
+    }
+
+    /// The material.
+    ///
+    /// # Panics
+    /// Never for the built-in coefficients; user coefficients are checked
+    /// where they are read.
+    #[must_use]
+    pub fn material(&self) -> Material {
+        let [ka, kd, ks, n] = self.coefficients;
+        Material::new(ka, kd, ks, n, self.colour).expect("scene coefficients are validated")
+    }
+
+    /// A camera that frames the mesh in a `width x height` target, looking
+    /// from +z (and a little above).
+    #[must_use]
+    pub fn camera(&self, width: u32, height: u32) -> Camera {
+        let (c, r) = self.mesh.bounds();
+        let fov: f32 = 0.8;
+        let dist = r / (fov / 2.0).sin() * 1.05;
+        let eye = [c[0], c[1] + 0.25 * dist, c[2] + dist];
+        Camera::look_at(
+            eye,
+            c,
+            [0.0, 1.0, 0.0],
+            fov,
+            dist * 0.2,
+            dist * 3.0,
+            width,
+            height,
+        )
+    }
+}
+
+/// A built-in scene by name.
+///
+/// # Errors
+/// An unknown name.
+pub fn built_in(name: &str) -> Result<Scene, String> {
+    let mesh = match name {
+        "torus" => torus(48, 24, 1.0, 0.4),
+        "bunny" => {
+            let obj = obj::parse(BUNNY_OBJ, "assets/bunny.obj").map_err(|e| e.to_string())?;
+            HostMesh::from_obj("bunny", &obj)?
+        }
+        _ => match name
+            .strip_prefix("icosphere-")
+            .and_then(|l| l.parse::<u32>().ok())
+        {
+            Some(level) if level <= 6 => icosphere(level),
+            _ => {
+                return Err(format!(
+                    "unknown scene '{name}' (built in: {})",
+                    BUILT_IN.join(", ")
+                ))
+            }
+        },
+    };
+    Ok(Scene::standard(mesh))
+}
+
+/// An icosahedron subdivided `level` times onto the unit sphere; normals
+/// are the exact sphere normals.
+#[must_use]
+pub fn icosphere(level: u32) -> HostMesh {
+    let t = (1.0 + 5f32.sqrt()) / 2.0;
+    let mut pos: Vec<[f32; 3]> = [
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
+    ]
+    .map(unit)
+    .to_vec();
+    let mut tris: Vec<[usize; 3]> = vec![
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    for _ in 0..level {
+        let mut mid: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut midpoint = |a: usize, b: usize, pos: &mut Vec<[f32; 3]>| {
+            *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                let (p, q) = (pos[a], pos[b]);
+                pos.push(unit([p[0] + q[0], p[1] + q[1], p[2] + q[2]]));
+                pos.len() - 1
+            })
+        };
+        let mut next = Vec::with_capacity(tris.len() * 4);
+        for [a, b, c] in tris {
+            let ab = midpoint(a, b, &mut pos);
+            let bc = midpoint(b, c, &mut pos);
+            let ca = midpoint(c, a, &mut pos);
+            next.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
+        }
+        tris = next;
+    }
+    let normals = pos.clone();
+    HostMesh::new(&format!("icosphere-{level}"), pos, normals, tris)
+        .expect("an icosphere is a valid mesh")
+}
+
+fn unit(p: [f32; 3]) -> [f32; 3] {
+    let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    p.map(|c| c / l)
+}
+
+/// A torus around the y axis: ring radius `big`, tube radius `small`,
+/// analytic normals.
+#[must_use]
+pub fn torus(ring: usize, tube: usize, big: f32, small: f32) -> HostMesh {
+    let mut pos = Vec::new();
+    let mut nrm = Vec::new();
+    for i in 0..ring {
+        let u = i as f32 / ring as f32 * std::f32::consts::TAU;
+        for j in 0..tube {
+            let v = j as f32 / tube as f32 * std::f32::consts::TAU;
+            let n = [u.cos() * v.cos(), v.sin(), u.sin() * v.cos()];
+            pos.push([
+                u.cos() * big + small * n[0],
+                small * n[1],
+                u.sin() * big + small * n[2],
+            ]);
+            nrm.push(n);
+        }
+    }
+    let id = |i: usize, j: usize| (i % ring) * tube + (j % tube);
+    let mut tris = Vec::new();
+    for i in 0..ring {
+        for j in 0..tube {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            tris.push([a, c, b]);
+            tris.push([a, d, c]);
+        }
+    }
+    HostMesh::new("torus", pos, nrm, tris).expect("a torus is a valid mesh")
+}

@@ -1,0 +1,77 @@
+//! Fixed-point lighting against the f64 formula (1) (issue 3, item 1): the
+//! accuracy the light module documents.
+
+use proptest::prelude::*;
+use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::vector::{Vec3q, VEC_ONE};
+use quadshade_harness::reference::{self, Model};
+
+fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
+    let n = reference::normalise(v);
+    (reference::dot(n, n) > 0.5).then_some(n)
+}
+
+fn q(v: [f64; 3]) -> Vec3q {
+    Vec3q(v.map(|c| (c * f64::from(VEC_ONE)).round() as i32))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn fixed_lighting_is_within_a_thousandth_of_an_lsb(
+        n in prop::array::uniform3(-1.0f64..1.0),
+        l in prop::array::uniform3(-1.0f64..1.0),
+        k in prop::array::uniform3(0.0f32..1.0),
+        shininess in 0u16..=1000,
+        phong in any::<bool>(),
+    ) {
+        let (Some(n), Some(l)) = (unit(n), unit(l)) else { return Ok(()) };
+        let model = if phong { ReflectionModel::Phong } else { ReflectionModel::Blinn };
+        let material = Material::new(k[0], k[1], k[2], f32::from(shininess), [255; 3]).unwrap();
+        let lighting = Lighting::new(q(l), model, material).unwrap();
+        let got = f64::from(lighting.intensity(q(n).normalised().unwrap()).to_bits()) / 65536.0;
+        let truth = reference::Lighting {
+            light: l,
+            model: if phong { Model::Phong } else { Model::Blinn },
+            ka: f64::from(k[0]),
+            kd: f64::from(k[1]),
+            ks: f64::from(k[2]),
+            shininess: f64::from(shininess),
+        }
+        .intensity(n) * 255.0;
+        // Where N.L is within rounding of 0 the specular term switches on
+        // or off: a real discontinuity of formula (1), not an error.
+        let nl = reference::dot(n, l);
+        prop_assume!(nl.abs() > 1e-6);
+        prop_assert!((got - truth).abs() < 1e-3, "fixed {got} f64 {truth}");
+    }
+
+    #[test]
+    fn normalising_is_exact_to_2_pow_minus_27(v in prop::array::uniform3(-7.9f64..7.9), scale in 0i32..20) {
+        let raw = q(v).0.map(|c| c >> scale);
+        let Some(n) = Vec3q(raw).normalised() else {
+            prop_assert!(raw == [0; 3]);
+            return Ok(());
+        };
+        let truth = reference::normalise(raw.map(f64::from));
+        for (&c, t) in n.0.iter().zip(truth) {
+            let got = f64::from(c) / f64::from(VEC_ONE);
+            prop_assert!((got - t).abs() < 2f64.powi(-27), "{got} vs {t}");
+        }
+    }
+}
+
+#[test]
+fn shininess_zero_and_grazing_light_are_defined() {
+    let m = Material::new(0.0, 0.0, 1.0, 0.0, [255; 3]).unwrap();
+    let l = Lighting::new(Vec3q([0, 0, VEC_ONE]), ReflectionModel::Blinn, m).unwrap();
+    // c^0 = 1 wherever N.L > 0.
+    assert_eq!(l.intensity(Vec3q([0, 0, VEC_ONE])).to_u8(), 255);
+    // N.L <= 0: no specular at all.
+    assert_eq!(l.intensity(Vec3q([VEC_ONE, 0, 0])).to_u8(), 0);
+    assert_eq!(l.intensity(Vec3q([0, 0, -VEC_ONE])).to_u8(), 0);
+    // A zero normal gets the ambient term only (here 0).
+    assert_eq!(l.intensity(Vec3q::ZERO).to_u8(), 0);
+    assert!(Lighting::new(Vec3q::ZERO, ReflectionModel::Phong, m).is_none());
+}
