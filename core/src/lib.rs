@@ -55,7 +55,9 @@ pub mod prelude {
     pub use crate::shade::ShadingMode;
     pub use crate::span::SpanMethod;
     #[cfg(feature = "embedded-graphics")]
-    pub use crate::target::embedded_graphics::draw_frame;
+    pub use crate::target::dither::DitheredRgb565;
+    #[cfg(feature = "embedded-graphics")]
+    pub use crate::target::embedded_graphics::{draw_frame, draw_frame_mapped};
     pub use crate::target::strip::{
         render_strip, ColourMap, Palette, RenderError, RenderStats, StripBuffers, Style,
     };

@@ -334,3 +334,45 @@ fn normalise_f32(v: [f32; 3]) -> Option<[f32; 3]> {
     let len = libm::sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     (len > 0.0 && len.is_finite()).then(|| v.map(|c| c / len))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_memory_table_is_true() {
+        assert_eq!(core::mem::size_of::<VertexNode>(), 32);
+        assert_eq!(core::mem::size_of::<Intensity>(), 4);
+    }
+
+    #[test]
+    fn shared_edges_get_one_index() {
+        let tris = [[0u16, 1, 2], [2, 1, 3]];
+        let mut scratch = [(0, 0, 0); 6];
+        let mut map = [[0u32; 3]; 2];
+        assert_eq!(build_edge_map(&tris, &mut scratch, &mut map), Ok(5));
+        // Edge 1-2 is edge 1 of the first triangle and edge 0 of the second.
+        assert_eq!(map[0][1], map[1][0]);
+        let mut all: heapless::Vec<u32, 6> = map.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(&all[..], &[0, 1, 2, 2, 3, 4]);
+        assert_eq!(
+            build_edge_map(&tris, &mut scratch[..5], &mut map),
+            Err(SceneError::StorageTooSmall)
+        );
+    }
+
+    #[test]
+    fn bad_meshes_are_refused() {
+        let p = [[0.0f32; 3]; 3];
+        assert_eq!(
+            Mesh::new(&p, &p[..2], &[[0, 1, 2]]).err(),
+            Some(SceneError::NormalCount)
+        );
+        assert_eq!(
+            Mesh::new(&p, &p, &[[0, 1, 3]]).err(),
+            Some(SceneError::IndexOutOfRange)
+        );
+        assert!(Mesh::new(&[], &[], &[]).is_ok());
+    }
+}

@@ -17,7 +17,7 @@ pub struct ProbeMap;
 
 impl ColourMap for ProbeMap {
     type Colour = Probe;
-    fn colour(&self, i: Intensity, triangle: u32) -> Probe {
+    fn colour(&self, i: Intensity, triangle: u32, _x: u32, _y: u32) -> Probe {
         Some((i, triangle))
     }
     fn background(&self) -> Probe {

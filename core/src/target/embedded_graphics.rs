@@ -31,7 +31,9 @@ use embedded_graphics::pixelcolor::Rgb888;
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
 
-use super::strip::{render_strip, Palette, RenderError, RenderStats, StripBuffers, Style};
+use super::strip::{
+    render_strip, ColourMap, Palette, RenderError, RenderStats, StripBuffers, Style,
+};
 use crate::raster::Cull;
 use crate::scene::Frame;
 use crate::shade::ShadingMode;
@@ -54,7 +56,7 @@ pub fn palette<C: PixelColor + From<Rgb888>>(colour: [u8; 3], background: C) -> 
 }
 
 /// Draws `frame` into `target`, strip by strip, with the strip height the
-/// buffers allow. Rows of the target outside the frame are not touched.
+/// buffers allow, colours from the material colour scaled by intensity.
 ///
 /// # Errors
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
@@ -64,28 +66,46 @@ pub fn draw_frame<D>(
     frame: &Frame<'_, '_>,
     mode: ShadingMode,
     cull: Cull,
-    mut buffers: StripBuffers<'_, D::Color>,
+    buffers: StripBuffers<'_, D::Color>,
     background: D::Color,
 ) -> Result<RenderStats, RenderError<D::Error>>
 where
     D: DrawTarget,
     D::Color: From<Rgb888>,
 {
-    let rows = buffers.rows(frame.width());
-    if rows == 0 {
-        return Err(RenderError::BuffersTooSmall);
-    }
     let palette = palette(frame.lighting().material().colour, background);
     let style = Style {
         mode,
         cull,
         palette: &palette,
     };
+    draw_frame_mapped(target, frame, &style, buffers)
+}
+
+/// Draws `frame` with any colour map, for example
+/// [`crate::target::dither::DitheredRgb565`].
+///
+/// # Errors
+/// As [`draw_frame`].
+pub fn draw_frame_mapped<D, M>(
+    target: &mut D,
+    frame: &Frame<'_, '_>,
+    style: &Style<'_, M>,
+    mut buffers: StripBuffers<'_, D::Color>,
+) -> Result<RenderStats, RenderError<D::Error>>
+where
+    D: DrawTarget,
+    M: ColourMap<Colour = D::Color>,
+{
+    let rows = buffers.rows(frame.width());
+    if rows == 0 {
+        return Err(RenderError::BuffersTooSmall);
+    }
     let mut stats = RenderStats::default();
     let mut y0 = 0;
     while y0 < frame.height() {
         let h = rows.min(frame.height() - y0);
-        render_strip(frame, &style, y0, h, &mut buffers, &mut stats);
+        render_strip(frame, style, y0, h, &mut buffers, &mut stats);
         let area = Rectangle::new(Point::new(0, y0 as i32), Size::new(frame.width(), h));
         let n = (frame.width() * h) as usize;
         target

@@ -2,5 +2,7 @@
 //! adapter.
 
 #[cfg(feature = "embedded-graphics")]
+pub mod dither;
+#[cfg(feature = "embedded-graphics")]
 pub mod embedded_graphics;
 pub mod strip;

@@ -72,8 +72,9 @@ pub enum RenderError<E> {
 pub trait ColourMap {
     /// What a strip pixel holds.
     type Colour: Copy;
-    /// The stored value of a pixel of triangle `triangle` with intensity `i`.
-    fn colour(&self, i: Intensity, triangle: u32) -> Self::Colour;
+    /// The stored value of pixel `(x, y)` of triangle `triangle` with
+    /// intensity `i`.
+    fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> Self::Colour;
     /// The value where no triangle covers a pixel.
     fn background(&self) -> Self::Colour;
 }
@@ -90,7 +91,7 @@ pub struct Palette<C> {
 impl<C: Copy> ColourMap for Palette<C> {
     type Colour = C;
     #[inline(always)]
-    fn colour(&self, i: Intensity, _triangle: u32) -> C {
+    fn colour(&self, i: Intensity, _triangle: u32, _x: u32, _y: u32) -> C {
         self.colours[usize::from(i.to_u8())]
     }
     fn background(&self) -> C {
@@ -174,7 +175,7 @@ pub fn render_strip<M: ColourMap>(
             let colour = &mut buf.colour[base..base + row.len];
             let depth = &mut buf.depth[base..base + row.len];
             write_span(
-                t as u32,
+                (t as u32, row.x as u32, py as u32),
                 &buf.row[..row.len],
                 row.depth,
                 row.depth_step,
@@ -189,7 +190,7 @@ pub fn render_strip<M: ColourMap>(
 /// The depth-tested write of one span: nearer (strictly) wins.
 #[inline]
 fn write_span<M: ColourMap>(
-    triangle: u32,
+    (triangle, x0, y): (u32, u32, u32),
     intensity: &[Intensity],
     depth0: i32,
     depth_step: i32,
@@ -198,11 +199,11 @@ fn write_span<M: ColourMap>(
     depth: &mut [u16],
 ) {
     let mut z = depth0;
-    for ((i, c), d) in intensity.iter().zip(colour).zip(depth) {
+    for (x, ((i, c), d)) in (x0..).zip(intensity.iter().zip(colour).zip(depth)) {
         let zq = (z >> 16).clamp(0, i32::from(u16::MAX - 1)) as u16;
         if zq < *d {
             *d = zq;
-            *c = palette.colour(*i, triangle);
+            *c = palette.colour(*i, triangle, x, y);
         }
         z = z.wrapping_add(depth_step);
     }
