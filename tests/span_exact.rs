@@ -76,14 +76,26 @@ proptest! {
         let mut out = vec![Intensity::ZERO; n];
         let path = fill_span(&q, SpanMethod::Segments { k }, u0, v, &mut out).unwrap();
         prop_assume!(path == SpanPath::Fast);
-        let len = 1usize << k;
-        for (j, got) in out.iter().enumerate() {
-            let s = j / len * len;
+        // Segments: full 2^k pieces, then the binary pieces of the rest,
+        // longest first; each linear between its exact end points.
+        let mut pieces = Vec::new();
+        let full = n >> k << k;
+        pieces.extend((0..full).step_by(1 << k).map(|s| (s, 1usize << k)));
+        let mut start = full;
+        for bit in (0..k).rev() {
+            if (n - full) >> bit & 1 == 1 {
+                pieces.push((start, 1 << bit));
+                start += 1 << bit;
+            }
+        }
+        prop_assert_eq!(pieces.iter().map(|p| p.1).sum::<usize>(), n);
+        for (s, len) in pieces {
             let left = model(&q, u0 + s as i32, v);
             let right = model(&q, u0 + (s + len) as i32, v);
-            let t = (j - s) as i128;
-            let want = left + ((right - left) * t).div_euclid(len as i128);
-            prop_assert_eq!(i128::from(got.to_bits()), want, "pixel {} of {}, k {}", j, n, k);
+            for t in 0..len {
+                let want = left + ((right - left) * t as i128).div_euclid(len as i128);
+                prop_assert_eq!(i128::from(out[s + t].to_bits()), want, "pixel {} of {}, k {}", s + t, n, k);
+            }
         }
     }
 

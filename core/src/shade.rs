@@ -9,15 +9,18 @@
 //! | `Phong`             | 3 planes of normal components | 3 adds, normalise, formula (1)  |
 //! | `Quadric(method)`   | six-node fit (2)              | the span method                 |
 //!
-//! When a fit leaves Q16.16 (slivers, sub-pixel triangles) the triangle
-//! falls back, quadric to Gouraud to flat, and the fallback is counted.
+//! A quadric proven in range over its triangle's bounding rectangle (plus
+//! the reach of its last segment) runs unguarded; any other runs every span
+//! through the span guard. Only when the fit itself fails (a coefficient
+//! beyond Q16.16: slivers, sub-pixel triangles) does the triangle fall
+//! back, quadric to Gouraud to flat, and the fallback is counted.
 
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::quadric::{Nodes, Plane, Quadric};
 use crate::raster::{Cull, Reject, Setup};
 use crate::scene::TriangleNodes;
-use crate::span::{CheckedQuadric, SpanMethod, SpanPath, MAX_K};
+use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
 use crate::vector::Vec3q;
 
 /// How triangles are shaded.
@@ -48,7 +51,11 @@ pub enum Fallback {
 enum Surface {
     Constant(Intensity),
     Linear(CheckedQuadric),
-    Quadric(CheckedQuadric, SpanMethod),
+    /// Proven in range over the triangle's rectangle: no per-span guard.
+    Checked(CheckedQuadric, SpanMethod),
+    /// Not proven (for example a tiny triangle whose last segment reaches
+    /// far outside it): every span guarded.
+    Guarded(Quadric, SpanMethod),
     Phong([Plane; 3]),
 }
 
@@ -135,13 +142,13 @@ impl ShadedTriangle {
                     vertex: nodes.vertex,
                     midpoint: midpoints(),
                 };
-                let overhang = 1 << method.segment_exponent().unwrap_or(0).min(MAX_K);
-                match Quadric::fit(v, origin, &six)
-                    .ok()
-                    .and_then(|q| CheckedQuadric::new(q, w + overhang + 1, h))
-                {
-                    Some(q) => (Surface::Quadric(q, method), Fallback::None),
-                    None => match linear() {
+                match Quadric::fit(v, origin, &six) {
+                    // + 1: the last segment's end point lies one past the span.
+                    Ok(q) => match CheckedQuadric::new(q, w + 1, h) {
+                        Some(c) => (Surface::Checked(c, method), Fallback::None),
+                        None => (Surface::Guarded(q, method), Fallback::None),
+                    },
+                    Err(_) => match linear() {
                         Some(q) => (Surface::Linear(q), Fallback::Linear),
                         None => (constant(), Fallback::Constant),
                     },
@@ -170,7 +177,8 @@ impl ShadedTriangle {
                 Ok(SpanPath::Fast)
             }
             Surface::Linear(q) => q.fill_linear(u0, v, out),
-            Surface::Quadric(q, method) => q.fill(*method, u0, v, out),
+            Surface::Checked(q, method) => q.fill(*method, u0, v, out),
+            Surface::Guarded(q, method) => fill_span(q, *method, u0, v, out),
             Surface::Phong(planes) => {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)

@@ -4,10 +4,18 @@
 //! reports, charts and the command line. Everything measured here runs the
 //! core's own code; the references are written once, in f64, here.
 
+pub mod charts;
 pub mod framebuffer;
+pub mod images;
 pub mod mesh;
+pub mod methods;
+pub mod metrics;
 pub mod obj;
 pub mod ops;
 pub mod reference;
 pub mod render;
+pub mod report;
 pub mod scenes;
+pub mod stability;
+pub mod tri_render;
+pub mod trifile;

@@ -1,7 +1,14 @@
 //! The `quadshade-harness` command line.
 
 use clap::{Parser, Subcommand};
-use quadshade_harness::ops;
+use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use indicatif::{ProgressBar, ProgressStyle};
+use quadshade::target::embedded_graphics::palette;
+use quadshade_harness::mesh::HostMesh;
+use quadshade_harness::report::{self, Options};
+use quadshade_harness::scenes::{self, Scene};
+use quadshade_harness::{images, methods, ops, render, tri_render, trifile};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -26,28 +33,169 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Render one image.
+    Render {
+        /// A built-in scene (icosphere-N, torus, bunny).
+        #[arg(long, conflicts_with_all = ["mesh", "tris"])]
+        scene: Option<String>,
+        /// An OBJ file.
+        #[arg(long, conflicts_with = "tris")]
+        mesh: Option<String>,
+        /// A tri file (screen-space test vectors): gray + alpha output.
+        #[arg(long)]
+        tris: Option<String>,
+        /// Shading method.
+        #[arg(long, default_value = "forward-diff")]
+        method: String,
+        /// Target size, WxH (tri files default to 64x64).
+        #[arg(long)]
+        size: Option<String>,
+        /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Every scene with every method: pictures, metrics.json, report.html.
+    Report {
+        /// OBJ files to report on instead of the built-in scenes.
+        #[arg(long)]
+        mesh: Vec<String>,
+        /// Built-in scenes to report on (default: all, unless --mesh).
+        #[arg(long)]
+        scene: Vec<String>,
+        /// Target size, WxH.
+        #[arg(long, default_value = "320x240")]
+        size: String,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Whole-frame renders timed per method.
+        #[arg(long, default_value_t = 7)]
+        reps: usize,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("--size '{s}': expected WxH with each side 1..=4096");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?);
+    if !(1..=4096).contains(&w) || !(1..=4096).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn load_scene(name: Option<&str>, mesh: Option<&str>) -> Result<Scene, String> {
+    match (name, mesh) {
+        (Some(n), None) => scenes::built_in(n),
+        (None, Some(p)) => Ok(Scene::standard(HostMesh::load(p)?)),
+        _ => Err("give one of --scene, --mesh or --tris".into()),
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Ops { n, json } => {
+            if n == 0 || n > 4096 {
+                return Err(format!("--n {n}: span length must be 1..=4096"));
+            }
+            let rows = ops::table(n);
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
+                );
+            } else {
+                print!("{}", ops::render_text(&rows, n));
+            }
+        }
+        Command::Render {
+            scene,
+            mesh,
+            tris,
+            method,
+            size,
+            out,
+        } => {
+            let mode = methods::parse(&method)?;
+            let write_err = |e: image::ImageError| format!("{}: {e}", out.display());
+            if let Some(path) = tris {
+                let (w, h) = parse_size(size.as_deref().unwrap_or("64x64"))?;
+                let file = trifile::load(&path)?;
+                let (pixels, _) = tri_render::render(&file, mode, w, h)?;
+                tri_render::to_image(&pixels, w, h)
+                    .save(&out)
+                    .map_err(write_err)?;
+            } else {
+                let (w, h) = parse_size(size.as_deref().unwrap_or("320x240"))?;
+                let scene = load_scene(scene.as_deref(), mesh.as_deref())?;
+                let camera = scene.camera(w, h);
+                let mut storage = render::HostStorage::for_scene(&scene);
+                let frame =
+                    render::prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
+                let map = palette(scene.colour, Rgb888::BLACK);
+                let (px, _) = render::render_frame(&frame, mode, &map, 16);
+                let rgb: Vec<[u8; 3]> = px.iter().map(|c| [c.r(), c.g(), c.b()]).collect();
+                images::rgb(w, h, &rgb).save(&out).map_err(write_err)?;
+            }
+            println!("wrote {}", out.display());
+        }
+        Command::Report {
+            mesh,
+            scene,
+            size,
+            out,
+            reps,
+        } => {
+            let size = parse_size(&size)?;
+            let mut list: Vec<Scene> = Vec::new();
+            for p in &mesh {
+                list.push(Scene::standard(HostMesh::load(p)?));
+            }
+            let names: Vec<String> = if scene.is_empty() && mesh.is_empty() {
+                scenes::BUILT_IN.iter().map(|s| s.to_string()).collect()
+            } else {
+                scene
+            };
+            for n in &names {
+                list.push(scenes::built_in(n)?);
+            }
+            let opts = Options {
+                size,
+                ks: vec![0, 1, 2, 3, 4, 5, 6, 8],
+                reps,
+            };
+            let modes = methods::report_modes(&opts.ks).len();
+            let bar = ProgressBar::new((list.len() * modes) as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+                    .map_err(|e| e.to_string())?,
+            );
+            let mut results = Vec::new();
+            for s in &list {
+                let r = report::run_scene(s, &opts, |m| {
+                    bar.set_message(format!("{} {m}", s.mesh.name));
+                    bar.inc(1);
+                })?;
+                results.push(r);
+            }
+            bar.finish_and_clear();
+            let curves = report::stability_curves();
+            report::write(&out, &results, &curves, &opts.ks)?;
+            for (r, _) in &results {
+                println!("{}", report::summary(r));
+            }
+            println!(
+                "wrote {}/report.html and {}/metrics.json",
+                out.display(),
+                out.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result: Result<(), String> = match cli.command {
-        Command::Ops { n, json } => {
-            if n == 0 || n > 4096 {
-                Err(format!("--n {n}: span length must be 1..=4096"))
-            } else {
-                let rows = ops::table(n);
-                if json {
-                    serde_json::to_string_pretty(&rows)
-                        .map(|s| println!("{s}"))
-                        .map_err(|e| e.to_string())
-                } else {
-                    print!("{}", ops::render_text(&rows, n));
-                    Ok(())
-                }
-            }
-        }
-    };
-    match result {
+    match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");

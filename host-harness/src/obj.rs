@@ -92,7 +92,13 @@ pub fn parse(text: &str, file: &str) -> Result<Obj, ParseError> {
         let rest: Vec<&str> = parts.collect();
         match tag {
             "v" => obj.positions.push(vec3(&rest, "vertex").map_err(at)?),
-            "vn" => obj.normals.push(vec3(&rest, "normal").map_err(at)?),
+            "vn" => {
+                let n = vec3(&rest, "normal").map_err(at)?;
+                if n == [0.0; 3] {
+                    return Err(at("normal: zero vector".to_string()));
+                }
+                obj.normals.push(n);
+            }
             "f" => {
                 if rest.len() < 3 {
                     return Err(at(format!("face needs 3 corners, found {}", rest.len())));

@@ -68,20 +68,20 @@ pub fn prepare<'s>(
     )
 }
 
-/// Renders a prepared frame into a full-frame buffer of `M::Colour`,
-/// `strip_rows` rows at a time.
-pub fn render_frame<M: ColourMap>(
+/// Renders a prepared frame `strip_rows` rows at a time, handing each
+/// finished strip (row-major, full width) to `sink`.
+pub fn render_strips<M: ColourMap>(
     frame: &Frame<'_, '_>,
     mode: ShadingMode,
     map: &M,
     strip_rows: u32,
-) -> (Vec<M::Colour>, RenderStats) {
+    mut sink: impl FnMut(&[M::Colour]),
+) -> RenderStats {
     let (w, h) = (frame.width(), frame.height());
     let rows = strip_rows.clamp(1, h.max(1));
     let mut colour = vec![map.background(); (w * rows) as usize];
     let mut depth = vec![0u16; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut out = Vec::with_capacity((w * h) as usize);
     let mut stats = RenderStats::default();
     let style = Style {
         mode,
@@ -97,8 +97,21 @@ pub fn render_frame<M: ColourMap>(
             row: &mut row,
         };
         render_strip(frame, &style, y0, n, &mut buf, &mut stats);
-        out.extend_from_slice(&colour[..(w * n) as usize]);
+        sink(&colour[..(w * n) as usize]);
         y0 += n;
     }
+    stats
+}
+
+/// Renders a prepared frame into a full-frame buffer of `M::Colour`,
+/// `strip_rows` rows at a time.
+pub fn render_frame<M: ColourMap>(
+    frame: &Frame<'_, '_>,
+    mode: ShadingMode,
+    map: &M,
+    strip_rows: u32,
+) -> (Vec<M::Colour>, RenderStats) {
+    let mut out = Vec::with_capacity((frame.width() * frame.height()) as usize);
+    let stats = render_strips(frame, mode, map, strip_rows, |s| out.extend_from_slice(s));
     (out, stats)
 }

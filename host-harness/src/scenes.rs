@@ -65,7 +65,7 @@ impl Scene {
     pub fn camera(&self, width: u32, height: u32) -> Camera {
         let (c, r) = self.mesh.bounds();
         let fov: f32 = 0.8;
-        let dist = r / (fov / 2.0).sin() * 1.05;
+        let dist = r / (fov / 2.0).sin() * 0.9;
         let eye = [c[0], c[1] + 0.25 * dist, c[2] + dist];
         Camera::look_at(
             eye,

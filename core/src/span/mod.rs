@@ -14,7 +14,7 @@
 //! a true value outside `i32`, or a right shift of a sum that wrapped.
 //! Before a span runs, the guard checks that the parabola `I(u)` stays
 //! within `±2^30` raw (±16384 LSB) over every column the method touches,
-//! including the end point of a last segment that reaches past the span
+//! including the end point of the last segment, one pixel past the span
 //! (the extremum of a parabola over an interval is at an end or at its
 //! vertex: three exact `i64` evaluations). A span that fails takes the
 //! safe path: formula (2) in `i64`, saturated per pixel. Nothing wraps
@@ -101,7 +101,8 @@ impl SpanMethod {
     /// True for the methods that give exactly the bits of formula (2).
     #[must_use]
     pub const fn is_exact(self) -> bool {
-        !matches!(self, SpanMethod::Segments { .. })
+        // Segments of one pixel have no inside to interpolate.
+        !matches!(self, SpanMethod::Segments { k } if k > 0)
     }
 
     /// True for the methods with no multiply in their per-pixel loop.
@@ -140,16 +141,13 @@ impl SpanMethod {
         }
     }
 
-    /// The columns past the span's last pixel that the method evaluates
-    /// (the end point of a last segment that reaches past the span).
+    /// The columns past the span's last pixel that the method evaluates:
+    /// the segment methods end their last segment one pixel past the span.
     #[must_use]
     pub const fn overhang(self, n: usize) -> usize {
         match self.segment_exponent() {
-            Some(k) => {
-                let len = 1usize << k;
-                n.div_ceil(len) * len + 1 - n
-            }
-            None => 0,
+            Some(_) if n > 0 => 1,
+            _ => 0,
         }
     }
 

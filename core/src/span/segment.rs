@@ -9,9 +9,15 @@
 //! constant `2^(2k) A + 2^k C y + 2^k D` computed once per span. `A x` is
 //! kept up to date by adding `2^k A` per segment, so the span needs no
 //! multiply at all after its seed (the paper multiplies `A x` once per
-//! segment). Segments are laid from the first pixel of the span; the last
-//! one may reach past the span's end, its end point is then computed but
-//! only the pixels inside the span are written.
+//! segment).
+//!
+//! Segments of 2^k are laid from the first pixel of the span; the rest of
+//! the span, `r < 2^k` pixels, is cut into the binary pieces of `r`
+//! (13 = 8 + 4 + 1), each a segment of its own exponent with its own jump
+//! constants (3 shifts and 2 adds). So every end point lies within the
+//! span or one pixel past its end: a chord never stretches beyond the
+//! pixels it fills, and short spans are not interpolated over long
+//! virtual segments.
 
 use crate::alu::Alu;
 use crate::intensity::Intensity;
@@ -62,8 +68,10 @@ impl Jump {
     }
 }
 
-/// Walks the segments of a span: calls `fill(alu, start, left, right)` for
-/// each, with the end-point intensities of the segment `[start, start+2^k)`.
+/// Walks the segments of a span: calls `fill(alu, start, level, left,
+/// right)` for each, with the end-point intensities of the segment
+/// `[start, start + 2^level)`: full segments of 2^k, then the binary
+/// pieces of the remainder, longest first.
 #[inline(always)]
 fn for_each_segment<A: Alu>(
     alu: &mut A,
@@ -72,20 +80,28 @@ fn for_each_segment<A: Alu>(
     v: i32,
     k: u32,
     n: usize,
-    mut fill: impl FnMut(&mut A, usize, i32, i32),
+    mut fill: impl FnMut(&mut A, usize, u32, i32, i32),
 ) {
     let cv = alu.mul(q.c, v);
-    let jump = Jump::new(alu, q, cv, k);
     let mut left = horner(alu, q, u0, v, cv);
     let mut ax = alu.mul(q.a, u0);
-    let len = 1usize << k;
     let mut start = 0;
-    while start < n {
-        let right = jump.next(alu, left, ax);
-        fill(alu, start, left, right);
-        ax = jump.advance(alu, ax);
-        left = right;
-        start += len;
+    let mut level = k;
+    let mut jump = Jump::new(alu, q, cv, level);
+    loop {
+        while n - start >= 1 << level {
+            let right = jump.next(alu, left, ax);
+            fill(alu, start, level, left, right);
+            ax = jump.advance(alu, ax);
+            left = right;
+            start += 1 << level;
+        }
+        if start == n {
+            return;
+        }
+        // The longest power of two that fits what is left.
+        level = (usize::BITS - 1 - (n - start).leading_zeros()).min(level);
+        jump = Jump::new(alu, q, cv, level);
     }
 }
 
@@ -99,24 +115,31 @@ pub fn fill_segments<A: Alu>(
     k: u32,
     out: &mut [Intensity],
 ) {
-    let len = 1i32 << k;
-    for_each_segment(alu, q, u0, v, k, out.len(), |alu, start, left, right| {
-        let diff = alu.sub(right, left);
-        let step = alu.shr(diff, k);
-        let whole = alu.shl(step, k);
-        let rem = alu.sub(diff, whole);
-        let (mut value, mut err) = (left, 0);
-        let end = (start + len as usize).min(out.len());
-        for slot in &mut out[start..end] {
-            *slot = Intensity::from_bits(value);
-            value = alu.add(value, step);
-            err = alu.add(err, rem);
-            if alu.ge(err, len) {
-                value = alu.add(value, 1);
-                err = alu.sub(err, len);
+    for_each_segment(
+        alu,
+        q,
+        u0,
+        v,
+        k,
+        out.len(),
+        |alu, start, level, left, right| {
+            let len = 1i32 << level;
+            let diff = alu.sub(right, left);
+            let step = alu.shr(diff, level);
+            let whole = alu.shl(step, level);
+            let rem = alu.sub(diff, whole);
+            let (mut value, mut err) = (left, 0);
+            for slot in &mut out[start..start + len as usize] {
+                *slot = Intensity::from_bits(value);
+                value = alu.add(value, step);
+                err = alu.add(err, rem);
+                if alu.ge(err, len) {
+                    value = alu.add(value, 1);
+                    err = alu.sub(err, len);
+                }
             }
-        }
-    });
+        },
+    );
 }
 
 /// Segments of 2^k pixels, filled by recursive midpoints, the general form
@@ -132,14 +155,14 @@ pub fn fill_bisection<A: Alu>(
     out: &mut [Intensity],
 ) {
     let n = out.len();
-    for_each_segment(alu, q, u0, v, k, n, |alu, start, left, right| {
-        bisect(alu, q.a, out, start, left, right, k);
+    for_each_segment(alu, q, u0, v, k, n, |alu, start, level, left, right| {
+        bisect(alu, q.a, out, start, left, right, level);
     });
 }
 
-/// Writes `out[start .. start + 2^level)` (the part inside `out`) of the
-/// segment from `left` (at `start`) to `right` (at `start + 2^level`).
-/// Recursion depth is `level <= MAX_K`.
+/// Writes `out[start .. start + 2^level)` of the segment from `left` (at
+/// `start`) to `right` (at `start + 2^level`). Recursion depth is
+/// `level <= MAX_K`.
 fn bisect<A: Alu>(
     alu: &mut A,
     a: i32,
@@ -149,9 +172,6 @@ fn bisect<A: Alu>(
     right: i32,
     level: u32,
 ) {
-    if start >= out.len() {
-        return;
-    }
     if level == 0 {
         out[start] = Intensity::from_bits(left);
         return;

@@ -1,0 +1,188 @@
+//! Accuracy of a render against the f64 references, in 8-bit output LSB.
+//!
+//! - model + arithmetic error: `|8-bit output - 255 * f64 Phong|`, as max,
+//!   p99, mean, the count over 1 LSB and PSNR;
+//! - arithmetic error alone: `|fixed-point intensity before rounding -
+//!   255 * f64 quadric|`, where the f64 quadric is fitted to the f64 node
+//!   intensities (quadric modes only);
+//! - coverage: pixels where the core's coverage differs from the f64
+//!   top-left coverage of the same snapped triangles.
+//!
+//! The reference for a pixel is the triangle the core drew there (depth
+//! ties are the core's business; shading error is what is measured).
+
+use crate::reference::{self, Lighting, Model, ScreenTri, Vec3};
+use crate::render::Probe;
+use crate::scenes::Scene;
+use quadshade::camera::Camera;
+use quadshade::light::ReflectionModel;
+use quadshade::scene::Frame;
+use serde::Serialize;
+
+/// The f64 view of one frame: per triangle its snapped screen triangle and
+/// f64 nodes, or `None` for a triangle the core cannot draw.
+#[derive(Debug)]
+pub struct FrameReference {
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+    /// The f64 lighting.
+    pub lighting: Lighting,
+    /// Per triangle.
+    pub tris: Vec<Option<ScreenTri>>,
+}
+
+fn to_f64(v: [f32; 3]) -> Vec3 {
+    v.map(f64::from)
+}
+
+impl FrameReference {
+    /// Builds the references of a prepared frame.
+    #[must_use]
+    pub fn new(scene: &Scene, camera: &Camera, frame: &Frame<'_, '_>) -> FrameReference {
+        let [ka, kd, ks, n] = scene.coefficients;
+        let lighting = Lighting {
+            light: reference::normalise(to_f64(camera.direction_to_screen(scene.light))),
+            model: match scene.model {
+                ReflectionModel::Blinn => Model::Blinn,
+                ReflectionModel::Phong => Model::Phong,
+            },
+            ka: f64::from(ka),
+            kd: f64::from(kd),
+            ks: f64::from(ks),
+            shininess: f64::from(n).round(),
+        };
+        let mesh = &scene.mesh;
+        let tris = mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let mut s = ScreenTri {
+                    p: [[0.0; 2]; 3],
+                    n: [[0.0; 3]; 3],
+                };
+                for (k, &index) in t.iter().enumerate() {
+                    let v = usize::from(index);
+                    let p = frame.vertices()[v].position?;
+                    s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
+                    s.n[k] =
+                        reference::normalise(to_f64(camera.direction_to_screen(mesh.normals[v])));
+                }
+                Some(s)
+            })
+            .collect();
+        FrameReference {
+            width: frame.width(),
+            height: frame.height(),
+            lighting,
+            tris,
+        }
+    }
+
+    /// Pixels covered by the f64 top-left rule (front faces only, as the
+    /// core culls back faces).
+    #[must_use]
+    pub fn coverage(&self) -> Vec<bool> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut cov = vec![false; w * h];
+        for t in self.tris.iter().flatten() {
+            let p = &t.p;
+            let s = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
+                - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+            if s >= 0.0 {
+                continue; // back face (or degenerate) in y-down coordinates
+            }
+            let lo = |k: usize| p.iter().map(|q| q[k]).fold(f64::INFINITY, f64::min);
+            let hi = |k: usize| p.iter().map(|q| q[k]).fold(f64::NEG_INFINITY, f64::max);
+            let x0 = (lo(0) - 0.5).ceil().max(0.0) as usize;
+            let x1 = ((hi(0) - 0.5).floor().min(w as f64 - 1.0)).max(-1.0);
+            let y0 = (lo(1) - 0.5).ceil().max(0.0) as usize;
+            let y1 = ((hi(1) - 0.5).floor().min(h as f64 - 1.0)).max(-1.0);
+            if x1 < 0.0 || y1 < 0.0 {
+                continue;
+            }
+            for y in y0..=y1 as usize {
+                for x in x0..=x1 as usize {
+                    if reference::covers(p, [x as f64 + 0.5, y as f64 + 0.5]) {
+                        cov[y * w + x] = true;
+                    }
+                }
+            }
+        }
+        cov
+    }
+}
+
+/// Accuracy of one method on one scene.
+#[derive(Debug, Clone, Serialize)]
+pub struct Accuracy {
+    /// Largest error, LSB.
+    pub max_err: f64,
+    /// 99th percentile, LSB.
+    pub p99_err: f64,
+    /// Mean, LSB.
+    pub mean_err: f64,
+    /// Pixels more than 1 LSB off.
+    pub pixels_over_1lsb: usize,
+    /// PSNR in dB (`null` for a perfect match).
+    pub psnr_db: Option<f64>,
+    /// Largest arithmetic error, LSB (quadric modes).
+    pub max_arith_err: Option<f64>,
+}
+
+/// Per-pixel errors of a probe render (`None` where uncovered).
+#[must_use]
+pub fn pixel_errors(reference: &FrameReference, probe: &[Probe]) -> Vec<Option<f64>> {
+    let w = reference.width as usize;
+    probe
+        .iter()
+        .enumerate()
+        .map(|(idx, p)| {
+            let (i, t) = (*p)?;
+            let tri = reference.tris[t as usize].as_ref()?;
+            let centre = [(idx % w) as f64 + 0.5, (idx / w) as f64 + 0.5];
+            let truth =
+                255.0 * reference::phong_value(tri, &reference.lighting, centre)?.clamp(0.0, 1.0);
+            Some((f64::from(i.to_u8()) - truth).abs())
+        })
+        .collect()
+}
+
+/// Summarises per-pixel errors; `arith` adds the arithmetic error.
+#[must_use]
+pub fn accuracy(reference: &FrameReference, probe: &[Probe], arith: bool) -> Accuracy {
+    let mut errs: Vec<f64> = pixel_errors(reference, probe)
+        .into_iter()
+        .flatten()
+        .collect();
+    errs.sort_by(f64::total_cmp);
+    let n = errs.len().max(1) as f64;
+    let mse = errs.iter().map(|e| e * e).sum::<f64>() / n;
+    let max_arith_err = arith.then(|| {
+        let w = reference.width as usize;
+        probe
+            .iter()
+            .enumerate()
+            .filter_map(|(idx, p)| {
+                let (i, t) = (*p)?;
+                let tri = reference.tris[t as usize].as_ref()?;
+                let (vertex, midpoint) = reference::node_intensities(tri, &reference.lighting);
+                let centre = [(idx % w) as f64 + 0.5, (idx / w) as f64 + 0.5];
+                let truth = 255.0 * reference::quadric_value(&tri.p, vertex, midpoint, centre)?;
+                Some((f64::from(i.to_bits()) / 65536.0 - truth).abs())
+            })
+            .fold(0.0, f64::max)
+    });
+    Accuracy {
+        max_err: errs.last().copied().unwrap_or(0.0),
+        p99_err: errs
+            .get(((errs.len() as f64 * 0.99) as usize).min(errs.len().saturating_sub(1)))
+            .copied()
+            .unwrap_or(0.0),
+        mean_err: errs.iter().sum::<f64>() / n,
+        pixels_over_1lsb: errs.iter().filter(|&&e| e > 1.0).count(),
+        psnr_db: (mse > 0.0).then(|| 10.0 * (255.0 * 255.0 / mse).log10()),
+        max_arith_err,
+    }
+}
