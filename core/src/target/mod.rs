@@ -5,4 +5,6 @@
 pub mod dither;
 #[cfg(feature = "embedded-graphics")]
 pub mod embedded_graphics;
+#[cfg(feature = "embedded-graphics")]
+pub mod hash;
 pub mod strip;

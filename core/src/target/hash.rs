@@ -1,0 +1,101 @@
+//! A `DrawTarget` that hashes what it is given (FNV-1a, 32 bit, over each
+//! pixel's raw storage, little-endian, in drawing order), so a render on an
+//! MCU and on the host can be compared bit for bit without a frame buffer.
+
+use embedded_graphics::pixelcolor::{IntoStorage, Rgb565};
+use embedded_graphics::prelude::*;
+use embedded_graphics::primitives::Rectangle;
+
+/// FNV-1a offset basis.
+const FNV_OFFSET: u32 = 0x811c_9dc5;
+/// FNV-1a prime.
+const FNV_PRIME: u32 = 0x0100_0193;
+
+/// An Rgb565 target that hashes every pixel it receives; counts them and
+/// the calls.
+#[derive(Clone, Copy, Debug)]
+pub struct HashTarget {
+    size: Size,
+    /// The hash so far.
+    pub hash: u32,
+    /// Pixels received.
+    pub pixels: u32,
+    /// `fill_contiguous` calls received.
+    pub fills: u32,
+}
+
+impl HashTarget {
+    /// A target of `width x height`.
+    #[must_use]
+    pub const fn new(width: u32, height: u32) -> Self {
+        HashTarget {
+            size: Size::new(width, height),
+            hash: FNV_OFFSET,
+            pixels: 0,
+            fills: 0,
+        }
+    }
+
+    fn add(&mut self, c: Rgb565) {
+        for b in c.into_storage().to_le_bytes() {
+            self.hash = (self.hash ^ u32::from(b)).wrapping_mul(FNV_PRIME);
+        }
+        self.pixels += 1;
+    }
+}
+
+impl OriginDimensions for HashTarget {
+    fn size(&self) -> Size {
+        self.size
+    }
+}
+
+impl DrawTarget for HashTarget {
+    type Color = Rgb565;
+    type Error = core::convert::Infallible;
+
+    fn draw_iter<I: IntoIterator<Item = Pixel<Self::Color>>>(
+        &mut self,
+        pixels: I,
+    ) -> Result<(), Self::Error> {
+        for Pixel(_, c) in pixels {
+            self.add(c);
+        }
+        Ok(())
+    }
+
+    fn fill_contiguous<I: IntoIterator<Item = Self::Color>>(
+        &mut self,
+        _area: &Rectangle,
+        colors: I,
+    ) -> Result<(), Self::Error> {
+        self.fills += 1;
+        for c in colors {
+            self.add(c);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use embedded_graphics::pixelcolor::RgbColor;
+
+    #[test]
+    fn fnv1a_of_known_bytes() {
+        // FNV-1a of the bytes 0x00 0xF8 (Rgb565::RED little-endian).
+        let mut t = HashTarget::new(1, 1);
+        t.fill_contiguous(
+            &Rectangle::new(Point::zero(), Size::new(1, 1)),
+            [Rgb565::RED],
+        )
+        .unwrap();
+        let mut h = FNV_OFFSET;
+        for b in [0x00u8, 0xF8] {
+            h = (h ^ u32::from(b)).wrapping_mul(FNV_PRIME);
+        }
+        assert_eq!(t.hash, h);
+        assert_eq!((t.pixels, t.fills), (1, 1));
+    }
+}
