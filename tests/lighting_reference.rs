@@ -1,5 +1,5 @@
 //! Fixed-point lighting against the f64 formula (1) (issue 3, item 1): the
-//! accuracy the light module documents.
+//! accuracy bound the light module derives.
 
 use proptest::prelude::*;
 use quadshade::light::{Lighting, Material, ReflectionModel};
@@ -16,10 +16,10 @@ fn q(v: [f64; 3]) -> Vec3q {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(ProptestConfig::with_cases(20000))]
 
     #[test]
-    fn fixed_lighting_is_within_a_thousandth_of_an_lsb(
+    fn fixed_lighting_is_within_its_documented_bound(
         n in prop::array::uniform3(-1.0f64..1.0),
         l in prop::array::uniform3(-1.0f64..1.0),
         k in prop::array::uniform3(0.0f32..1.0),
@@ -44,7 +44,13 @@ proptest! {
         // or off: a real discontinuity of formula (1), not an error.
         let nl = reference::dot(n, l);
         prop_assume!(nl.abs() > 1e-6);
-        prop_assert!((got - truth).abs() < 1e-3, "fixed {got} f64 {truth}");
+        // The bound derived in core/src/light.rs.
+        let n = f64::from(shininess);
+        let bound = 255.0
+            * ((f64::from(k[1]) + f64::from(k[2]) * n) * 2f64.powi(-24)
+                + f64::from(k[2]) * (2.0 * n.max(1.0).log2() + 2.0) * 2f64.powi(-28))
+            + 2f64.powi(-16);
+        prop_assert!((got - truth).abs() <= bound, "fixed {got} f64 {truth} bound {bound}");
     }
 
     #[test]

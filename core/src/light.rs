@@ -8,14 +8,17 @@
 //! # Accuracy against f64
 //!
 //! - directions are unit vectors in Q4.28 ([`crate::vector`]), each
-//!   component within about 2^-27 of the f64 unit vector;
-//! - dot products are truncated to Q4.28: error below 2^-26;
-//! - the power `c^n` is taken by repeated squaring in Q4.28 with
-//!   truncation: relative error below `2 n 2^-28` (3e-6 at n = 200);
-//! - the sum is rounded once to Q16.16 LSB units.
+//!   component within 2^-27 of the f64 unit vector;
+//! - a dot product of two of them is then within `eps = 2^-24` of f64
+//!   (three products of two errors each, plus truncation);
+//! - `c^n` amplifies that: `|d(c^n)| <= n c^(n-1) eps <= n eps`, and the
+//!   repeated squaring truncates at most `2 log2(n) + 2` times by 2^-28;
+//! - the sum is rounded once to Q16.16 LSB units (2^-17 LSB).
 //!
-//! In output LSB that is below 1e-3 LSB for `n <= 1000`: node intensities
-//! are effectively exact at 8-bit output.
+//! So `|I - I_f64| <= 255 ((kd + ks n) 2^-24 + ks (2 log2 n + 2) 2^-28) +
+//! 2^-16` LSB: below 0.003 LSB for `n <= 200`, below 0.016 LSB at
+//! `n = 1000`; node intensities are effectively exact at 8-bit output.
+//! `tests/lighting_reference.rs` checks this bound on random cases.
 //!
 //! No float runs here once a [`Material`] exists (its constructor converts
 //! from `f32` once), so this runs on FPU-less cores with the same bits.

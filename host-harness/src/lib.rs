@@ -5,6 +5,7 @@
 //! core's own code; the references are written once, in f64, here.
 
 pub mod charts;
+pub mod firmware_check;
 pub mod framebuffer;
 pub mod images;
 pub mod mesh;

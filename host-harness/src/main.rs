@@ -7,7 +7,7 @@ use quadshade::target::embedded_graphics::palette;
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
-use quadshade_harness::{images, methods, ops, render, tri_render, trifile};
+use quadshade_harness::{firmware_check, images, methods, ops, render, tri_render, trifile};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -53,6 +53,16 @@ enum Command {
         /// Output PNG.
         #[arg(long)]
         out: PathBuf,
+    },
+    /// Compare a firmware run's hashes with the host's, and print its
+    /// instruction counts.
+    FirmwareCheck {
+        /// The firmware's semihosting output.
+        #[arg(long)]
+        log: String,
+        /// Name of the machine, for the table.
+        #[arg(long, default_value = "mcu")]
+        machine: String,
     },
     /// Every scene with every method: pictures, metrics.json, report.html.
     Report {
@@ -138,6 +148,22 @@ fn run(cli: Cli) -> Result<(), String> {
                 images::rgb(w, h, &rgb).save(&out).map_err(write_err)?;
             }
             println!("wrote {}", out.display());
+        }
+        Command::FirmwareCheck { log, machine } => {
+            let text = std::fs::read_to_string(&log).map_err(|e| format!("{log}: {e}"))?;
+            let parsed = firmware_check::parse(&text, &log)?;
+            let (table, mismatches) = firmware_check::check(&parsed, &machine)?;
+            print!("{table}");
+            if mismatches > 0 {
+                return Err(format!(
+                    "{log}: {mismatches} of {} frames hash differently on the host",
+                    parsed.frames.len()
+                ));
+            }
+            println!(
+                "{machine}: all {} frames hash equal to the host",
+                parsed.frames.len()
+            );
         }
         Command::Report {
             mesh,

@@ -59,21 +59,59 @@ impl Scene {
         Material::new(ka, kd, ks, n, self.colour).expect("scene coefficients are validated")
     }
 
-    /// A camera that frames the mesh in a `width x height` target, looking
-    /// from +z (and a little above).
+    /// The camera's parameters: it frames the mesh looking from +z (and a
+    /// little above).
     #[must_use]
-    pub fn camera(&self, width: u32, height: u32) -> Camera {
+    pub fn camera_params(&self) -> CameraParams {
         let (c, r) = self.mesh.bounds();
         let fov: f32 = 0.8;
         let dist = r / (fov / 2.0).sin() * 0.9;
-        let eye = [c[0], c[1] + 0.25 * dist, c[2] + dist];
+        CameraParams {
+            eye: [c[0], c[1] + 0.25 * dist, c[2] + dist],
+            target: c,
+            up: [0.0, 1.0, 0.0],
+            fov_y: fov,
+            near: dist * 0.2,
+            far: dist * 3.0,
+        }
+    }
+
+    /// The camera for a `width x height` target.
+    #[must_use]
+    pub fn camera(&self, width: u32, height: u32) -> Camera {
+        self.camera_params().camera(width, height)
+    }
+}
+
+/// The arguments of [`Camera::look_at`], kept so that firmware can build
+/// the same camera on its own target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CameraParams {
+    /// Eye position.
+    pub eye: [f32; 3],
+    /// Point looked at.
+    pub target: [f32; 3],
+    /// Up direction.
+    pub up: [f32; 3],
+    /// Vertical field of view, radians.
+    pub fov_y: f32,
+    /// Near plane distance.
+    pub near: f32,
+    /// Far plane distance.
+    pub far: f32,
+}
+
+impl CameraParams {
+    /// The camera for a `width x height` target.
+    #[must_use]
+    pub fn camera(&self, width: u32, height: u32) -> Camera {
         Camera::look_at(
-            eye,
-            c,
-            [0.0, 1.0, 0.0],
-            fov,
-            dist * 0.2,
-            dist * 3.0,
+            self.eye,
+            self.target,
+            self.up,
+            self.fov_y,
+            self.near,
+            self.far,
             width,
             height,
         )

@@ -1,0 +1,192 @@
+//! The host half of the firmware run: parses what the firmware printed
+//! over semihosting, renders every frame it names on the host with the same
+//! scene, size, strip height and mode into the same hashing target, and
+//! compares the hashes. It also turns SysTick ticks into instructions with
+//! the firmware's own calibration loop.
+
+use crate::methods;
+use crate::render::{prepare, HostStorage};
+use crate::scenes;
+use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+use quadshade::prelude::*;
+use quadshade::target::hash::HashTarget;
+use std::collections::HashMap;
+use std::fmt::Write as _;
+
+/// One `frame` line.
+#[derive(Debug, Clone)]
+pub struct FrameLine {
+    /// Scene name.
+    pub scene: String,
+    /// Mode name.
+    pub mode: String,
+    /// Target size.
+    pub size: (u32, u32),
+    /// Strip rows.
+    pub rows: u32,
+    /// Hash printed by the firmware.
+    pub hash: u32,
+    /// Ticks of `Frame::prepare`.
+    pub prepare_ticks: u64,
+    /// Ticks of `draw_frame`.
+    pub draw_ticks: u64,
+    /// Pixels shaded.
+    pub pixels: u64,
+    /// Triangle setups.
+    pub setups: u64,
+}
+
+/// A parsed log.
+#[derive(Debug, Clone)]
+pub struct Log {
+    /// Instructions per SysTick tick, from the calibration line.
+    pub instructions_per_tick: f64,
+    /// The frames.
+    pub frames: Vec<FrameLine>,
+}
+
+fn fields(line: &str) -> HashMap<&str, &str> {
+    line.split_whitespace()
+        .filter_map(|f| f.split_once('='))
+        .collect()
+}
+
+/// Parses a firmware log; `name` names it in errors.
+///
+/// # Errors
+/// No calibration line, no frames, no `done` line, or a malformed field.
+pub fn parse(text: &str, name: &str) -> Result<Log, String> {
+    let mut ipt = None;
+    let mut frames = Vec::new();
+    let mut done = false;
+    for (n, line) in text.lines().enumerate() {
+        let at = |what: &str| format!("{name}:{}: {what}", n + 1);
+        let f = fields(line);
+        let get = |k: &str| f.get(k).copied().ok_or_else(|| at(&format!("missing {k}")));
+        let num = |k: &str| -> Result<u64, String> {
+            get(k)?.parse().map_err(|_| at(&format!("bad {k}")))
+        };
+        if line.starts_with("calibration ") {
+            ipt = Some(num("instructions")? as f64 / num("ticks")?.max(1) as f64);
+        } else if line.starts_with("frame ") {
+            let (w, h) = get("size")?.split_once('x').ok_or_else(|| at("bad size"))?;
+            frames.push(FrameLine {
+                scene: get("scene")?.to_string(),
+                mode: get("mode")?.to_string(),
+                size: (
+                    w.parse().map_err(|_| at("bad size"))?,
+                    h.parse().map_err(|_| at("bad size"))?,
+                ),
+                rows: num("rows")? as u32,
+                hash: u32::from_str_radix(get("hash")?, 16).map_err(|_| at("bad hash"))?,
+                prepare_ticks: num("prepare_ticks")?,
+                draw_ticks: num("draw_ticks")?,
+                pixels: num("pixels")?,
+                setups: num("setups")?,
+            });
+        } else if line.trim() == "done" {
+            done = true;
+        } else if line.contains("panicked") {
+            return Err(at(&format!("the firmware panicked: {line}")));
+        }
+    }
+    let instructions_per_tick = ipt.ok_or_else(|| format!("{name}: no calibration line"))?;
+    if frames.is_empty() || !done {
+        return Err(format!(
+            "{name}: {} frames and no 'done': the firmware did not finish",
+            frames.len()
+        ));
+    }
+    Ok(Log {
+        instructions_per_tick,
+        frames,
+    })
+}
+
+/// The host's hash of one frame.
+///
+/// # Errors
+/// Unknown scene or mode.
+pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
+    let scene = scenes::built_in(&f.scene)?;
+    let mode = methods::parse(&f.mode)?;
+    let camera = scene.camera(f.size.0, f.size.1);
+    let mut storage = HostStorage::for_scene(&scene);
+    let frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
+    let n = (f.size.0 * f.rows) as usize;
+    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u16; n]);
+    let mut row = vec![Intensity::ZERO; f.size.0 as usize];
+    let mut target = HashTarget::new(f.size.0, f.size.1);
+    let buffers = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+    };
+    draw_frame(
+        &mut target,
+        &frame,
+        mode,
+        Cull::Back,
+        buffers,
+        Rgb565::BLACK,
+    )
+    .map_err(|e| format!("{e:?}"))?;
+    Ok(target.hash)
+}
+
+/// Checks every frame; returns the table and the number of mismatches.
+///
+/// # Errors
+/// As [`host_hash`].
+pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
+    let mut out = format!(
+        "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
+         {:<12} {:<13} {:>9} {:>10} {:>11} {:>9} {:>9} {:>8} {:>7}  hash\n",
+        log.instructions_per_tick,
+        "scene",
+        "mode",
+        "size",
+        "prepare",
+        "draw",
+        "per px",
+        "per tri",
+        "/gour.",
+        "/flat"
+    );
+    let mut mismatches = 0;
+    let insns = |t: u64| t as f64 * log.instructions_per_tick;
+    let find = |f: &FrameLine, mode: &str| {
+        log.frames
+            .iter()
+            .find(|g| g.scene == f.scene && g.mode == mode)
+            .map(|g| insns(g.draw_ticks))
+    };
+    for f in &log.frames {
+        let host = host_hash(f)?;
+        let ok = host == f.hash;
+        if !ok {
+            mismatches += 1;
+        }
+        let draw = insns(f.draw_ticks);
+        let ratio = |m: &str| find(f, m).map_or("-".to_string(), |b| format!("{:.2}", draw / b));
+        let _ = writeln!(
+            out,
+            "{:<12} {:<13} {:>9} {:>10.0} {:>11.0} {:>9.1} {:>9.0} {:>8} {:>7}  {}",
+            f.scene,
+            f.mode,
+            format!("{}x{}", f.size.0, f.size.1),
+            insns(f.prepare_ticks),
+            draw,
+            draw / f.pixels.max(1) as f64,
+            draw / f.setups.max(1) as f64,
+            ratio("gouraud"),
+            ratio("flat"),
+            if ok {
+                format!("{:08x} = host", f.hash)
+            } else {
+                format!("{:08x} != host {host:08x}", f.hash)
+            }
+        );
+    }
+    Ok((out, mismatches))
+}
