@@ -103,48 +103,116 @@ pub(crate) fn edge_functions(v: &[SubpixelPoint; 3], origin: (i32, i32)) -> ([Af
     (e, s)
 }
 
-/// `p += k * e_i * e_j`, checked.
-fn add_product(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
+/// `i128` multiply-add, checked or not: the unchecked form is used only
+/// when a magnitude bound has proved that nothing can overflow.
+trait Wide: Copy {
+    fn mul(a: i128, b: i128) -> Option<i128>;
+    fn add(a: i128, b: i128) -> Option<i128>;
+}
+
+#[derive(Clone, Copy)]
+struct Checked;
+#[derive(Clone, Copy)]
+struct Proven;
+
+impl Wide for Checked {
+    #[inline(always)]
+    fn mul(a: i128, b: i128) -> Option<i128> {
+        a.checked_mul(b)
+    }
+    #[inline(always)]
+    fn add(a: i128, b: i128) -> Option<i128> {
+        a.checked_add(b)
+    }
+}
+
+impl Wide for Proven {
+    #[inline(always)]
+    fn mul(a: i128, b: i128) -> Option<i128> {
+        Some(a.wrapping_mul(b))
+    }
+    #[inline(always)]
+    fn add(a: i128, b: i128) -> Option<i128> {
+        Some(a.wrapping_add(b))
+    }
+}
+
+/// `p += k * e_i * e_j`.
+#[inline(always)]
+fn add_product<W: Wide>(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
     let terms = [
-        x.a.checked_mul(y.a)?,
-        x.b.checked_mul(y.b)?,
-        x.a.checked_mul(y.b)?.checked_add(x.b.checked_mul(y.a)?)?,
-        x.a.checked_mul(y.c)?.checked_add(x.c.checked_mul(y.a)?)?,
-        x.b.checked_mul(y.c)?.checked_add(x.c.checked_mul(y.b)?)?,
-        x.c.checked_mul(y.c)?,
+        W::mul(x.a, y.a)?,
+        W::mul(x.b, y.b)?,
+        W::add(W::mul(x.a, y.b)?, W::mul(x.b, y.a)?)?,
+        W::add(W::mul(x.a, y.c)?, W::mul(x.c, y.a)?)?,
+        W::add(W::mul(x.b, y.c)?, W::mul(x.c, y.b)?)?,
+        W::mul(x.c, y.c)?,
     ];
     for (acc, t) in p.iter_mut().zip(terms) {
-        *acc = acc.checked_add(t.checked_mul(k)?)?;
+        *acc = W::add(*acc, W::mul(t, k)?)?;
     }
     Some(())
 }
 
-/// `p += k * e`, checked (the linear part of a polynomial).
-fn add_affine(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
-    p[3] = p[3].checked_add(x.a.checked_mul(k)?)?;
-    p[4] = p[4].checked_add(x.b.checked_mul(k)?)?;
-    p[5] = p[5].checked_add(x.c.checked_mul(k)?)?;
+/// `p += k * e` (the linear part of a polynomial).
+#[inline(always)]
+fn add_affine<W: Wide>(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
+    p[3] = W::add(p[3], W::mul(x.a, k)?)?;
+    p[4] = W::add(p[4], W::mul(x.b, k)?)?;
+    p[5] = W::add(p[5], W::mul(x.c, k)?)?;
     Some(())
 }
 
+/// Bits of `|x|` (0 for 0).
+fn bits(x: i128) -> u32 {
+    128 - x.unsigned_abs().leading_zeros()
+}
+
+/// True when [`six_node_numerators`] cannot overflow `i128`: every term is
+/// at most `4 |I| |e|^2` (or `|S| |I| |e|`), 15 terms per coefficient.
+fn numerators_fit(e: &[Affine; 3], s: i128, nodes: &Nodes) -> bool {
+    let edge = e
+        .iter()
+        .map(|x| bits(x.a).max(bits(x.b)).max(bits(x.c)))
+        .max()
+        .unwrap_or(0);
+    let value = nodes
+        .vertex
+        .iter()
+        .chain(&nodes.midpoint)
+        .map(|i| bits(i128::from(i.to_bits())))
+        .max()
+        .unwrap_or(0);
+    // 2 edge bits (product) + 1 (sum of two cross terms) + 2 (factor 4) +
+    // value bits + 4 (15 terms) must stay below 127.
+    2 * edge.max(bits(s)) + value + 7 < 127
+}
+
 /// `round(num / den)` half up, `den > 0`, as Q16.16 raw bits if it fits.
+///
+/// One division: in `i64` when both operands fit (much cheaper than an
+/// `i128` division on 32-bit cores), else in `i128`; the remainder comes
+/// from a multiply. Same result either way.
 pub(crate) fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
-    let q = num.div_euclid(den);
-    let r = num.rem_euclid(den);
+    let q = match (i64::try_from(num), i64::try_from(den)) {
+        (Ok(n), Ok(d)) => i128::from(n.div_euclid(d)),
+        _ => num.div_euclid(den),
+    };
+    let r = num - q * den;
     let q = if r >= den - r { q + 1 } else { q };
     i32::try_from(q).ok()
 }
 
 /// The numerators of A..F: `sum_i I_i (2 e_i^2 - S e_i) + 4 sum I_ij e_i e_j`.
-fn six_node_numerators(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
+fn six_node_numerators<W: Wide>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
     let mut p: Poly = [0; 6];
     for i in 0..3 {
         let ii = i128::from(nodes.vertex[i].to_bits());
-        add_product(&mut p, 2 * ii, e[i], e[i])?;
-        add_affine(&mut p, (-s).checked_mul(ii)?, e[i])?;
+        add_product::<W>(&mut p, 2 * ii, e[i], e[i])?;
+        add_affine::<W>(&mut p, W::mul(-s, ii)?, e[i])?;
         let j = (i + 1) % 3;
         let iij = i128::from(nodes.midpoint[i].to_bits());
-        add_product(&mut p, 4 * iij, e[i], e[j])?;
+        add_product::<W>(&mut p, 4 * iij, e[i], e[j])?;
     }
     Some(p)
 }
@@ -190,7 +258,12 @@ impl Quadric {
         if s == 0 {
             return Err(FitError::ZeroArea);
         }
-        let p = six_node_numerators(&e, s, nodes).ok_or(FitError::OutOfRange)?;
+        let p = if numerators_fit(&e, s, nodes) {
+            six_node_numerators::<Proven>(&e, s, nodes)
+        } else {
+            six_node_numerators::<Checked>(&e, s, nodes)
+        }
+        .ok_or(FitError::OutOfRange)?;
         let den = s.checked_mul(s).ok_or(FitError::OutOfRange)?;
         coefficients(&p, den)
     }
@@ -248,5 +321,36 @@ impl Quadric {
     #[must_use]
     pub const fn is_linear(&self) -> bool {
         self.a == 0 && self.b == 0 && self.c == 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_proven_path_equals_the_checked_path() {
+        let p = SubpixelPoint::new;
+        let i = |x: i16| Intensity::from_lsb(x);
+        let nodes = Nodes {
+            vertex: [i(10), i(250), i(90)],
+            midpoint: [i(120), i(180), i(60)],
+        };
+        for t in [
+            [p(100, 40), p(9000, 700), p(3000, 8000)],
+            [p(-800_000, 5), p(1_000_000, 700_000), p(3, -900_000)],
+            [p(0, 0), p(256, 1), p(3, 255)],
+        ] {
+            let (e, s) = edge_functions(&t, (7, 3));
+            assert!(numerators_fit(&e, s, &nodes));
+            assert_eq!(
+                six_node_numerators::<Proven>(&e, s, &nodes),
+                six_node_numerators::<Checked>(&e, s, &nodes)
+            );
+        }
+        // Coordinates at the guard band make the bound fail: checked path.
+        let big = 32767 * 256;
+        let (e, s) = edge_functions(&[p(-big, -big), p(big, -big), p(0, big)], (0, 0));
+        assert!(!numerators_fit(&e, s, &nodes));
     }
 }
