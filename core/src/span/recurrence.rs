@@ -142,31 +142,68 @@ pub fn fill_second_difference<A: Alu>(
     v: i32,
     out: &mut [Intensity],
 ) {
-    let [mut i0, mut i1, _] = seeds(alu, q, u0, v, out, 2);
-    for slot in out.iter_mut().skip(2) {
+    let [i0, i1, _] = seeds(alu, q, u0, v, out, 2);
+    if let Some(rest) = out.get_mut(2..) {
+        second_difference_pixels(alu, q, i0, i1, rest);
+    }
+}
+
+/// The per-pixel loop of (5), after its seeds. Not inlined, so that the
+/// no-multiply audit can find it in the object code.
+#[inline(never)]
+pub fn second_difference_pixels<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    mut i0: i32,
+    mut i1: i32,
+    out: &mut [Intensity],
+) {
+    for slot in out.iter_mut() {
         let i2 = step_second(alu, q, i0, i1);
         *slot = Intensity::from_bits(i2);
         (i0, i1) = (i1, i2);
     }
 }
 
-/// The shape shared by (7), (8) and optimised (8): three seeds, then a
-/// third-order step.
+/// The per-pixel loop shared by (7), (8) and optimised (8): a third-order
+/// step from three seeds.
 #[inline(always)]
-fn fill_third_order<A: Alu>(
+fn third_order_pixels<A: Alu>(
     alu: &mut A,
-    q: &Quadric,
-    u0: i32,
-    v: i32,
+    [mut i0, mut i1, mut i2]: [i32; 3],
     out: &mut [Intensity],
     step: impl Fn(&mut A, i32, i32, i32) -> i32,
 ) {
-    let [mut i0, mut i1, mut i2] = seeds(alu, q, u0, v, out, 3);
-    for slot in out.iter_mut().skip(3) {
+    for slot in out.iter_mut() {
         let i3 = step(alu, i0, i1, i2);
         *slot = Intensity::from_bits(i3);
         (i0, i1, i2) = (i1, i2, i3);
     }
+}
+
+/// The per-pixel loop of (7). Not inlined (see the audit).
+#[inline(never)]
+pub fn third_difference_pixels<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    seeds: [i32; 3],
+    out: &mut [Intensity],
+) {
+    third_order_pixels(alu, seeds, out, |alu, i0, i1, i2| {
+        step_third(alu, q, i0, i1, i2)
+    });
+}
+
+/// The per-pixel loop of (8).
+#[inline(never)]
+pub fn cubic_pixels<A: Alu>(alu: &mut A, seeds: [i32; 3], out: &mut [Intensity]) {
+    third_order_pixels(alu, seeds, out, step_cubic);
+}
+
+/// The per-pixel loop of optimised (8). Not inlined (see the audit).
+#[inline(never)]
+pub fn cubic_shift_pixels<A: Alu>(alu: &mut A, seeds: [i32; 3], out: &mut [Intensity]) {
+    third_order_pixels(alu, seeds, out, step_cubic_shift);
 }
 
 /// Seeds by (9), (3), (5), the rest by (7).
@@ -177,19 +214,26 @@ pub fn fill_third_difference<A: Alu>(
     v: i32,
     out: &mut [Intensity],
 ) {
-    fill_third_order(alu, q, u0, v, out, |alu, i0, i1, i2| {
-        step_third(alu, q, i0, i1, i2)
-    });
+    let s = seeds(alu, q, u0, v, out, 3);
+    if let Some(rest) = out.get_mut(3..) {
+        third_difference_pixels(alu, q, s, rest);
+    }
 }
 
 /// Seeds by (9), (3), (5), the rest by (8).
 pub fn fill_cubic<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
-    fill_third_order(alu, q, u0, v, out, step_cubic);
+    let s = seeds(alu, q, u0, v, out, 3);
+    if let Some(rest) = out.get_mut(3..) {
+        cubic_pixels(alu, s, rest);
+    }
 }
 
 /// Seeds by (9), (3), (5), the rest by optimised (8).
 pub fn fill_cubic_shift<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
-    fill_third_order(alu, q, u0, v, out, step_cubic_shift);
+    let s = seeds(alu, q, u0, v, out, 3);
+    if let Some(rest) = out.get_mut(3..) {
+        cubic_shift_pixels(alu, s, rest);
+    }
 }
 
 /// The first difference at column `u` of row `v`:
@@ -215,16 +259,29 @@ pub fn fill_forward_difference<A: Alu>(
     out: &mut [Intensity],
 ) {
     let cv = alu.mul(q.c, v);
-    let mut i = horner(alu, q, u0, v, cv);
-    let mut d = first_difference(alu, q, u0, cv);
+    let i = horner(alu, q, u0, v, cv);
+    let d = first_difference(alu, q, u0, cv);
     let two_a = alu.shl(q.a, 1);
     if let Some((first, rest)) = out.split_first_mut() {
         *first = Intensity::from_bits(i);
-        for slot in rest {
-            i = alu.add(i, d);
-            d = alu.add(d, two_a);
-            *slot = Intensity::from_bits(i);
-        }
+        forward_difference_pixels(alu, i, d, two_a, rest);
+    }
+}
+
+/// The per-pixel loop of the forward difference. Not inlined (see the
+/// audit).
+#[inline(never)]
+pub fn forward_difference_pixels<A: Alu>(
+    alu: &mut A,
+    mut i: i32,
+    mut d: i32,
+    two_a: i32,
+    out: &mut [Intensity],
+) {
+    for slot in out.iter_mut() {
+        i = alu.add(i, d);
+        d = alu.add(d, two_a);
+        *slot = Intensity::from_bits(i);
     }
 }
 
@@ -233,12 +290,19 @@ pub fn fill_forward_difference<A: Alu>(
 pub fn fill_linear<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
     debug_assert!(q.is_linear());
     let cv = alu.mul(q.c, v);
-    let mut i = horner(alu, q, u0, v, cv);
+    let i = horner(alu, q, u0, v, cv);
     if let Some((first, rest)) = out.split_first_mut() {
         *first = Intensity::from_bits(i);
-        for slot in rest {
-            i = alu.add(i, q.d);
-            *slot = Intensity::from_bits(i);
-        }
+        linear_pixels(alu, i, q.d, rest);
+    }
+}
+
+/// The per-pixel loop of linear interpolation. Not inlined (see the
+/// audit).
+#[inline(never)]
+pub fn linear_pixels<A: Alu>(alu: &mut A, mut i: i32, d: i32, out: &mut [Intensity]) {
+    for slot in out.iter_mut() {
+        i = alu.add(i, d);
+        *slot = Intensity::from_bits(i);
     }
 }

@@ -68,23 +68,23 @@ impl Jump {
     }
 }
 
-/// Walks the segments of a span: calls `fill(alu, start, level, left,
-/// right)` for each, with the end-point intensities of the segment
-/// `[start, start + 2^level)`: full segments of 2^k, then the binary
-/// pieces of the remainder, longest first.
+/// Walks the segments of a span from the seeds `left = I(u0)` and
+/// `ax = A u0`: calls `fill(alu, start, level, left, right)` for each, with
+/// the end-point intensities of the segment `[start, start + 2^level)`:
+/// full segments of 2^k, then the binary pieces of the remainder, longest
+/// first. Adds and shifts only.
 #[inline(always)]
-fn for_each_segment<A: Alu>(
+#[allow(clippy::too_many_arguments)]
+fn walk_segments<A: Alu>(
     alu: &mut A,
     q: &Quadric,
-    u0: i32,
-    v: i32,
+    cv: i32,
     k: u32,
     n: usize,
+    mut left: i32,
+    mut ax: i32,
     mut fill: impl FnMut(&mut A, usize, u32, i32, i32),
 ) {
-    let cv = alu.mul(q.c, v);
-    let mut left = horner(alu, q, u0, v, cv);
-    let mut ax = alu.mul(q.a, u0);
     let mut start = 0;
     let mut level = k;
     let mut jump = Jump::new(alu, q, cv, level);
@@ -105,6 +105,15 @@ fn for_each_segment<A: Alu>(
     }
 }
 
+/// The seeds of a segment span: `C v`, `I(u0)` by (9), `A u0`.
+#[inline(always)]
+fn segment_seeds<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32) -> (i32, i32, i32) {
+    let cv = alu.mul(q.c, v);
+    let left = horner(alu, q, u0, v, cv);
+    let ax = alu.mul(q.a, u0);
+    (cv, left, ax)
+}
+
 /// Segments of 2^k pixels, linear inside: `I_j = I_l + floor((I_r - I_l) j / 2^k)`
 /// by an exact integer DDA (quotient and remainder, no multiply).
 pub fn fill_segments<A: Alu>(
@@ -115,13 +124,31 @@ pub fn fill_segments<A: Alu>(
     k: u32,
     out: &mut [Intensity],
 ) {
-    for_each_segment(
+    let (cv, left, ax) = segment_seeds(alu, q, u0, v);
+    segments_pixels(alu, q, cv, k, left, ax, out);
+}
+
+/// Everything of `segments-K` after its seeds: the jumps and the DDA. Not
+/// inlined, so the no-multiply audit can find it in the object code.
+#[inline(never)]
+pub fn segments_pixels<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    cv: i32,
+    k: u32,
+    left: i32,
+    ax: i32,
+    out: &mut [Intensity],
+) {
+    let n = out.len();
+    walk_segments(
         alu,
         q,
-        u0,
-        v,
+        cv,
         k,
-        out.len(),
+        n,
+        left,
+        ax,
         |alu, start, level, left, right| {
             let len = 1i32 << level;
             let diff = alu.sub(right, left);
@@ -154,10 +181,35 @@ pub fn fill_bisection<A: Alu>(
     k: u32,
     out: &mut [Intensity],
 ) {
+    let (cv, left, ax) = segment_seeds(alu, q, u0, v);
+    bisection_pixels(alu, q, cv, k, left, ax, out);
+}
+
+/// Everything of `bisection-K` after its seeds. Not inlined (see the
+/// audit).
+#[inline(never)]
+pub fn bisection_pixels<A: Alu>(
+    alu: &mut A,
+    q: &Quadric,
+    cv: i32,
+    k: u32,
+    left: i32,
+    ax: i32,
+    out: &mut [Intensity],
+) {
     let n = out.len();
-    for_each_segment(alu, q, u0, v, k, n, |alu, start, level, left, right| {
-        bisect(alu, q.a, out, start, left, right, level);
-    });
+    walk_segments(
+        alu,
+        q,
+        cv,
+        k,
+        n,
+        left,
+        ax,
+        |alu, start, level, left, right| {
+            bisect(alu, q.a, out, start, left, right, level);
+        },
+    );
 }
 
 /// Writes `out[start .. start + 2^level)` of the segment from `left` (at
