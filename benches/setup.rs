@@ -1,0 +1,80 @@
+//! Triangle setup: the six node lightings plus the fit, per triangle, and
+//! the whole `ShadedTriangle` setup of each mode (raster, depth plane,
+//! surface).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::raster::Cull;
+use quadshade::scene::TriangleNodes;
+use quadshade::shade::{ShadedTriangle, ShadingMode};
+use quadshade::vector::{Vec3q, VEC_ONE};
+use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
+use std::hint::black_box;
+
+fn setup(c: &mut Criterion) {
+    let m = Material::new(0.1, 0.6, 0.3, 40.0, [255; 3]).unwrap();
+    let l = Lighting::new(
+        Vec3q([VEC_ONE / 2, VEC_ONE / 2, VEC_ONE]),
+        ReflectionModel::Blinn,
+        m,
+    )
+    .unwrap();
+    let unit = |v: [f32; 3]| Vec3q::from_f32(v).unwrap().normalised().unwrap();
+    let normal = [
+        unit([-0.4, -0.3, 0.8]),
+        unit([0.5, -0.2, 0.8]),
+        unit([0.1, 0.6, 0.8]),
+    ];
+    // A typical mesh triangle: about 12 px across.
+    let position = [
+        SubpixelPoint::new(1000, 900),
+        SubpixelPoint::new(4100, 1700),
+        SubpixelPoint::new(1900, 3900),
+    ];
+    let mut group = c.benchmark_group("setup");
+    group.bench_function("six-node-lighting+fit", |b| {
+        b.iter(|| {
+            let n = black_box(normal);
+            let vertex = n.map(|v| l.intensity(v));
+            let midpoint = [0, 1, 2].map(|k| l.midpoint_intensity(n[k], n[(k + 1) % 3]));
+            Quadric::fit(black_box(&position), (3, 3), &Nodes { vertex, midpoint })
+        });
+    });
+    group.bench_function("three-node-lighting+plane", |b| {
+        b.iter(|| {
+            let vertex = black_box(normal).map(|v| l.intensity(v));
+            Quadric::fit_linear(black_box(&position), (3, 3), &vertex)
+        });
+    });
+    let nodes = TriangleNodes {
+        position,
+        depth: [0, 1 << 20, 1 << 21],
+        normal,
+        vertex: normal.map(|n| l.intensity(n)),
+    };
+    let mid: [Intensity; 3] =
+        [0, 1, 2].map(|k| l.midpoint_intensity(normal[k], normal[(k + 1) % 3]));
+    for (name, mode) in [
+        ("flat", ShadingMode::Flat),
+        ("gouraud", ShadingMode::Gouraud),
+        ("phong", ShadingMode::Phong),
+        (
+            "quadric",
+            ShadingMode::Quadric(SpanMethod::ForwardDifference),
+        ),
+    ] {
+        group.bench_function(format!("shaded-triangle/{name}"), |b| {
+            b.iter(|| {
+                ShadedTriangle::new(black_box(&nodes), || mid, &l, mode, (240, 240), Cull::None)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_millis(800));
+    targets = setup
+}
+criterion_main!(benches);
