@@ -1,0 +1,276 @@
+//! Hostile input (issue 6, item 4): every bad input gets a defined result
+//! or a clear error, never a panic, never a write outside the target.
+
+use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+use proptest::prelude::*;
+use quadshade::light::MaterialError;
+use quadshade::prelude::*;
+use quadshade::scene::SceneError;
+use quadshade::target::hash::HashTarget;
+use quadshade_harness::{obj, trifile};
+
+fn material() -> Material {
+    Material::new(0.1, 0.6, 0.3, 20.0, [255, 255, 255]).unwrap()
+}
+
+fn camera(w: u32, h: u32) -> Camera {
+    Camera::look_at(
+        [0.0, 0.0, 3.0],
+        [0.0; 3],
+        [0.0, 1.0, 0.0],
+        1.0,
+        0.1,
+        10.0,
+        w,
+        h,
+    )
+}
+
+/// Renders a mesh of arbitrary data through the whole path; returns the
+/// stats, or the scene error.
+fn render(
+    positions: &[[f32; 3]],
+    normals: &[[f32; 3]],
+    tris: &[[u16; 3]],
+    w: u32,
+    h: u32,
+) -> Result<RenderStats, SceneError> {
+    let mesh = Mesh::new(positions, normals, tris)?;
+    let mut vertices = vec![VertexNode::default(); positions.len()];
+    let storage = FrameStorage {
+        vertices: &mut vertices,
+        midpoints: &mut [],
+    };
+    let frame = Frame::prepare(
+        mesh,
+        None,
+        &camera(w, h),
+        [0.3, 0.5, 1.0],
+        ReflectionModel::Blinn,
+        material(),
+        storage,
+    )?;
+    let rows = 4;
+    let (mut colour, mut depth) = (
+        vec![Rgb565::BLACK; (w * rows) as usize],
+        vec![0u16; (w * rows) as usize],
+    );
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let mut target = HashTarget::new(w, h);
+    let mut stats = RenderStats::default();
+    for mode in [
+        ShadingMode::Flat,
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::Quadric(SpanMethod::ForwardDifference),
+        ShadingMode::Quadric(SpanMethod::Segments { k: 12 }),
+        ShadingMode::Quadric(SpanMethod::Bisection { k: 5 }),
+    ] {
+        let buffers = StripBuffers {
+            colour: &mut colour,
+            depth: &mut depth,
+            row: &mut row,
+        };
+        stats = draw_frame(
+            &mut target,
+            &frame,
+            mode,
+            Cull::None,
+            buffers,
+            Rgb565::BLACK,
+        )
+        .unwrap();
+    }
+    Ok(stats)
+}
+
+const TRI: [[f32; 3]; 3] = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
+const UP: [[f32; 3]; 3] = [[0.0, 0.0, 1.0]; 3];
+
+#[test]
+fn nan_and_infinite_positions_drop_their_triangles() {
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e9, -1e30] {
+        let mut p = TRI;
+        p[1][0] = bad;
+        let stats = render(&p, &UP, &[[0, 1, 2]], 32, 32).unwrap();
+        assert_eq!(stats.pixels, 0, "{bad}");
+        assert_eq!(stats.rejected, 8, "{bad}: one rejection per strip");
+    }
+}
+
+#[test]
+fn nan_zero_and_long_normals_are_defined() {
+    let good = render(&TRI, &UP, &[[0, 1, 2]], 32, 32).unwrap();
+    assert!(good.pixels > 0);
+    // Non-unit normals are normalised: same picture as unit ones.
+    let long = render(&TRI, &[[0.0, 0.0, 7.5]; 3], &[[0, 1, 2]], 32, 32).unwrap();
+    assert_eq!(long, good);
+    // NaN and zero normals light as ambient only; still drawn.
+    for n in [
+        [f32::NAN, 0.0, 1.0],
+        [0.0, 0.0, 0.0],
+        [f32::INFINITY, 0.0, 0.0],
+    ] {
+        let s = render(&TRI, &[n; 3], &[[0, 1, 2]], 32, 32).unwrap();
+        assert_eq!(s.pixels, good.pixels, "{n:?}");
+    }
+}
+
+#[test]
+fn degenerate_triangles_draw_nothing() {
+    let p = [[0.0, 0.0, 0.0], [0.5, 0.5, 0.0], [1.0, 1.0, 0.0]];
+    assert_eq!(
+        render(&p, &UP, &[[0, 1, 2], [0, 0, 1], [2, 2, 2]], 32, 32)
+            .unwrap()
+            .pixels,
+        0
+    );
+}
+
+#[test]
+fn bad_meshes_and_lights_are_errors() {
+    assert_eq!(
+        render(&TRI, &UP, &[[0, 1, 3]], 32, 32),
+        Err(SceneError::IndexOutOfRange)
+    );
+    assert_eq!(
+        render(&TRI, &UP[..2], &[[0, 1, 2]], 32, 32),
+        Err(SceneError::NormalCount)
+    );
+    let mesh = Mesh::new(&TRI, &UP, &[[0, 1, 2]]).unwrap();
+    let mut v = [VertexNode::default(); 3];
+    for light in [[0.0; 3], [f32::NAN, 0.0, 1.0]] {
+        let storage = FrameStorage {
+            vertices: &mut v,
+            midpoints: &mut [],
+        };
+        let r = Frame::prepare(
+            mesh,
+            None,
+            &camera(8, 8),
+            light,
+            ReflectionModel::Blinn,
+            material(),
+            storage,
+        );
+        assert_eq!(r.err(), Some(SceneError::BadLight));
+    }
+    let storage = FrameStorage {
+        vertices: &mut v[..2],
+        midpoints: &mut [],
+    };
+    let r = Frame::prepare(
+        mesh,
+        None,
+        &camera(8, 8),
+        [0.0, 0.0, 1.0],
+        ReflectionModel::Blinn,
+        material(),
+        storage,
+    );
+    assert_eq!(r.err(), Some(SceneError::StorageTooSmall));
+}
+
+#[test]
+fn an_empty_mesh_draws_the_background() {
+    let stats = render(&[], &[], &[], 16, 16).unwrap();
+    assert_eq!((stats.pixels, stats.setups), (0, 0));
+}
+
+#[test]
+fn shininess_limits() {
+    assert!(Material::new(0.1, 0.6, 0.3, 0.0, [0; 3]).is_ok());
+    assert!(Material::new(0.1, 0.6, 0.3, 10000.0, [0; 3]).is_ok());
+    assert_eq!(
+        Material::new(0.1, 0.6, 0.3, 10000.5, [0; 3]),
+        Err(MaterialError::Shininess)
+    );
+    assert_eq!(
+        Material::new(0.1, 0.6, -0.1, 1.0, [0; 3]),
+        Err(MaterialError::Coefficient)
+    );
+}
+
+#[test]
+fn buffers_too_small_are_an_error() {
+    let mesh = Mesh::new(&TRI, &UP, &[[0, 1, 2]]).unwrap();
+    let mut v = [VertexNode::default(); 3];
+    let storage = FrameStorage {
+        vertices: &mut v,
+        midpoints: &mut [],
+    };
+    let frame = Frame::prepare(
+        mesh,
+        None,
+        &camera(32, 32),
+        [0.0, 0.0, 1.0],
+        ReflectionModel::Blinn,
+        material(),
+        storage,
+    )
+    .unwrap();
+    let (mut c, mut d, mut r) = ([Rgb565::BLACK; 16], [0u16; 16], [Intensity::ZERO; 16]);
+    let buffers = StripBuffers {
+        colour: &mut c,
+        depth: &mut d,
+        row: &mut r,
+    };
+    let mut target = HashTarget::new(32, 32);
+    assert_eq!(
+        draw_frame(
+            &mut target,
+            &frame,
+            ShadingMode::Flat,
+            Cull::None,
+            buffers,
+            Rgb565::BLACK
+        )
+        .err(),
+        Some(RenderError::BuffersTooSmall)
+    );
+}
+
+fn any_f32() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        4 => -3.0f32..3.0,
+        1 => Just(f32::NAN),
+        1 => Just(f32::INFINITY),
+        1 => prop::num::f32::ANY,
+        1 => -1e6f32..1e6,
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(600))]
+
+    /// Any mesh data at all through projection, lighting, every mode and
+    /// the strips: no panic (slices are bounds-checked, so a write outside
+    /// a strip or the target would panic here), and no more pixels shaded
+    /// per strip than the strip holds times the triangles.
+    #[test]
+    fn fuzz_the_whole_path(
+        p in prop::collection::vec(prop::array::uniform3(any_f32()), 3..12),
+        n in prop::collection::vec(prop::array::uniform3(any_f32()), 12),
+        t in prop::collection::vec(prop::array::uniform3(0u16..12), 1..10),
+        w in 1u32..40,
+        h in 1u32..40,
+    ) {
+        let tris: Vec<[u16; 3]> = t.into_iter().map(|x| x.map(|i| i % p.len() as u16)).collect();
+        let stats = render(&p, &n[..p.len()], &tris, w, h).unwrap();
+        prop_assert!(stats.pixels <= u64::from(w * h) * tris.len() as u64);
+    }
+
+    /// The file parsers take any text without panicking.
+    #[test]
+    fn fuzz_the_parsers(lines in prop::collection::vec(
+        prop::collection::vec(prop_oneof![
+            Just("v".to_string()), Just("vn".to_string()), Just("f".to_string()), Just("tri".to_string()),
+            Just("light".to_string()), Just("model".to_string()), Just("material".to_string()), Just("blinn".to_string()),
+            Just("nan".to_string()), Just("1//2".to_string()), Just("-1".to_string()), Just("0".to_string()),
+            "[0-9]{1,3}(\\.[0-9])?".prop_map(|s| s), "\\PC{0,6}".prop_map(|s| s),
+        ], 0..18).prop_map(|w| w.join(" ")), 0..12)) {
+        let text = lines.join("\n");
+        let _ = obj::parse(&text, "fuzz.obj");
+        let _ = trifile::parse(&text, "fuzz.tri");
+    }
+}
