@@ -17,6 +17,7 @@ fn frames(c: &mut Criterion) {
         ("flat", ShadingMode::Flat),
         ("gouraud", ShadingMode::Gouraud),
         ("phong", ShadingMode::Phong),
+        ("adaptive", ShadingMode::ADAPTIVE),
         ("direct", ShadingMode::Quadric(SpanMethod::Direct)),
         (
             "second-diff",

@@ -84,6 +84,8 @@ fn every_case_matches_its_references() {
         };
         check(ShadingMode::Gouraud, "gouraud");
         check(ShadingMode::Phong, "phong");
+        // Adaptive promises the Phong picture within its 1 LSB budget.
+        check(ShadingMode::ADAPTIVE, "phong");
         for mode in exact_quadric_modes() {
             check(mode, "quadric");
         }

@@ -24,6 +24,7 @@
 #![deny(missing_debug_implementations)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
+pub mod adaptive;
 pub mod alu;
 pub mod camera;
 pub mod intensity;

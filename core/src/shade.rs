@@ -15,6 +15,7 @@
 //! beyond Q16.16: slivers, sub-pixel triangles) does the triangle fall
 //! back, quadric to Gouraud to flat, and the fallback is counted.
 
+use crate::adaptive::{choose, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::quadric::{Nodes, Plane, Quadric};
@@ -34,6 +35,22 @@ pub enum ShadingMode {
     Phong,
     /// The six-node quadric, filled by a span method.
     Quadric(SpanMethod),
+    /// Per triangle the cheapest of Gouraud, quadric (forward difference)
+    /// and Phong that the estimate of [`crate::adaptive`] puts within
+    /// `budget` of per-pixel Phong.
+    Adaptive {
+        /// The error budget, one output LSB by default.
+        budget: Intensity,
+    },
+}
+
+impl ShadingMode {
+    /// The default adaptive budget: one output LSB.
+    pub const ADAPTIVE_BUDGET: Intensity = Intensity::from_lsb(1);
+    /// Adaptive shading with the default budget.
+    pub const ADAPTIVE: ShadingMode = ShadingMode::Adaptive {
+        budget: ShadingMode::ADAPTIVE_BUDGET,
+    };
 }
 
 /// What a triangle's surface ended up as.
@@ -69,6 +86,8 @@ pub struct ShadedTriangle {
     surface: Surface,
     /// What the surface fell back to, if anything.
     pub fallback: Fallback,
+    /// What the adaptive mode chose (`None` in the other modes).
+    pub choice: Option<Choice>,
 }
 
 /// One row of a triangle: the first column and the count of pixels.
@@ -124,13 +143,31 @@ impl ShadedTriangle {
                 .and_then(|q| CheckedQuadric::new(q, w + 1, h))
         };
         let constant = || Surface::Constant(flat_intensity(nodes, lighting));
+        // The midpoints are lit (or looked up) once, and only by the modes
+        // that use them.
+        let mids =
+            matches!(mode, ShadingMode::Quadric(_) | ShadingMode::Adaptive { .. }).then(midpoints);
+        let (mode, choice) = match (mode, mids) {
+            (ShadingMode::Adaptive { budget }, Some(mids)) => {
+                let choice = choose(nodes, &mids, lighting, budget);
+                let mode = match choice {
+                    Choice::Gouraud => ShadingMode::Gouraud,
+                    Choice::Quadric => ShadingMode::Quadric(SpanMethod::ForwardDifference),
+                    Choice::Phong => ShadingMode::Phong,
+                };
+                (mode, Some(choice))
+            }
+            (other, _) => (other, None),
+        };
         let (surface, fallback) = match mode {
             ShadingMode::Flat => (constant(), Fallback::None),
             ShadingMode::Gouraud => match linear() {
                 Some(q) => (Surface::Linear(q), Fallback::None),
                 None => (constant(), Fallback::Constant),
             },
-            ShadingMode::Phong => {
+            // Adaptive has been resolved above; were it not, Phong is the
+            // mode that is always within budget.
+            ShadingMode::Phong | ShadingMode::Adaptive { .. } => {
                 let plane = |c: usize| Plane::fit(v, origin, nodes.normal.map(|n| n.0[c])).ok();
                 match (plane(0), plane(1), plane(2)) {
                     (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
@@ -140,7 +177,7 @@ impl ShadedTriangle {
             ShadingMode::Quadric(method) => {
                 let six = Nodes {
                     vertex: nodes.vertex,
-                    midpoint: midpoints(),
+                    midpoint: mids.unwrap_or_default(),
                 };
                 match Quadric::fit(v, origin, &six) {
                     // + 1: the last segment's end point lies one past the span.
@@ -161,6 +198,7 @@ impl ShadedTriangle {
             depth,
             surface,
             fallback,
+            choice,
         })
     }
 

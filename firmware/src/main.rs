@@ -45,10 +45,11 @@ pub struct SceneData {
 include!(concat!(env!("OUT_DIR"), "/scenes.rs"));
 
 /// The modes measured on the MCU.
-const MODES: [&str; 10] = [
+const MODES: [&str; 11] = [
     "flat",
     "gouraud",
     "phong",
+    "adaptive",
     "direct",
     "second-diff",
     "third-diff",
@@ -63,6 +64,7 @@ fn mode(name: &str) -> ShadingMode {
         "flat" => ShadingMode::Flat,
         "gouraud" => ShadingMode::Gouraud,
         "phong" => ShadingMode::Phong,
+        "adaptive" => ShadingMode::ADAPTIVE,
         other => ShadingMode::Quadric(SpanMethod::parse(other).expect("a known method")),
     }
 }

@@ -12,6 +12,12 @@ pub fn name(mode: ShadingMode) -> String {
         ShadingMode::Gouraud => "gouraud".into(),
         ShadingMode::Phong => "phong".into(),
         ShadingMode::Quadric(m) => m.to_string(),
+        ShadingMode::Adaptive { budget } if budget == ShadingMode::ADAPTIVE_BUDGET => {
+            "adaptive".into()
+        }
+        ShadingMode::Adaptive { budget } => {
+            format!("adaptive-{}", f64::from(budget.to_bits()) / 65536.0)
+        }
     }
 }
 
@@ -24,9 +30,10 @@ pub fn parse(s: &str) -> Result<ShadingMode, String> {
         "flat" => Ok(ShadingMode::Flat),
         "gouraud" => Ok(ShadingMode::Gouraud),
         "phong" => Ok(ShadingMode::Phong),
+        "adaptive" => Ok(ShadingMode::ADAPTIVE),
         _ => SpanMethod::parse(s).map(ShadingMode::Quadric).ok_or_else(|| {
             format!(
-                "unknown method '{s}' (flat, gouraud, phong, direct, horner, first-diff, second-diff, \
+                "unknown method '{s}' (flat, gouraud, phong, adaptive, direct, horner, first-diff, second-diff, \
                  third-diff, cubic, cubic-shift, forward-diff, segments-K, bisection-K with K in 0..=12)"
             )
         }),
@@ -37,7 +44,12 @@ pub fn parse(s: &str) -> Result<ShadingMode, String> {
 /// the segment methods for `k` in `ks`.
 #[must_use]
 pub fn report_modes(ks: &[u8]) -> Vec<ShadingMode> {
-    let mut m = vec![ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
+    let mut m = vec![
+        ShadingMode::Flat,
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::ADAPTIVE,
+    ];
     m.extend(SpanMethod::FIXED.iter().map(|&s| ShadingMode::Quadric(s)));
     for &k in ks {
         m.push(ShadingMode::Quadric(SpanMethod::Segments { k }));

@@ -34,6 +34,9 @@ pub struct MethodResult {
     pub fallbacks: u32,
     /// Spans that took the guarded path.
     pub guarded_spans: u32,
+    /// Adaptive mode: setups that chose Gouraud, quadric, Phong.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive_choices: Option<[u32; 3]>,
 }
 
 /// One scene.
@@ -174,6 +177,8 @@ pub fn run_scene(
             ns_per_px: time_frames(scene, mode, opts, covered)?,
             fallbacks: stats.fallbacks,
             guarded_spans: stats.guarded_spans,
+            adaptive_choices: matches!(mode, ShadingMode::Adaptive { .. })
+                .then_some(stats.adaptive),
         });
     }
     Ok((

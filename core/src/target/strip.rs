@@ -53,6 +53,8 @@ pub struct RenderStats {
     pub spans: u32,
     /// Pixels shaded (before the depth test).
     pub pixels: u64,
+    /// Adaptive mode: setups that chose Gouraud, the quadric, Phong.
+    pub adaptive: [u32; 3],
 }
 
 /// Why a frame could not be drawn.
@@ -159,6 +161,9 @@ pub fn render_strip<M: ColourMap>(
         stats.setups += 1;
         if shaded.fallback != Fallback::None {
             stats.fallbacks += 1;
+        }
+        if let Some(choice) = shaded.choice {
+            stats.adaptive[choice as usize] += 1;
         }
         let first = shaded.raster.y_first.max(top);
         let last = shaded.raster.y_last.min(bottom);
