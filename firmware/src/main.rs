@@ -99,6 +99,54 @@ fn spin(n: u32) {
     }
 }
 
+/// Span methods measured alone: 256-px spans of a real fit, filled and
+/// mapped through the Rgb565 palette into a row, as the renderer does.
+const SPAN_METHODS: [&str; 11] = [
+    "flat-fill",
+    "gouraud",
+    "direct",
+    "horner",
+    "first-diff",
+    "second-diff",
+    "third-diff",
+    "cubic-shift",
+    "forward-diff",
+    "segments-4",
+    "bisection-4",
+];
+
+fn spans() {
+    use quadshade::target::strip::ColourMap;
+    use quadshade::{fill_span, Nodes, Quadric, SubpixelPoint};
+    const N: usize = 256;
+    const REPS: u32 = 50;
+    let lsb = Intensity::from_lsb;
+    let tri = [SubpixelPoint::new(0, 0), SubpixelPoint::new(300 * 256, 10 * 256), SubpixelPoint::new(20 * 256, 300 * 256)];
+    let nodes = Nodes { vertex: [lsb(40), lsb(200), lsb(90)], midpoint: [lsb(150), lsb(230), lsb(110)] };
+    let q = Quadric::fit(&tri, (0, 0), &nodes).expect("a real triangle");
+    let plane = Quadric::fit_linear(&tri, (0, 0), &nodes.vertex).expect("a real triangle");
+    let palette = quadshade::target::embedded_graphics::palette([255, 200, 80], Rgb565::BLACK);
+    let mut out = [Intensity::ZERO; N];
+    let mut row = [Rgb565::BLACK; N];
+    for name in SPAN_METHODS {
+        let t0 = now();
+        for r in 0..REPS {
+            let v = (r % 4) as i32;
+            match name {
+                "flat-fill" => out.fill(lsb(128 + v as i16)),
+                "gouraud" => drop(quadshade::span::fill_linear(&plane, 0, v, &mut out)),
+                other => drop(fill_span(&q, SpanMethod::parse(other).expect("known"), 0, v, &mut out)),
+            }
+            for (c, i) in row.iter_mut().zip(&out) {
+                *c = palette.colour(*i, 0, 0, 0);
+            }
+        }
+        let ticks = now() - t0;
+        let checksum = row.iter().fold(0u32, |h, c| h.wrapping_mul(31).wrapping_add(u32::from(embedded_graphics::pixelcolor::IntoStorage::into_storage(*c))));
+        hprintln!("span method={} n={} reps={} ticks={} checksum={:08x}", name, N, REPS, ticks, checksum);
+    }
+}
+
 #[entry]
 fn main() -> ! {
     let mut core = cortex_m::Peripherals::take().expect("first take");
@@ -115,6 +163,8 @@ fn main() -> ! {
     spin(spins);
     let calibration = now() - t0;
     hprintln!("calibration instructions={} ticks={}", 2 * spins, calibration);
+
+    spans();
 
     let mut vertices = [VertexNode::default(); MAX_VERTICES];
     let mut midpoints = [Intensity::ZERO; MAX_EDGES];

@@ -36,6 +36,19 @@ pub struct FrameLine {
     pub setups: u64,
 }
 
+/// One `span` line: a span method alone, `reps` spans of `n` pixels.
+#[derive(Debug, Clone)]
+pub struct SpanLine {
+    /// Method name.
+    pub method: String,
+    /// Pixels per span.
+    pub n: u64,
+    /// Spans filled.
+    pub reps: u64,
+    /// Ticks spent.
+    pub ticks: u64,
+}
+
 /// A parsed log.
 #[derive(Debug, Clone)]
 pub struct Log {
@@ -43,6 +56,8 @@ pub struct Log {
     pub instructions_per_tick: f64,
     /// The frames.
     pub frames: Vec<FrameLine>,
+    /// The span measurements.
+    pub spans: Vec<SpanLine>,
 }
 
 fn fields(line: &str) -> HashMap<&str, &str> {
@@ -58,6 +73,7 @@ fn fields(line: &str) -> HashMap<&str, &str> {
 pub fn parse(text: &str, name: &str) -> Result<Log, String> {
     let mut ipt = None;
     let mut frames = Vec::new();
+    let mut spans = Vec::new();
     let mut done = false;
     for (n, line) in text.lines().enumerate() {
         let at = |what: &str| format!("{name}:{}: {what}", n + 1);
@@ -84,6 +100,13 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                 pixels: num("pixels")?,
                 setups: num("setups")?,
             });
+        } else if line.starts_with("span ") {
+            spans.push(SpanLine {
+                method: get("method")?.to_string(),
+                n: num("n")?,
+                reps: num("reps")?,
+                ticks: num("ticks")?,
+            });
         } else if line.trim() == "done" {
             done = true;
         } else if line.contains("panicked") {
@@ -100,6 +123,7 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
     Ok(Log {
         instructions_per_tick,
         frames,
+        spans,
     })
 }
 
@@ -187,6 +211,29 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
                 format!("{:08x} != host {host:08x}", f.hash)
             }
         );
+    }
+    if !log.spans.is_empty() {
+        let per_px = |s: &SpanLine| {
+            s.ticks as f64 * log.instructions_per_tick / (s.n * s.reps).max(1) as f64
+        };
+        let base = |m: &str| log.spans.iter().find(|s| s.method == m).map(per_px);
+        let _ = writeln!(
+            out,
+            "\n{machine}: spans alone (fill + Rgb565 palette), instructions per pixel"
+        );
+        for s in &log.spans {
+            let p = per_px(s);
+            let ratio = |b: Option<f64>| b.map_or("-".to_string(), |b| format!("{:.2}", p / b));
+            let _ = writeln!(
+                out,
+                "  {:<13} n={:<4} {:>7.2} /px  x gouraud {:>5}  x flat-fill {:>5}",
+                s.method,
+                s.n,
+                p,
+                ratio(base("gouraud")),
+                ratio(base("flat-fill"))
+            );
+        }
     }
     Ok((out, mismatches))
 }
