@@ -24,6 +24,10 @@ use crate::scene::TriangleNodes;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
 use crate::vector::Vec3q;
 
+/// Fraction bits dropped from the vertex normals before the per-pixel
+/// Phong planes are fitted (Q4.28 to Q4.20).
+pub const PHONG_PLANE_SHIFT: u32 = 8;
+
 /// How triangles are shaded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ShadingMode {
@@ -168,7 +172,13 @@ impl ShadedTriangle {
             // Adaptive has been resolved above; were it not, Phong is the
             // mode that is always within budget.
             ShadingMode::Phong | ShadingMode::Adaptive { .. } => {
-                let plane = |c: usize| Plane::fit(v, origin, nodes.normal.map(|n| n.0[c])).ok();
+                // Planes of Q4.20 normals: 2^8 more gradient range than
+                // Q4.28, so slivers a fraction of a pixel across still fit
+                // in `i32`; normalising per pixel restores the length, and
+                // 2^-20 per component costs under 0.02 LSB at n = 200.
+                let plane = |c: usize| {
+                    Plane::fit(v, origin, nodes.normal.map(|n| n.0[c] >> PHONG_PLANE_SHIFT)).ok()
+                };
                 match (plane(0), plane(1), plane(2)) {
                     (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
                     _ => (constant(), Fallback::Constant),

@@ -20,6 +20,7 @@
 //! safe path: formula (2) in `i64`, saturated per pixel. Nothing wraps
 //! silently. [`CheckedQuadric`] hoists that check to once per triangle.
 
+pub mod bounds;
 mod recurrence;
 mod segment;
 
