@@ -6,9 +6,10 @@
 //! | fraction | 28 bits, step 3.7e-9                                    |
 //! | range    | -8 ..< 8 (a sum of two unit normals, 2, fits)           |
 //!
-//! Normalising uses an exact integer square root (floor) of the `u64`
-//! squared length and one `i64` division for the reciprocal, so a unit
-//! vector is within about 2^-27 of the f64 one per component. Products are
+//! Normalising scales the vector so its largest component has 30 bits,
+//! then multiplies by a reciprocal square root from a table seed and three
+//! Newton steps ([`rsqrt_q30`]): no square root loop and no division, and
+//! a unit vector within 2^-27 of the f64 one per component. Products are
 //! widened to 64 bits.
 
 /// Fraction bits of [`Vec3q`] components.
@@ -20,35 +21,6 @@ pub const VEC_ONE: i32 = 1 << VEC_FRAC;
 /// A 3-vector, Q4.28 per component.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Vec3q(pub [i32; 3]);
-
-/// `floor(sqrt(x))`, exact, bit by bit (32 iterations, no multiply).
-///
-/// ```
-/// use quadshade::vector::isqrt;
-/// assert_eq!(isqrt(0), 0);
-/// assert_eq!(isqrt(15), 3);
-/// assert_eq!(isqrt(16), 4);
-/// assert_eq!(isqrt(u64::MAX), u32::MAX as u64);
-/// ```
-#[must_use]
-pub const fn isqrt(x: u64) -> u64 {
-    let mut rem = x;
-    let mut root = 0u64;
-    let mut bit = 1u64 << 62;
-    while bit > x {
-        bit >>= 2;
-    }
-    while bit != 0 {
-        if rem >= root + bit {
-            rem -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
-        }
-        bit >>= 2;
-    }
-    root
-}
 
 impl Vec3q {
     /// The zero vector.
@@ -99,7 +71,7 @@ impl Vec3q {
             return None;
         }
         // Scale so the largest component is in [2^29, 2^30): the direction
-        // is unchanged, the square root keeps 29+ bits, nothing overflows.
+        // is unchanged, 29+ bits are kept, nothing overflows below.
         let lz = max.leading_zeros();
         let c = self.0.map(|c| {
             let c = i64::from(c);
@@ -109,13 +81,78 @@ impl Vec3q {
                 c >> (2 - lz)
             }
         });
+        // |c|^2 in [2^58, 3 2^60); as Q30 of x = |c|^2 / 2^60: [2^28, 3 2^30).
         let sq: u64 = c.iter().map(|&x| (x * x) as u64).sum();
-        let len = isqrt(sq) as i64; // in [2^29, 2^30 sqrt 3)
-                                    // n_k = c_k / len in Q4.28 = c_k * r >> 30 with r = 2^58 / len.
-        let r = (1i64 << 58) / len;
+        let y = rsqrt_q30(sq >> 30) as i64;
+        // n_k = c_k / |c| = c_k y / 2^60; in Q4.28: c_k y / 2^32, rounded.
         Some(Vec3q(c.map(|x| {
-            let v = (x * r + (1 << 29)) >> 30;
+            let v = (x * y + (1 << 31)) >> 32;
             v.clamp(-i64::from(VEC_ONE), i64::from(VEC_ONE)) as i32
         })))
+    }
+}
+
+/// `1 / sqrt(x)` for `x` in Q30 in `[2^28, 3 2^30)` (0.25 to 3), as Q30:
+/// a table seed at the middle of `x`'s bucket of 2^24 (relative error
+/// under 1.6 %), then three Newton steps `y = y (3 - x y^2) / 2` in `u64`
+/// and `i64` (each squares the relative error: 1e-13 after three). No
+/// division, no float: the same bits on every target.
+#[must_use]
+pub fn rsqrt_q30(x: u64) -> u64 {
+    debug_assert!((1 << 28..3 << 30).contains(&x));
+    let index = ((x >> 24) as usize).clamp(16, 16 + RSQRT_SEED.len() - 1) - 16;
+    let mut y = u64::from(RSQRT_SEED[index]);
+    for _ in 0..3 {
+        let y2 = (y * y) >> 30;
+        let xy2 = (x * y2) >> 30;
+        let t = (3i64 << 30) - xy2 as i64;
+        y = ((y as i64 * t) >> 31) as u64;
+    }
+    y
+}
+
+/// `2^30 / sqrt((i + 16.5) 2^-6)` for `i` in 0..176: the reciprocal square
+/// root at the middle of each bucket of [`rsqrt_q30`]'s input, Q30.
+const RSQRT_SEED: [u32; 176] = [
+    2114695713, 2053387115, 1997119227, 1945237133, 1897199172, 1852552937, 1810917218, 1771968208,
+    1735428857, 1701060526, 1668656406, 1638036256, 1609042172, 1581535151, 1555392273, 1530504391,
+    1506774204, 1484114654, 1462447584, 1441702596, 1421816090, 1402730445, 1384393311, 1366757007,
+    1349778000, 1333416450, 1317635818, 1302402522, 1287685637, 1273456629, 1259689126, 1246358707,
+    1233442724, 1220920139, 1208771378, 1196978204, 1185523604, 1174391680, 1163567563, 1153037323,
+    1142787899, 1132807028, 1123083182, 1113605518, 1104363818, 1095348453, 1086550331, 1077960865,
+    1069571937, 1061375863, 1053365364, 1045533543, 1037873853, 1030380081, 1023046322, 1015866961,
+    1008836655, 1001950318, 995203101, 988590382, 982107753, 975751001, 969516107, 963399225,
+    957396679, 951504951, 945720673, 940040618, 934461692, 928980931, 923595489, 918302635,
+    913099745, 907984300, 902953878, 898006148, 893138870, 888349887, 883637122, 878998575,
+    874432318, 869936492, 865509306, 861149030, 856853995, 852622592, 848453263, 844344506,
+    840294869, 836302947, 832367382, 828486860, 824660110, 820885902, 817163045, 813490383,
+    809866800, 806291212, 802762568, 799279851, 795842072, 792448274, 789097526, 785788926,
+    782521599, 779294692, 776107379, 772958857, 769848346, 766775087, 763738342, 760737394,
+    757771545, 754840116, 751942447, 749077893, 746245831, 743445649, 740676754, 737938568,
+    735230528, 732552083, 729902700, 727281856, 724689043, 722123764, 719585535, 717073885,
+    714588353, 712128489, 709693855, 707284021, 704898571, 702537095, 700199195, 697884480,
+    695592571, 693323095, 691075688, 688849996, 686645670, 684462372, 682299768, 680157534,
+    678035353, 675932912, 673849909, 671786046, 669741030, 667714578, 665706409, 663716251,
+    661743836, 659788901, 657851191, 655930453, 654026442, 652138916, 650267639, 648412378,
+    646572906, 644749001, 642940445, 641147024, 639368526, 637604748, 635855486, 634120543,
+    632399724, 630692839, 628999701, 627320126, 625653934, 624000948, 622360996, 620733905,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rsqrt_is_within_2_pow_minus_28_over_its_whole_domain() {
+        let mut x = 1u64 << 28;
+        while x < 3 << 30 {
+            let exact = (1u64 << 30) as f64 / ((x as f64) / (1u64 << 30) as f64).sqrt();
+            let got = rsqrt_q30(x) as f64;
+            assert!(
+                (got - exact).abs() / exact < 2f64.powi(-28),
+                "x {x}: {got} vs {exact}"
+            );
+            x += 1 + x / 4099; // about 4000 points, every bucket many times
+        }
     }
 }
