@@ -8,6 +8,7 @@ use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
 use quadshade::shade::ShadingMode;
 use quadshade::span::SpanMethod;
 use quadshade::target::embedded_graphics::palette;
+use quadshade_harness::peer_euc::EucFrame;
 use quadshade_harness::render::{prepare, render_frame, render_strips, HostStorage, ProbeMap};
 use quadshade_harness::scenes::built_in;
 use std::hint::black_box;
@@ -62,6 +63,10 @@ fn frames(c: &mut Criterion) {
                     })
                 });
             }
+            let mut peer = EucFrame::new(&scene, w, h);
+            group.bench_function(BenchmarkId::from_parameter("peer-euc"), |b| {
+                b.iter(|| peer.render()[0])
+            });
             group.finish();
         }
     }

@@ -14,6 +14,7 @@ pub mod methods;
 pub mod metrics;
 pub mod obj;
 pub mod ops;
+pub mod peer_euc;
 pub mod reference;
 pub mod render;
 pub mod report;

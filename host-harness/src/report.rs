@@ -7,7 +7,9 @@ use crate::images;
 use crate::methods;
 use crate::metrics::{accuracy, pixel_errors, Accuracy, FrameReference};
 use crate::ops;
+use crate::peer_euc::EucFrame;
 use crate::reference;
+use crate::render::Probe;
 use crate::render::{prepare, render_frame, render_strips, HostStorage, ProbeMap};
 use crate::scenes::Scene;
 use crate::stability::{self, Curve};
@@ -15,6 +17,7 @@ use embedded_graphics::pixelcolor::{Rgb565, Rgb888, RgbColor};
 use quadshade::shade::ShadingMode;
 use quadshade::span::SpanMethod;
 use quadshade::target::embedded_graphics::palette;
+use quadshade::Intensity;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -37,6 +40,10 @@ pub struct MethodResult {
     /// Adaptive mode: setups that chose Gouraud, quadric, Phong.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub adaptive_choices: Option<[u32; 3]>,
+    /// The peer: pixels its coverage differs from the core's (its errors
+    /// are measured where both cover).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coverage_differs: Option<usize>,
 }
 
 /// One scene.
@@ -179,8 +186,11 @@ pub fn run_scene(
             guarded_spans: stats.guarded_spans,
             adaptive_choices: matches!(mode, ShadingMode::Adaptive { .. })
                 .then_some(stats.adaptive),
+            coverage_differs: None,
         });
     }
+    tick("peer-euc");
+    results.push(peer_result(scene, opts, &reference, &probe, covered)?);
     Ok((
         SceneResult {
             name: scene.mesh.name.clone(),
@@ -193,6 +203,51 @@ pub fn run_scene(
         },
         pictures,
     ))
+}
+
+/// The `euc` peer on the same scene: its 8-bit output against the same
+/// f64 Phong, on the pixels both it and the core cover (the truth there is
+/// the core's triangle), and its median frame time.
+fn peer_result(
+    scene: &Scene,
+    opts: &Options,
+    reference: &FrameReference,
+    core: &[Probe],
+    covered: usize,
+) -> Result<MethodResult, String> {
+    let (w, h) = opts.size;
+    let mut peer = EucFrame::new(scene, w, h);
+    let img = peer.render().to_vec();
+    let cov = peer.covered();
+    let probe: Vec<Probe> = core
+        .iter()
+        .zip(img.iter().zip(&cov))
+        .map(|(c, (&v, &drawn))| match (c, drawn) {
+            (Some((_, t)), true) => Some((Intensity::from_lsb(i16::from(v)), *t)),
+            _ => None,
+        })
+        .collect();
+    let differs = core
+        .iter()
+        .zip(&cov)
+        .filter(|(c, d)| c.is_some() != **d)
+        .count();
+    let mut samples = Vec::new();
+    for _ in 0..opts.reps.max(1) {
+        let t0 = Instant::now();
+        std::hint::black_box(peer.render());
+        samples.push(t0.elapsed().as_nanos() as f64);
+    }
+    samples.sort_by(f64::total_cmp);
+    Ok(MethodResult {
+        method: "peer-euc".into(),
+        accuracy: accuracy(reference, &probe, false),
+        ns_per_px: samples[samples.len() / 2] / covered.max(1) as f64,
+        fallbacks: 0,
+        guarded_spans: 0,
+        adaptive_choices: None,
+        coverage_differs: Some(differs),
+    })
 }
 
 /// The terminal summary of one scene.
