@@ -168,8 +168,21 @@ fn bits(x: i128) -> u32 {
     128 - x.unsigned_abs().leading_zeros()
 }
 
-/// True when [`six_node_numerators`] cannot overflow `i128`: every term is
-/// at most `4 |I| |e|^2` (or `|S| |I| |e|`), 15 terms per coefficient.
+/// The doubled midpoint deviations `M_ij = 2 I_ij - I_i - I_j` (edges 01,
+/// 12, 20), exact: how far each midpoint is from the straight line.
+fn deviations(nodes: &Nodes) -> [i128; 3] {
+    [0, 1, 2].map(|i| {
+        let (a, b) = (
+            nodes.vertex[i].to_bits(),
+            nodes.vertex[(i + 1) % 3].to_bits(),
+        );
+        2 * i128::from(nodes.midpoint[i].to_bits()) - i128::from(a) - i128::from(b)
+    })
+}
+
+/// True when [`six_node_numerators`] cannot overflow `i128`: a quadratic
+/// term is at most `2 |M| |e|^2 * 2` (3 per coefficient), a linear one
+/// `|S| |I| |e|` (3 per coefficient).
 fn numerators_fit(e: &[Affine; 3], s: i128, nodes: &Nodes) -> bool {
     let edge = e
         .iter()
@@ -179,13 +192,11 @@ fn numerators_fit(e: &[Affine; 3], s: i128, nodes: &Nodes) -> bool {
     let value = nodes
         .vertex
         .iter()
-        .chain(&nodes.midpoint)
         .map(|i| bits(i128::from(i.to_bits())))
+        .chain(deviations(nodes).iter().map(|&m| bits(m)))
         .max()
         .unwrap_or(0);
-    // 2 edge bits (product) + 1 (sum of two cross terms) + 2 (factor 4) +
-    // value bits + 4 (15 terms) must stay below 127.
-    2 * edge.max(bits(s)) + value + 7 < 127
+    2 * edge.max(bits(s)) + value + 5 < 127
 }
 
 /// `round(num / den)` half up, `den > 0`, as Q16.16 raw bits if it fits.
@@ -203,16 +214,18 @@ pub(crate) fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
     i32::try_from(q).ok()
 }
 
-/// The numerators of A..F: `sum_i I_i (2 e_i^2 - S e_i) + 4 sum I_ij e_i e_j`.
+/// The numerators of A..F: `sum_i I_i (2 e_i^2 - S e_i) + 4 sum I_ij e_i e_j`,
+/// computed as the equal `S sum_i I_i e_i + 2 sum_{i<j} M_ij e_i e_j` with
+/// the midpoint deviations `M_ij = 2 I_ij - I_i - I_j` (expand
+/// `sum_{j != i} e_j = S - e_i` to see it): the same integers with three
+/// products of edge functions instead of six.
 fn six_node_numerators<W: Wide>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
     let mut p: Poly = [0; 6];
+    let m = deviations(nodes);
     for i in 0..3 {
         let ii = i128::from(nodes.vertex[i].to_bits());
-        add_product::<W>(&mut p, 2 * ii, e[i], e[i])?;
-        add_affine::<W>(&mut p, W::mul(-s, ii)?, e[i])?;
-        let j = (i + 1) % 3;
-        let iij = i128::from(nodes.midpoint[i].to_bits());
-        add_product::<W>(&mut p, 4 * iij, e[i], e[j])?;
+        add_affine::<W>(&mut p, W::mul(s, ii)?, e[i])?;
+        add_product::<W>(&mut p, 2 * m[i], e[i], e[(i + 1) % 3])?;
     }
     Some(p)
 }
@@ -348,9 +361,19 @@ mod tests {
                 six_node_numerators::<Checked>(&e, s, &nodes)
             );
         }
-        // Coordinates at the guard band make the bound fail: checked path.
+        // Coordinates at the guard band with node values at the ends of
+        // Q16.16 make the bound fail: the checked path, and a clear error.
         let big = 32767 * 256;
-        let (e, s) = edge_functions(&[p(-big, -big), p(big, -big), p(0, big)], (0, 0));
-        assert!(!numerators_fit(&e, s, &nodes));
+        let t = [p(-big, -big), p(big, -big), p(0, big)];
+        let (e, s) = edge_functions(&t, (0, 0));
+        let extreme = Nodes {
+            vertex: [Intensity::from_bits(i32::MIN); 3],
+            midpoint: [Intensity::from_bits(i32::MAX); 3],
+        };
+        assert!(!numerators_fit(&e, s, &extreme));
+        assert_eq!(
+            Quadric::fit(&t, (0, 0), &extreme),
+            Err(FitError::OutOfRange)
+        );
     }
 }
