@@ -2,29 +2,17 @@
 //! the whole `ShadedTriangle` setup of each mode (raster, depth plane,
 //! surface).
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
-use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
 use quadshade::shade::{ShadedTriangle, ShadingMode};
-use quadshade::vector::{Vec3q, VEC_ONE};
 use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use std::hint::black_box;
 
 fn setup(c: &mut Criterion) {
-    let m = Material::new(0.1, 0.6, 0.3, 40.0, [255; 3]).unwrap();
-    let l = Lighting::new(
-        Vec3q([VEC_ONE / 2, VEC_ONE / 2, VEC_ONE]),
-        ReflectionModel::Blinn,
-        m,
-    )
-    .unwrap();
-    let unit = |v: [f32; 3]| Vec3q::from_f32(v).unwrap().normalised().unwrap();
-    let normal = [
-        unit([-0.4, -0.3, 0.8]),
-        unit([0.5, -0.2, 0.8]),
-        unit([0.1, 0.6, 0.8]),
-    ];
+    let (l, normal) = common::lit_normals();
     // A typical mesh triangle: about 12 px across.
     let position = [
         SubpixelPoint::new(1000, 900),

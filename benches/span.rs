@@ -4,13 +4,14 @@
 //! Phong. Throughput is in pixels, so criterion's time per element is the
 //! time per pixel.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::light::Lighting;
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
 use quadshade::shade::{ShadedTriangle, ShadingMode};
 use quadshade::span::{fill_linear, MAX_K};
-use quadshade::vector::{Vec3q, VEC_ONE};
 use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use quadshade_harness::baseline::phong_f32_span;
 use std::hint::black_box;
@@ -19,19 +20,7 @@ const LENGTHS: [usize; 3] = [16, 64, 256];
 
 /// A lit triangle 300 px wide, so every span length fits one row.
 fn triangle() -> (TriangleNodes, [Intensity; 3], Lighting) {
-    let m = Material::new(0.1, 0.6, 0.3, 40.0, [255; 3]).unwrap();
-    let l = Lighting::new(
-        Vec3q([VEC_ONE / 2, VEC_ONE / 2, VEC_ONE]),
-        ReflectionModel::Blinn,
-        m,
-    )
-    .unwrap();
-    let unit = |v: [f32; 3]| Vec3q::from_f32(v).unwrap().normalised().unwrap();
-    let normal = [
-        unit([-0.4, -0.3, 0.8]),
-        unit([0.5, -0.2, 0.8]),
-        unit([0.1, 0.6, 0.8]),
-    ];
+    let (l, normal) = common::lit_normals();
     let nodes = TriangleNodes {
         position: [
             SubpixelPoint::new(0, 0),

@@ -9,15 +9,8 @@ use quadshade::span::bounds::{method_bound, segment_exponent_for};
 use quadshade::span::MAX_K;
 use quadshade::{fill_span, Intensity, Quadric, SpanMethod, SpanPath};
 
-fn exact(q: &Quadric, u: i32, v: i32) -> i128 {
-    let (u, v) = (i128::from(u), i128::from(v));
-    i128::from(q.a) * u * u
-        + i128::from(q.b) * v * v
-        + i128::from(q.c) * u * v
-        + i128::from(q.d) * u
-        + i128::from(q.e) * v
-        + i128::from(q.f)
-}
+mod common;
+use common::exact;
 
 fn methods() -> Vec<SpanMethod> {
     let mut m = SpanMethod::FIXED.to_vec();

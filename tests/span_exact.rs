@@ -6,16 +6,8 @@ use quadshade::alu::Wrapping;
 use quadshade::span::{Jump, MAX_K};
 use quadshade::{fill_span, Intensity, Quadric, SpanMethod, SpanPath};
 
-/// The model: formula (2) on the quantised coefficients, in `i128`.
-fn model(q: &Quadric, u: i32, v: i32) -> i128 {
-    let (u, v) = (i128::from(u), i128::from(v));
-    i128::from(q.a) * u * u
-        + i128::from(q.b) * v * v
-        + i128::from(q.c) * u * v
-        + i128::from(q.d) * u
-        + i128::from(q.e) * v
-        + i128::from(q.f)
-}
+mod common;
+use common::exact as model;
 
 fn all_methods() -> Vec<SpanMethod> {
     let mut m = SpanMethod::FIXED.to_vec();

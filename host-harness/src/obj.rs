@@ -44,21 +44,49 @@ impl fmt::Display for ParseError {
 
 impl std::error::Error for ParseError {}
 
-fn vec3(parts: &[&str], what: &str) -> Result<[f32; 3], String> {
-    if parts.len() < 3 {
-        return Err(format!("{what} needs 3 numbers, found {}", parts.len()));
+/// A float type the readers parse.
+pub(crate) trait Float: std::str::FromStr + Copy + Default {
+    fn is_finite_value(self) -> bool;
+}
+
+impl Float for f32 {
+    fn is_finite_value(self) -> bool {
+        self.is_finite()
     }
-    let mut v = [0f32; 3];
-    for (o, p) in v.iter_mut().zip(parts) {
-        let x: f32 = p
+}
+
+impl Float for f64 {
+    fn is_finite_value(self) -> bool {
+        self.is_finite()
+    }
+}
+
+/// The first `N` fields of a line as finite numbers, each parsed straight
+/// into `T` (no double rounding); with `exact`, the line must have exactly
+/// `N`.
+pub(crate) fn numbers<T: Float, const N: usize>(
+    parts: &[&str],
+    what: &str,
+    exact: bool,
+) -> Result<[T; N], String> {
+    if parts.len() < N || (exact && parts.len() != N) {
+        return Err(format!("{what} needs {N} numbers, found {}", parts.len()));
+    }
+    let mut out = [T::default(); N];
+    for (o, p) in out.iter_mut().zip(parts) {
+        let x: T = p
             .parse()
             .map_err(|_| format!("{what}: '{p}' is not a number"))?;
-        if !x.is_finite() {
+        if !x.is_finite_value() {
             return Err(format!("{what}: '{p}' is not finite"));
         }
         *o = x;
     }
-    Ok(v)
+    Ok(out)
+}
+
+fn vec3(parts: &[&str], what: &str) -> Result<[f32; 3], String> {
+    numbers::<f32, 3>(parts, what, false)
 }
 
 fn index(token: &str, count: usize, what: &str) -> Result<usize, String> {

@@ -13,7 +13,7 @@
 //! and `material` apply to the triangles after them; all three must come
 //! before the first `tri`.
 
-use crate::obj::ParseError;
+use crate::obj::{numbers, ParseError};
 use crate::reference::{normalise, Lighting, Model, ScreenTri};
 
 /// A parsed tri file.
@@ -23,23 +23,6 @@ pub struct TriFile {
     pub lighting: Lighting,
     /// The triangles.
     pub tris: Vec<ScreenTri>,
-}
-
-fn numbers<const N: usize>(parts: &[&str], what: &str) -> Result<[f64; N], String> {
-    if parts.len() != N {
-        return Err(format!("{what} needs {N} numbers, found {}", parts.len()));
-    }
-    let mut out = [0.0; N];
-    for (o, p) in out.iter_mut().zip(parts) {
-        let x: f64 = p
-            .parse()
-            .map_err(|_| format!("{what}: '{p}' is not a number"))?;
-        if !x.is_finite() {
-            return Err(format!("{what}: '{p}' is not finite"));
-        }
-        *o = x;
-    }
-    Ok(out)
 }
 
 fn unit(v: [f64; 3], what: &str) -> Result<[f64; 3], String> {
@@ -73,7 +56,10 @@ pub fn parse(text: &str, file: &str) -> Result<TriFile, ParseError> {
         };
         match tag {
             "light" => {
-                light = Some(unit(numbers::<3>(rest, "light").map_err(at)?, "light").map_err(at)?)
+                light = Some(
+                    unit(numbers::<f64, 3>(rest, "light", true).map_err(at)?, "light")
+                        .map_err(at)?,
+                )
             }
             "model" => {
                 model = Some(match rest {
@@ -88,7 +74,7 @@ pub fn parse(text: &str, file: &str) -> Result<TriFile, ParseError> {
                 });
             }
             "material" => {
-                let m = numbers::<4>(rest, "material").map_err(at)?;
+                let m = numbers::<f64, 4>(rest, "material", true).map_err(at)?;
                 if m[..3].iter().any(|k| !(0.0..=1.0).contains(k)) {
                     return Err(at("material: ka, kd, ks must be in [0, 1]".to_string()));
                 }
@@ -98,7 +84,7 @@ pub fn parse(text: &str, file: &str) -> Result<TriFile, ParseError> {
                 material = Some(m);
             }
             "tri" => {
-                let v = numbers::<15>(rest, "tri").map_err(at)?;
+                let v = numbers::<f64, 15>(rest, "tri", true).map_err(at)?;
                 let mut t = ScreenTri {
                     p: [[0.0; 2]; 3],
                     n: [[0.0; 3]; 3],
