@@ -118,6 +118,7 @@ fn exact_quadric_methods_agree_pixel_for_pixel() {
     );
     for method in SpanMethod::FIXED
         .into_iter()
+        .filter(|m| m.is_exact())
         .chain([SpanMethod::Bisection { k: 4 }])
     {
         let (img, _) = render_frame(&frame, ShadingMode::Quadric(method), &ProbeMap, 32);

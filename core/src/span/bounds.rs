@@ -32,6 +32,10 @@ pub fn method_bound(method: SpanMethod, a: i32) -> i64 {
         SpanMethod::Segments { k } if k > 0 => {
             (i64::from(a).abs() << (2 * u32::from(k))).div_euclid(4) + 1
         }
+        SpanMethod::SegmentsAuto => {
+            let k = segment_exponent_for(a, super::AUTO_SEGMENT_BUDGET);
+            method_bound(SpanMethod::Segments { k: k as u8 }, a)
+        }
         _ => 0,
     }
 }

@@ -63,12 +63,20 @@ pub enum SpanMethod {
         /// Segment exponent, `0..=MAX_K`.
         k: u8,
     },
+    /// Segments whose exponent each span picks from the bound
+    /// ([`bounds::segment_exponent_for`]) so that the linear inside stays
+    /// within [`AUTO_SEGMENT_BUDGET`] (1/16 LSB) of the exact quadric: the
+    /// longest segments the budget allows.
+    SegmentsAuto,
     /// 2^k-pixel segments by the jump formula, recursive midpoints inside.
     Bisection {
         /// Segment exponent, `0..=MAX_K`.
         k: u8,
     },
 }
+
+/// The error budget of [`SpanMethod::SegmentsAuto`], raw: 1/16 LSB.
+pub const AUTO_SEGMENT_BUDGET: i64 = 1 << 12;
 
 /// Which path a span took.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,8 +95,8 @@ pub enum SpanError {
 }
 
 impl SpanMethod {
-    /// The methods without a parameter, in the paper's order.
-    pub const FIXED: [SpanMethod; 8] = [
+    /// The methods without a parameter: the paper's order, then ours.
+    pub const FIXED: [SpanMethod; 9] = [
         SpanMethod::Direct,
         SpanMethod::Horner,
         SpanMethod::FirstDifference,
@@ -97,6 +105,7 @@ impl SpanMethod {
         SpanMethod::Cubic,
         SpanMethod::CubicShift,
         SpanMethod::ForwardDifference,
+        SpanMethod::SegmentsAuto,
     ];
 
     /// True for the methods that give exactly the bits of formula (2).
@@ -104,6 +113,7 @@ impl SpanMethod {
     pub const fn is_exact(self) -> bool {
         // Segments of one pixel have no inside to interpolate.
         !matches!(self, SpanMethod::Segments { k } if k > 0)
+            && !matches!(self, SpanMethod::SegmentsAuto)
     }
 
     /// True for the methods with no multiply in their per-pixel loop.
@@ -138,6 +148,7 @@ impl SpanMethod {
     pub const fn segment_exponent(self) -> Option<u32> {
         match self {
             SpanMethod::Segments { k } | SpanMethod::Bisection { k } => Some(k as u32),
+            SpanMethod::SegmentsAuto => Some(MAX_K),
             _ => None,
         }
     }
@@ -180,6 +191,7 @@ impl SpanMethod {
             SpanMethod::Cubic => "cubic",
             SpanMethod::CubicShift => "cubic-shift",
             SpanMethod::ForwardDifference => "forward-diff",
+            SpanMethod::SegmentsAuto => "segments-auto",
             _ => return None,
         })
     }
@@ -252,6 +264,10 @@ pub fn run_method<A: Alu>(
         SpanMethod::CubicShift => recurrence::fill_cubic_shift(alu, q, u0, v, out),
         SpanMethod::ForwardDifference => recurrence::fill_forward_difference(alu, q, u0, v, out),
         SpanMethod::Segments { k } => segment::fill_segments(alu, q, u0, v, u32::from(k), out),
+        SpanMethod::SegmentsAuto => {
+            let k = bounds::segment_exponent_for(q.a, AUTO_SEGMENT_BUDGET);
+            segment::fill_segments(alu, q, u0, v, k, out);
+        }
         SpanMethod::Bisection { k } => segment::fill_bisection(alu, q, u0, v, u32::from(k), out),
     }
 }
