@@ -20,5 +20,6 @@ pub mod render;
 pub mod report;
 pub mod scenes;
 pub mod stability;
+pub mod stress;
 pub mod tri_render;
 pub mod trifile;

@@ -206,7 +206,8 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             bar.finish_and_clear();
             let curves = report::stability_curves();
-            report::write(&out, &results, &curves, &opts.ks)?;
+            let stress = quadshade_harness::stress::all()?;
+            report::write(&out, &results, &curves, &stress, &opts.ks)?;
             for (r, _) in &results {
                 println!("{}", report::summary(r));
             }

@@ -13,6 +13,7 @@ use crate::render::Probe;
 use crate::render::{prepare, render_frame, render_strips, HostStorage, ProbeMap};
 use crate::scenes::Scene;
 use crate::stability::{self, Curve};
+use crate::stress::Outcome;
 use embedded_graphics::pixelcolor::{Rgb565, Rgb888, RgbColor};
 use quadshade::shade::ShadingMode;
 use quadshade::span::SpanMethod;
@@ -312,12 +313,13 @@ pub fn write(
     dir: &Path,
     scenes: &[(SceneResult, Pictures)],
     curves: &[Curve],
+    stress: &[Outcome],
     ks: &[u8],
 ) -> Result<(), String> {
     let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
     std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
     let metrics: Vec<&SceneResult> = scenes.iter().map(|(r, _)| r).collect();
-    let json = serde_json::json!({ "scenes": metrics, "stability": curves });
+    let json = serde_json::json!({ "scenes": metrics, "stability": curves, "stress": stress });
     let path = dir.join("metrics.json");
     std::fs::write(
         &path,
@@ -395,6 +397,36 @@ pub fn write(
             c.method, c.seeds, at(16), at(256), at(4096),
             c.crosses_half_lsb.map_or("never (to 4096)".into(), |n| format!("{n} px"))
         );
+    }
+    html += "</table><h2>Where methods fail</h2><p>Screen-space stress cases (64x64, the render --tris path): the \
+             largest |8-bit output &minus; 255 &middot; f64 Phong| in LSB.</p><table><tr><th>case</th>";
+    let mut methods: Vec<&str> = Vec::new();
+    for o in stress {
+        if !methods.contains(&o.method.as_str()) {
+            methods.push(&o.method);
+        }
+    }
+    for m in &methods {
+        let _ = write!(html, "<th>{m}</th>");
+    }
+    html += "<th>coverage mismatch</th></tr>";
+    let mut cases: Vec<&str> = stress.iter().map(|o| o.case.as_str()).collect();
+    cases.dedup();
+    for c in cases {
+        let _ = write!(html, "<tr><td>{}</td>", escape(c));
+        for m in &methods {
+            let e = stress
+                .iter()
+                .find(|o| o.case == c && o.method == *m)
+                .map_or(f64::NAN, |o| o.max_err);
+            let _ = write!(html, "<td>{e:.2}</td>");
+        }
+        let mismatch: usize = stress
+            .iter()
+            .filter(|o| o.case == c)
+            .map(|o| o.coverage_mismatch)
+            .sum();
+        let _ = write!(html, "<td>{mismatch}</td></tr>");
     }
     html += "</table><h2>Operation counts (n = 16)</h2><pre>";
     html += &escape(&ops::render_text(&ops::table(16), 16));
