@@ -3,6 +3,7 @@
 //! and the segment methods against their exponent k.
 
 use crate::stability::Curve;
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::element::{Drawable, PointCollection};
 use plotters::prelude::*;
 
@@ -260,24 +261,22 @@ pub fn segments(title: &str, points: &[SegmentPoint]) -> String {
                 else {
                     continue;
                 };
-                chart
-                    .configure_mesh()
-                    .x_desc("k (segments of 2^k px)")
-                    .y_desc(label)
-                    .draw()
-                    .ok();
-                draw_pair(&mut chart, series(seg, PALETTE[0]), series(bis, PALETTE[1]));
+                draw_pair(
+                    &mut chart,
+                    label,
+                    series(seg, PALETTE[0]),
+                    series(bis, PALETTE[1]),
+                );
             } else {
                 let Ok(mut chart) = cb.build_cartesian_2d(0.0..k_max, 0.0..y_max) else {
                     continue;
                 };
-                chart
-                    .configure_mesh()
-                    .x_desc("k (segments of 2^k px)")
-                    .y_desc(label)
-                    .draw()
-                    .ok();
-                draw_pair(&mut chart, series(seg, PALETTE[0]), series(bis, PALETTE[1]));
+                draw_pair(
+                    &mut chart,
+                    label,
+                    series(seg, PALETTE[0]),
+                    series(bis, PALETTE[1]),
+                );
             }
         }
         root.present().ok();
@@ -285,14 +284,26 @@ pub fn segments(title: &str, points: &[SegmentPoint]) -> String {
     svg
 }
 
-fn draw_pair<'a, DB, CT, S>(chart: &mut ChartContext<'a, DB, CT>, seg: S, bis: S)
-where
+/// The axes, the two series of the segment chart and their legend.
+fn draw_pair<'a, DB, X, Y, S>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    y_label: &str,
+    seg: S,
+    bis: S,
+) where
     DB: DrawingBackend + 'a,
-    CT: CoordTranslate,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
     S: IntoIterator,
     S::Item: Drawable<DB>,
-    for<'b> &'b S::Item: PointCollection<'b, CT::From>,
+    for<'b> &'b S::Item: PointCollection<'b, (f64, f64)>,
 {
+    chart
+        .configure_mesh()
+        .x_desc("k (segments of 2^k px)")
+        .y_desc(y_label)
+        .draw()
+        .ok();
     if let Ok(s) = chart.draw_series(seg) {
         s.label("segments-k")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], PALETTE[0]));

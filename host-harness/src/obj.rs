@@ -44,6 +44,30 @@ impl fmt::Display for ParseError {
 
 impl std::error::Error for ParseError {}
 
+impl ParseError {
+    /// An error at line `line` (1-based; 0 for the file as a whole).
+    #[must_use]
+    pub fn at(file: &str, line: usize, message: String) -> ParseError {
+        ParseError {
+            file: file.to_string(),
+            line,
+            message,
+        }
+    }
+}
+
+/// The statements of a line-oriented text file: for every line with
+/// content, its 1-based number, its first word and the rest, with `#`
+/// comments and blank lines dropped. Both readers use it.
+pub(crate) fn statements(text: &str) -> impl Iterator<Item = (usize, &str, Vec<&str>)> {
+    text.lines().enumerate().filter_map(|(n, raw)| {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        let mut parts = line.split_whitespace();
+        let tag = parts.next()?;
+        Some((n + 1, tag, parts.collect()))
+    })
+}
+
 /// A float type the readers parse.
 pub(crate) trait Float: std::str::FromStr + Copy + Default {
     fn is_finite_value(self) -> bool;
@@ -108,16 +132,8 @@ fn index(token: &str, count: usize, what: &str) -> Result<usize, String> {
 /// The first malformed line, with its number.
 pub fn parse(text: &str, file: &str) -> Result<Obj, ParseError> {
     let mut obj = Obj::default();
-    for (n, raw) in text.lines().enumerate() {
-        let at = |message: String| ParseError {
-            file: file.to_string(),
-            line: n + 1,
-            message,
-        };
-        let line = raw.split('#').next().unwrap_or("").trim();
-        let mut parts = line.split_whitespace();
-        let Some(tag) = parts.next() else { continue };
-        let rest: Vec<&str> = parts.collect();
+    for (n, tag, rest) in statements(text) {
+        let at = |message: String| ParseError::at(file, n, message);
         match tag {
             "v" => obj.positions.push(vec3(&rest, "vertex").map_err(at)?),
             "vn" => {
@@ -153,11 +169,7 @@ pub fn parse(text: &str, file: &str) -> Result<Obj, ParseError> {
         }
     }
     if obj.triangles.is_empty() {
-        return Err(ParseError {
-            file: file.to_string(),
-            line: 0,
-            message: "no faces".to_string(),
-        });
+        return Err(ParseError::at(file, 0, "no faces".to_string()));
     }
     Ok(obj)
 }

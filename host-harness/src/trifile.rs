@@ -13,7 +13,7 @@
 //! and `material` apply to the triangles after them; all three must come
 //! before the first `tri`.
 
-use crate::obj::{numbers, ParseError};
+use crate::obj::{numbers, statements, ParseError};
 use crate::reference::{normalise, Lighting, Model, ScreenTri};
 
 /// A parsed tri file.
@@ -43,17 +43,9 @@ fn unit(v: [f64; 3], what: &str) -> Result<[f64; 3], String> {
 pub fn parse(text: &str, file: &str) -> Result<TriFile, ParseError> {
     let (mut light, mut model, mut material) = (None, None, None);
     let mut tris = Vec::new();
-    for (n, raw) in text.lines().enumerate() {
-        let at = |message: String| ParseError {
-            file: file.to_string(),
-            line: n + 1,
-            message,
-        };
-        let line = raw.split('#').next().unwrap_or("").trim();
-        let parts: Vec<&str> = line.split_whitespace().collect();
-        let Some((&tag, rest)) = parts.split_first() else {
-            continue;
-        };
+    for (n, tag, rest) in statements(text) {
+        let at = |message: String| ParseError::at(file, n, message);
+        let rest = rest.as_slice();
         match tag {
             "light" => {
                 light = Some(
@@ -103,11 +95,11 @@ pub fn parse(text: &str, file: &str) -> Result<TriFile, ParseError> {
         }
     }
     let (Some(light), Some(model), Some(m)) = (light, model, material) else {
-        return Err(ParseError {
-            file: file.to_string(),
-            line: 0,
-            message: "needs light, model and material lines".to_string(),
-        });
+        return Err(ParseError::at(
+            file,
+            0,
+            "needs light, model and material lines".to_string(),
+        ));
     };
     Ok(TriFile {
         lighting: Lighting {
