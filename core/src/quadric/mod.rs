@@ -29,6 +29,7 @@ pub use plane::Plane;
 
 use crate::intensity::Intensity;
 use crate::point::{SubpixelPoint, SUBPIXEL_ONE};
+use crate::raster::MAX_FINE_BITS;
 
 /// Why a triangle has no quadric.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,17 +83,21 @@ pub(crate) struct Affine {
 type Poly = [i128; 6];
 
 /// The three edge functions of a triangle in local pixel coordinates, and
-/// their sum `S`.
-pub(crate) fn edge_functions(v: &[SubpixelPoint; 3], origin: (i32, i32)) -> ([Affine; 3], i128) {
-    let sx = i128::from(origin.0) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
-    let sy = i128::from(origin.1) * i128::from(SUBPIXEL_ONE) + i128::from(SUBPIXEL_ONE / 2);
-    let one = i128::from(SUBPIXEL_ONE);
+/// their sum `S`; `v` in units of `1 / (256 * 2^fine)` px.
+pub(crate) fn edge_functions(
+    v: &[SubpixelPoint; 3],
+    fine: u32,
+    origin: (i32, i32),
+) -> ([Affine; 3], i128) {
+    let one = i128::from(SUBPIXEL_ONE) << fine.min(MAX_FINE_BITS);
+    let sx = i128::from(origin.0) * one + one / 2;
+    let sy = i128::from(origin.1) * one + one / 2;
     let mut e = [Affine { a: 0, b: 0, c: 0 }; 3];
     for (i, ei) in e.iter_mut().enumerate() {
         let pj = v[(i + 1) % 3];
         let pk = v[(i + 2) % 3];
         let (dx, dy) = (i128::from(pk.x - pj.x), i128::from(pk.y - pj.y));
-        // e_i(p) = (pk - pj) x (p - pj), one pixel step is SUBPIXEL_ONE units.
+        // e_i(p) = (pk - pj) x (p - pj), one pixel step is `one` units.
         *ei = Affine {
             a: -dy * one,
             b: dx * one,
@@ -267,7 +272,21 @@ impl Quadric {
         origin: (i32, i32),
         nodes: &Nodes,
     ) -> Result<Quadric, FitError> {
-        let (e, s) = edge_functions(v, origin);
+        Quadric::fit_fine(v, 0, origin, nodes)
+    }
+
+    /// [`Quadric::fit`] for vertices in units of `1 / (256 * 2^fine)` px
+    /// (the pieces of [`crate::subdivide`]).
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`].
+    pub fn fit_fine(
+        v: &[SubpixelPoint; 3],
+        fine: u32,
+        origin: (i32, i32),
+        nodes: &Nodes,
+    ) -> Result<Quadric, FitError> {
+        let (e, s) = edge_functions(v, fine, origin);
         if s == 0 {
             return Err(FitError::ZeroArea);
         }
@@ -291,7 +310,21 @@ impl Quadric {
         origin: (i32, i32),
         vertex: &[Intensity; 3],
     ) -> Result<Quadric, FitError> {
-        let p = Plane::fit(v, origin, vertex.map(Intensity::to_bits))?;
+        Quadric::fit_linear_fine(v, 0, origin, vertex)
+    }
+
+    /// [`Quadric::fit_linear`] for vertices in units of
+    /// `1 / (256 * 2^fine)` px.
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`].
+    pub fn fit_linear_fine(
+        v: &[SubpixelPoint; 3],
+        fine: u32,
+        origin: (i32, i32),
+        vertex: &[Intensity; 3],
+    ) -> Result<Quadric, FitError> {
+        let p = Plane::fit_fine(v, fine, origin, vertex.map(Intensity::to_bits))?;
         Ok(Quadric {
             d: p.d,
             e: p.e,
@@ -354,7 +387,7 @@ mod tests {
             [p(-800_000, 5), p(1_000_000, 700_000), p(3, -900_000)],
             [p(0, 0), p(256, 1), p(3, 255)],
         ] {
-            let (e, s) = edge_functions(&t, (7, 3));
+            let (e, s) = edge_functions(&t, 0, (7, 3));
             assert!(numerators_fit(&e, s, &nodes));
             assert_eq!(
                 six_node_numerators::<Proven>(&e, s, &nodes),
@@ -365,7 +398,7 @@ mod tests {
         // Q16.16 make the bound fail: the checked path, and a clear error.
         let big = 32767 * 256;
         let t = [p(-big, -big), p(big, -big), p(0, big)];
-        let (e, s) = edge_functions(&t, (0, 0));
+        let (e, s) = edge_functions(&t, 0, (0, 0));
         let extreme = Nodes {
             vertex: [Intensity::from_bits(i32::MIN); 3],
             midpoint: [Intensity::from_bits(i32::MAX); 3],

@@ -30,7 +30,20 @@ impl Plane {
         origin: (i32, i32),
         values: [i32; 3],
     ) -> Result<Plane, FitError> {
-        let (e, s) = edge_functions(v, origin);
+        Plane::fit_fine(v, 0, origin, values)
+    }
+
+    /// [`Plane::fit`] for vertices in units of `1 / (256 * 2^fine)` px.
+    ///
+    /// # Errors
+    /// As [`Plane::fit`].
+    pub fn fit_fine(
+        v: &[SubpixelPoint; 3],
+        fine: u32,
+        origin: (i32, i32),
+        values: [i32; 3],
+    ) -> Result<Plane, FitError> {
+        let (e, s) = edge_functions(v, fine, origin);
         if s == 0 {
             return Err(FitError::ZeroArea);
         }

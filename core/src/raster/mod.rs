@@ -56,6 +56,8 @@ struct Edge {
 #[derive(Clone, Copy, Debug)]
 pub struct Setup {
     edges: [Edge; 3],
+    /// Extra sub-pixel bits of the coordinates.
+    fine: u32,
     /// First and last candidate column, inside the target.
     pub x_first: i32,
     /// Last candidate column.
@@ -64,7 +66,7 @@ pub struct Setup {
     pub y_first: i32,
     /// Last candidate row.
     pub y_last: i32,
-    /// Twice the signed area in sub-pixel units squared (negative for a
+    /// Twice the signed area in (fine) sub-pixel units squared (negative for a
     /// triangle that appears counter-clockwise on screen).
     pub area2: i64,
 }
@@ -74,10 +76,15 @@ fn floor_div(a: i64, b: i64) -> i64 {
     a.div_euclid(b)
 }
 
-/// First and last pixel whose centre lies in `[lo, hi]` sub-pixel units.
-fn centre_range(lo: i32, hi: i32) -> (i64, i64) {
-    let half = i64::from(SUBPIXEL_ONE / 2);
-    let one = i64::from(SUBPIXEL_ONE);
+/// Extra sub-pixel bits a [`Setup::new_fine`] accepts: pieces of a
+/// triangle split at its edge midpoints three times over lie on a grid of
+/// `1 / (256 * 2^3)` px. Coordinates within the guard band then need 26
+/// bits, edge function terms 56: still `i64`.
+pub const MAX_FINE_BITS: u32 = 3;
+
+/// First and last pixel whose centre lies in `[lo, hi]` units of `one`.
+fn centre_range(lo: i32, hi: i32, one: i64) -> (i64, i64) {
+    let half = one / 2;
     let first = -floor_div(-(i64::from(lo) - half), one);
     let last = floor_div(i64::from(hi) - half, one);
     (first, last)
@@ -94,6 +101,27 @@ impl Setup {
         height: u32,
         cull: Cull,
     ) -> Result<Setup, Reject> {
+        Setup::new_fine(v, 0, width, height, cull)
+    }
+
+    /// Sets up `v` given in units of `1 / (256 * 2^fine)` px, `fine` at most
+    /// [`MAX_FINE_BITS`] (larger values are treated as that). The coverage
+    /// is the same function of the true positions at every `fine`: a
+    /// triangle scaled up by `2^fine` covers what it covered before, and
+    /// pieces whose corners are exact edge midpoints cover exactly what the
+    /// whole did (see [`crate::subdivide`]).
+    ///
+    /// # Errors
+    /// [`Reject`] says why the triangle has no pixels.
+    pub fn new_fine(
+        v: &[SubpixelPoint; 3],
+        fine: u32,
+        width: u32,
+        height: u32,
+        cull: Cull,
+    ) -> Result<Setup, Reject> {
+        let fine = fine.min(MAX_FINE_BITS);
+        let one = i64::from(SUBPIXEL_ONE) << fine;
         let p = v.map(|p| (i64::from(p.x), i64::from(p.y)));
         let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
         if area2 == 0 {
@@ -103,8 +131,8 @@ impl Setup {
             return Err(Reject::BackFacing);
         }
         let (xs, ys) = (v.map(|p| p.x), v.map(|p| p.y));
-        let (x_first, x_last) = centre_range(min3(xs), max3(xs));
-        let (y_first, y_last) = centre_range(min3(ys), max3(ys));
+        let (x_first, x_last) = centre_range(min3(xs), max3(xs), one);
+        let (y_first, y_last) = centre_range(min3(ys), max3(ys), one);
         let w = i64::from(width.min(MAX_TARGET));
         let h = i64::from(height.min(MAX_TARGET));
         let (x_first, x_last) = (x_first.max(0), x_last.min(w - 1));
@@ -127,6 +155,7 @@ impl Setup {
         });
         Ok(Setup {
             edges,
+            fine,
             x_first: x_first as i32,
             x_last: x_last as i32,
             y_first: y_first as i32,
@@ -141,13 +170,13 @@ impl Setup {
         if py < self.y_first || py > self.y_last {
             return None;
         }
-        let one = i64::from(SUBPIXEL_ONE);
+        let one = i64::from(SUBPIXEL_ONE) << self.fine;
         let yc = i64::from(py) * one + one / 2;
         let (mut lo, mut hi) = (i64::from(self.x_first), i64::from(self.x_last));
         for e in &self.edges {
             // E(px) = k - dy * 256 * px, k = dx (yc - ay) - dy (128 - ax) + bias.
             let k = e.dx * (yc - e.ay) - e.dy * (one / 2 - e.ax) + e.bias;
-            let step = e.dy << SUBPIXEL_BITS;
+            let step = e.dy << (SUBPIXEL_BITS + self.fine);
             match step.signum() {
                 0 if k < 0 => return None,
                 0 => {}
