@@ -40,6 +40,7 @@ fn render(
     let storage = FrameStorage {
         vertices: &mut vertices,
         midpoints: &mut [],
+        choices: &mut [],
     };
     let frame = Frame::prepare(
         mesh,
@@ -143,6 +144,7 @@ fn bad_meshes_and_lights_are_errors() {
         let storage = FrameStorage {
             vertices: &mut v,
             midpoints: &mut [],
+            choices: &mut [],
         };
         let r = Frame::prepare(
             mesh,
@@ -158,6 +160,7 @@ fn bad_meshes_and_lights_are_errors() {
     let storage = FrameStorage {
         vertices: &mut v[..2],
         midpoints: &mut [],
+        choices: &mut [],
     };
     let r = Frame::prepare(
         mesh,
@@ -198,6 +201,7 @@ fn buffers_too_small_are_an_error() {
     let storage = FrameStorage {
         vertices: &mut v,
         midpoints: &mut [],
+        choices: &mut [],
     };
     let frame = Frame::prepare(
         mesh,

@@ -82,9 +82,11 @@ fn main() {
     let material = Material::new(0.1, 0.6, 0.3, 40.0, [255, 170, 60]).expect("valid material");
     let mut vertices = [VertexNode::default(); POSITIONS.len()];
     let mut midpoints = [Intensity::ZERO; 12];
+    let mut choices = [0u8; TRIANGLES.len()];
     let storage = FrameStorage {
         vertices: &mut vertices,
         midpoints: &mut midpoints[..edges],
+        choices: &mut choices,
     };
     let frame = Frame::prepare(
         mesh,

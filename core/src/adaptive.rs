@@ -1,34 +1,43 @@
-//! Adaptive shading: per triangle, the cheapest surface that stays within
-//! an error budget of per-pixel Phong, judged from what the setup already
-//! has plus four extra lightings.
+//! Adaptive shading: per triangle (or piece of one, see
+//! [`crate::subdivide`]), the cheapest surface that stays within an error
+//! budget of per-pixel Phong.
 //!
 //! The estimate samples the true lighting (normal interpolated like Phong,
-//! normalised, formula (1)) at four interior points: the centroid and the
-//! three points where one barycentric weight is 1/2 and the others 1/4.
-//! There the six-node quadric has closed forms in the nodes that need only
-//! adds and shifts, e.g. at `w = (1/2, 1/4, 1/4)`:
-//! `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`; the centroid gives
-//! `I = 4 (I01 + I12 + I20) / 9 - (I0 + I1 + I2) / 9`.
-//! Gouraud's value there is the weighted mean of the vertices.
+//! normalised, formula (1)) at 13 points: the centroid, the three points
+//! with one barycentric weight 1/2, the three at (2/3, 1/6, 1/6), and the
+//! six edge points at 1/4 and 3/4. There the six-node quadric has closed
+//! forms in the nodes with small integer weights, e.g. at
+//! `w = (1/2, 1/4, 1/4)`: `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`;
+//! Gouraud's value is the weighted mean of the vertices.
 //!
 //! The choice, with `e_g` and `e_q` the largest sampled errors of Gouraud
-//! and the quadric and `b` the budget:
-//! - Gouraud when `e_g <= b / 2` (the curvature changes no output LSB that
+//! and the quadric, `b` the budget and `a = (b - 1/2) / 2` the acceptance
+//! ([`acceptance`]: the output's rounding takes 1/2 LSB of the budget, and
+//! half of the rest is kept for what falls between the samples):
+//! - Gouraud when `e_g <= a` (the curvature changes no output LSB that
 //!   the budget cares about; cheapest per pixel and at setup);
-//! - the quadric when `e_q <= b / 2`;
+//! - the quadric when `e_q <= a`;
+//! - a split at the edge midpoints when neither holds, the piece covers at
+//!   least [`SPLIT_MIN_PX`] pixels and the depth allows it: four children
+//!   whose corners are lit already;
 //! - per-pixel Phong otherwise (a highlight or a terminator that no
-//!   quadric follows). Subdividing at the edge midpoints is the better
-//!   middle step and is not built yet.
+//!   quadric follows on a piece too small to be worth splitting).
 //!
-//! The half budget leaves room for what four samples cannot see; it is a
-//! heuristic, not a bound, and the report measures how well it holds.
+//! A piece smaller than [`ESTIMATE_MIN_PX`] pixels is not sampled: its
+//! per-pixel Phong costs fewer lightings than the 13 samples would. It
+//! takes Gouraud when the fit's own numbers prove the quadric within
+//! `a` of the plane everywhere (`|Q - G| = |2 sum M_ij w_i w_j| <=
+//! 2 max |M_ij| / 3` with `M_ij = 2 I_ij - I_i - I_j`, the midpoint
+//! deviations of [`crate::quadric`]) and Phong otherwise.
+//!
+//! The margin leaves room for what the samples cannot see; the estimate
+//! is a heuristic, not a bound, and the report and the stress tests
+//! measure how well it holds.
 
 use crate::intensity::Intensity;
-use crate::light::Lighting;
-use crate::scene::TriangleNodes;
 use crate::vector::Vec3q;
 
-/// What the estimate chose for a triangle.
+/// What the estimate chose for a triangle or a piece of one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Choice {
     /// Linear interpolation suffices.
@@ -37,12 +46,26 @@ pub enum Choice {
     Quadric,
     /// Neither: per-pixel Phong.
     Phong,
+    /// Neither, and the piece is large: split at the edge midpoints.
+    Split,
 }
 
+/// Pieces below this many pixels are not sampled: 13 sampled lightings
+/// and a six-node fit cost about what per-pixel Phong spends on this many
+/// pixels (on the host, about 100 instructions per Phong pixel; the
+/// sweep is in the README).
+pub const ESTIMATE_MIN_PX: i64 = 24;
+
+/// Pieces below this many pixels go to Phong rather than split: a split
+/// lights no new node (they are samples already) but samples four
+/// children (4 x 13 lightings) and fits four surfaces, about what
+/// per-pixel Phong spends on 150 to 250 pixels.
+pub const SPLIT_MIN_PX: i64 = 256;
+
 /// Barycentric sample points, in 1/12 (so every weight is a whole number):
-/// the centroid, the three points with one weight 1/2, the three near the
-/// vertices (2/3, 1/6, 1/6), and the six edge points at 1/4 and 3/4.
-const SAMPLES: [[i64; 3]; 13] = [
+/// the centroid, the three points with one weight 1/2, the three at
+/// (2/3, 1/6, 1/6), the six edge points at 1/4 and 3/4.
+pub const SAMPLES: [[i64; 3]; 13] = [
     [4, 4, 4],
     [6, 3, 3],
     [3, 6, 3],
@@ -57,6 +80,9 @@ const SAMPLES: [[i64; 3]; 13] = [
     [3, 0, 9],
     [9, 0, 3],
 ];
+
+/// The sample weights' denominator.
+pub const SAMPLE_DENOMINATOR: i64 = 12;
 
 /// The quadric (P2) value at barycentric `w / 12` from the six nodes, raw
 /// Q16.16: `sum I_i w_i (2 w_i - 1) + 4 sum I_ij w_i w_j`, exact in `i64`
@@ -79,43 +105,116 @@ fn linear_at(v: &[Intensity; 3], w: [i64; 3]) -> i64 {
         .div_euclid(12)
 }
 
-/// The true lighting at barycentric `w / 12`: the normal interpolated,
-/// normalised and lit.
-fn phong_at(n: &[Vec3q; 3], lighting: &Lighting, w: [i64; 3]) -> i64 {
-    let c = |axis: usize| ((0..3).map(|k| i64::from(n[k].0[axis]) * w[k]).sum::<i64>() / 12) as i32;
-    let normal = Vec3q([c(0), c(1), c(2)])
-        .normalised()
-        .unwrap_or(Vec3q::ZERO);
-    i64::from(lighting.intensity(normal).to_bits())
+/// The normal interpolated like Phong, before normalising:
+/// `sum w_k n_k / 2^shift` for weights summing to at most `2^shift`.
+/// Linear in the weights, so pieces of a triangle interpolate exactly
+/// the whole's normal field. Shifts, no division.
+#[must_use]
+pub fn mix(n: &[Vec3q; 3], w: [i64; 3], shift: u32) -> Vec3q {
+    let c = |axis: usize| {
+        let sum: i64 = (0..3).map(|k| i64::from(n[k].0[axis]) * w[k]).sum();
+        (sum >> shift) as i32
+    };
+    Vec3q([c(0), c(1), c(2)])
 }
 
-/// Chooses the surface of a triangle for the error `budget`.
+/// The unit normal of [`mix`] (any positive weight sum: the length is
+/// normalised away).
 #[must_use]
-pub fn choose(
-    nodes: &TriangleNodes,
-    midpoints: &[Intensity; 3],
-    lighting: &Lighting,
-    budget: Intensity,
-) -> Choice {
-    let half = i64::from(budget.to_bits()) / 2;
-    let (mut e_g, mut e_q) = (0i64, 0i64);
-    for w in SAMPLES {
-        let truth = phong_at(&nodes.normal, lighting, w);
-        e_g = e_g.max((truth - linear_at(&nodes.vertex, w)).abs());
-        e_q = e_q.max((truth - quadric_at(&nodes.vertex, midpoints, w)).abs());
+pub fn blend(n: &[Vec3q; 3], w: [i64; 3], shift: u32) -> Vec3q {
+    mix(n, w, shift).normalised().unwrap_or(Vec3q::ZERO)
+}
+
+/// What a piece offers the choice.
+#[derive(Clone, Copy, Debug)]
+pub struct Candidate {
+    /// Its vertex intensities.
+    pub vertex: [Intensity; 3],
+    /// Its edge midpoint intensities (edges 01, 12, 20).
+    pub midpoint: [Intensity; 3],
+    /// Its area in whole pixels (rounded down).
+    pub area_px: i64,
+    /// Whether a split is still allowed (the depth bound).
+    pub may_split: bool,
+}
+
+/// The fit's own bound on how far the quadric strays from the plane
+/// through the vertices: `2 max |M_ij| / 3`, raw Q16.16, rounded up.
+fn curvature_bound(c: &Candidate) -> i64 {
+    let m = (0..3)
+        .map(|k| {
+            let (a, b) = (c.vertex[k].to_bits(), c.vertex[(k + 1) % 3].to_bits());
+            (2 * i64::from(c.midpoint[k].to_bits()) - i64::from(a) - i64::from(b)).abs()
+        })
+        .max()
+        .unwrap_or(0);
+    (2 * m + 2) / 3
+}
+
+/// The largest sampled error a surface may show, raw Q16.16: half of
+/// what the budget leaves after the output's own rounding (1/2 LSB), the
+/// other half kept for what falls between the samples.
+#[must_use]
+pub const fn acceptance(budget: Intensity) -> i64 {
+    let rest = budget.to_bits() as i64 - (1 << 15);
+    if rest > 0 {
+        rest / 2
+    } else {
+        0
     }
-    if e_g <= half {
+}
+
+/// The choice and the lightings it sampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Estimate {
+    /// What the piece gets.
+    pub choice: Choice,
+    /// The true lighting at each of the sample points (zero where a small
+    /// piece was not sampled). The six edge points at 1/4 and 3/4 and the
+    /// three points with one weight 1/2 are exactly the edge midpoints of
+    /// the four children of a split, so a split lights nothing new.
+    pub samples: [Intensity; 13],
+}
+
+/// Chooses the surface of a piece for the error `budget`; `truth(w)` is
+/// the true lighting at the piece's barycentric `w / 12`.
+#[must_use]
+#[inline(never)]
+pub fn choose(c: &Candidate, budget: Intensity, truth: impl Fn([i64; 3]) -> Intensity) -> Estimate {
+    let accept = acceptance(budget);
+    let mut samples = [Intensity::ZERO; 13];
+    if c.area_px < ESTIMATE_MIN_PX {
+        let choice = if curvature_bound(c) <= accept {
+            Choice::Gouraud
+        } else {
+            Choice::Phong
+        };
+        return Estimate { choice, samples };
+    }
+    let (mut e_g, mut e_q) = (0i64, 0i64);
+    for (w, slot) in SAMPLES.into_iter().zip(&mut samples) {
+        *slot = truth(w);
+        let t = i64::from(slot.to_bits());
+        e_g = e_g.max((t - linear_at(&c.vertex, w)).abs());
+        e_q = e_q.max((t - quadric_at(&c.vertex, &c.midpoint, w)).abs());
+    }
+    let choice = if e_g <= accept {
         Choice::Gouraud
-    } else if e_q <= half {
+    } else if e_q <= accept {
         Choice::Quadric
+    } else if c.may_split && c.area_px >= SPLIT_MIN_PX {
+        Choice::Split
     } else {
         Choice::Phong
-    }
+    };
+    Estimate { choice, samples }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::light::{Lighting, Material, ReflectionModel};
+    use crate::vector::VEC_ONE;
 
     #[test]
     fn the_closed_forms_match_the_formula() {
@@ -128,5 +227,65 @@ mod tests {
         let want = ((4 * (40 + 64 + 24) - (8 + 16 + 32)) << 16) / 9;
         assert_eq!(quadric_at(&v, &m, [4, 4, 4]), i64::from(want));
         assert_eq!(linear_at(&v, [4, 4, 4]), i64::from((56 << 16) / 3));
+    }
+
+    #[test]
+    fn the_curvature_bound_holds_at_every_sample() {
+        let l = |x: i16| Intensity::from_lsb(x);
+        let c = Candidate {
+            vertex: [l(8), l(16), l(32)],
+            midpoint: [l(40), l(14), l(24)],
+            area_px: 100,
+            may_split: false,
+        };
+        let bound = curvature_bound(&c);
+        for w in SAMPLES {
+            let gap = (quadric_at(&c.vertex, &c.midpoint, w) - linear_at(&c.vertex, w)).abs();
+            assert!(gap <= bound, "{w:?}: {gap} > {bound}");
+        }
+        // The centroid of equal deviations reaches the bound.
+        let even = Candidate {
+            midpoint: [l(20), l(20), l(20)],
+            vertex: [l(10); 3],
+            ..c
+        };
+        let centre = quadric_at(&even.vertex, &even.midpoint, [4, 4, 4])
+            - linear_at(&even.vertex, [4, 4, 4]);
+        assert!((curvature_bound(&even) - centre).abs() <= 1);
+    }
+
+    #[test]
+    fn a_highlight_splits_when_large_and_goes_to_phong_when_small() {
+        let lighting = Lighting::new(
+            Vec3q([0, 0, VEC_ONE]),
+            ReflectionModel::Blinn,
+            Material::new(0.1, 0.5, 0.5, 100.0, [255; 3]).unwrap(),
+        )
+        .unwrap();
+        // Normals tilted away from the light: the highlight sits in the
+        // middle, where no vertex or midpoint sees it.
+        let t = VEC_ONE / 3;
+        let n = [[t, 0, VEC_ONE], [-t, t, VEC_ONE], [-t, -t, VEC_ONE]]
+            .map(|c| Vec3q(c).normalised().unwrap());
+        let lit = |w: [i64; 3], s: u32| lighting.intensity(blend(&n, w, s));
+        let c = Candidate {
+            vertex: [0, 1, 2].map(|k| lit([0, 1, 2].map(|j| i64::from(j == k)), 0)),
+            midpoint: [[1, 1, 0], [0, 1, 1], [1, 0, 1]].map(|w| lit(w, 1)),
+            area_px: 10_000,
+            may_split: true,
+        };
+        let truth = |w| lit(w, 4);
+        let budget = Intensity::from_lsb(1);
+        let chosen = |c: &Candidate, b| choose(c, b, truth).choice;
+        assert_eq!(chosen(&c, budget), Choice::Split);
+        let deep = Candidate {
+            may_split: false,
+            ..c
+        };
+        assert_eq!(chosen(&deep, budget), Choice::Phong);
+        let small = Candidate { area_px: 20, ..c };
+        assert_eq!(chosen(&small, budget), Choice::Phong);
+        // A generous budget takes the quadric or the plane.
+        assert_ne!(chosen(&c, Intensity::from_lsb(1000)), Choice::Split);
     }
 }

@@ -35,6 +35,7 @@ pub mod raster;
 pub mod scene;
 pub mod shade;
 pub mod span;
+pub mod subdivide;
 pub mod target;
 pub mod vector;
 

@@ -9,6 +9,7 @@
 //! | [`VertexNode`]           | vertex     | `size_of::<VertexNode>()` (32) |
 //! | midpoint intensities     | edge       | 4                           |
 //! | edge map (`[u32; 3]`)    | triangle   | 12, built once per mesh     |
+//! | adaptive choices (optional) | triangle | 1                         |
 //!
 //! A closed mesh of V vertices has about 3V edges and 2V triangles: about
 //! 32 V + 12 V = 44 V bytes per frame plus 24 V for the edge map, which
@@ -21,6 +22,7 @@ use crate::intensity::Intensity;
 use crate::light::{Lighting, Material, ReflectionModel};
 use crate::point::SubpixelPoint;
 use crate::vector::Vec3q;
+use core::cell::Cell;
 
 /// Why a mesh or a frame was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -145,6 +147,10 @@ pub struct FrameStorage<'s> {
     /// One per edge of the edge map, or empty to light midpoints per
     /// triangle.
     pub midpoints: &'s mut [Intensity],
+    /// One per triangle, or empty: adaptive shading keeps each triangle's
+    /// choice here, so a triangle that spans several strips is estimated
+    /// once per frame instead of once per strip.
+    pub choices: &'s mut [u8],
 }
 
 /// Largest depth value, in whole units.
@@ -157,6 +163,9 @@ pub struct Frame<'m, 's> {
     edge_map: Option<&'m [[u32; 3]]>,
     vertices: &'s [VertexNode],
     midpoints: &'s [Intensity],
+    choices: &'s [Cell<u8>],
+    /// The budget the kept choices were made for.
+    choice_budget: Cell<Option<Intensity>>,
     lighting: Lighting,
     width: u32,
     height: u32,
@@ -190,10 +199,17 @@ impl<'m, 's> Frame<'m, 's> {
         material: Material,
         storage: FrameStorage<'s>,
     ) -> Result<Frame<'m, 's>, SceneError> {
-        let nv = mesh.positions.len();
-        if storage.vertices.len() < nv || edge_map.is_some_and(|m| m.len() < mesh.triangles.len()) {
+        let (nv, nt) = (mesh.positions.len(), mesh.triangles.len());
+        if storage.vertices.len() < nv
+            || edge_map.is_some_and(|m| m.len() < nt)
+            || (!storage.choices.is_empty() && storage.choices.len() < nt)
+        {
             return Err(SceneError::StorageTooSmall);
         }
+        let choices = match storage.choices.len() {
+            0 => &mut [],
+            _ => &mut storage.choices[..nt],
+        };
         let light_q = normalise_f32(camera.direction_to_screen(light))
             .and_then(Vec3q::from_f32)
             .ok_or(SceneError::BadLight)?;
@@ -266,6 +282,8 @@ impl<'m, 's> Frame<'m, 's> {
             edge_map,
             vertices,
             midpoints,
+            choices: Cell::from_mut(choices).as_slice_of_cells(),
+            choice_budget: Cell::new(None),
             lighting,
             width: camera.width(),
             height: camera.height(),
@@ -313,6 +331,21 @@ impl<'m, 's> Frame<'m, 's> {
             normal: nodes.map(|n| n.normal),
             vertex: nodes.map(|n| n.intensity),
         })
+    }
+
+    /// The kept adaptive choices for `budget` (one cell per triangle, 0 for
+    /// not chosen yet), or `None` without storage. Choices made for another
+    /// budget are forgotten first.
+    #[must_use]
+    pub fn choices(&self, budget: Intensity) -> Option<&[Cell<u8>]> {
+        if self.choices.is_empty() {
+            return None;
+        }
+        if self.choice_budget.get() != Some(budget) {
+            self.choices.iter().for_each(|c| c.set(0));
+            self.choice_budget.set(Some(budget));
+        }
+        Some(self.choices)
     }
 
     /// The three midpoint intensities of triangle `t` (edges 01, 12, 20):

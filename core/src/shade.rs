@@ -18,10 +18,12 @@
 use crate::adaptive::{choose, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
+use crate::point::SubpixelPoint;
 use crate::quadric::{Nodes, Plane, Quadric};
 use crate::raster::{Cull, Reject, Setup};
 use crate::scene::TriangleNodes;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
+use crate::subdivide::Piece;
 use crate::vector::Vec3q;
 
 /// Fraction bits dropped from the vertex normals before the per-pixel
@@ -87,6 +89,8 @@ pub struct ShadedTriangle {
     pub raster: Setup,
     origin: (i32, i32),
     depth: Plane,
+    /// The depth plane's origin (the whole triangle's, for a piece).
+    depth_origin: (i32, i32),
     surface: Surface,
     /// What the surface fell back to, if anything.
     pub fallback: Fallback,
@@ -109,15 +113,120 @@ pub struct Row {
     pub path: SpanPath,
 }
 
-fn flat_intensity(n: &TriangleNodes, lighting: &Lighting) -> Intensity {
-    let sum = n.normal[0]
-        .saturating_add(n.normal[1])
-        .saturating_add(n.normal[2]);
+/// What a surface is built from: three corners on a sub-pixel grid, their
+/// unit normals and intensities (a whole triangle, or a piece of one).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Corners {
+    /// Positions in `1 / (256 * 2^fine)` px.
+    pub(crate) position: [SubpixelPoint; 3],
+    /// Extra sub-pixel bits.
+    pub(crate) fine: u32,
+    /// Normals: unit at a triangle's vertices, interpolated (shorter) at
+    /// a piece's; only their directions are used after interpolation.
+    pub(crate) normal: [Vec3q; 3],
+    /// Intensities.
+    pub(crate) vertex: [Intensity; 3],
+}
+
+fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
+    let sum = n[0].saturating_add(n[1]).saturating_add(n[2]);
     lighting.intensity(sum.normalised().unwrap_or(Vec3q::ZERO))
+}
+
+/// The mode a choice of [`crate::adaptive`] shades with. A split that
+/// cannot be carried out (a lone [`ShadedTriangle`]) is shaded by Phong,
+/// the mode that is always within budget.
+pub(crate) const fn chosen_mode(choice: Choice) -> ShadingMode {
+    match choice {
+        Choice::Gouraud => ShadingMode::Gouraud,
+        Choice::Quadric => ShadingMode::Quadric(SpanMethod::ForwardDifference),
+        Choice::Phong | Choice::Split => ShadingMode::Phong,
+    }
+}
+
+/// The surface of `mode` (adaptive already resolved) over `c`, local to
+/// `raster`'s clipped corner.
+fn build_surface(
+    c: &Corners,
+    mids: Option<[Intensity; 3]>,
+    mode: ShadingMode,
+    raster: &Setup,
+    lighting: &Lighting,
+) -> (Surface, Fallback) {
+    let origin = (raster.x_first, raster.y_first);
+    let (v, fine) = (&c.position, c.fine);
+    let (w, h) = (
+        raster.x_last - raster.x_first,
+        raster.y_last - raster.y_first,
+    );
+    let linear = || {
+        Quadric::fit_linear_fine(v, fine, origin, &c.vertex)
+            .ok()
+            .and_then(|q| CheckedQuadric::new(q, w + 1, h))
+    };
+    let constant = || Surface::Constant(flat_intensity(&c.normal, lighting));
+    match mode {
+        ShadingMode::Flat => (constant(), Fallback::None),
+        ShadingMode::Gouraud => match linear() {
+            Some(q) => (Surface::Linear(q), Fallback::None),
+            None => (constant(), Fallback::Constant),
+        },
+        // Adaptive has been resolved by the caller; were it not, Phong is
+        // the mode that is always within budget.
+        ShadingMode::Phong | ShadingMode::Adaptive { .. } => {
+            // Planes of Q4.20 normals: 2^8 more gradient range than Q4.28,
+            // so slivers a fraction of a pixel across still fit in `i32`;
+            // normalising per pixel restores the length, and 2^-20 per
+            // component costs under 0.02 LSB at n = 200.
+            let plane = |k: usize| {
+                Plane::fit_fine(
+                    v,
+                    fine,
+                    origin,
+                    c.normal.map(|n| n.0[k] >> PHONG_PLANE_SHIFT),
+                )
+                .ok()
+            };
+            match (plane(0), plane(1), plane(2)) {
+                (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
+                _ => (constant(), Fallback::Constant),
+            }
+        }
+        ShadingMode::Quadric(method) => {
+            let six = Nodes {
+                vertex: c.vertex,
+                midpoint: mids.unwrap_or_default(),
+            };
+            match Quadric::fit_fine(v, fine, origin, &six) {
+                // + 1: the last segment's end point lies one past the span.
+                Ok(q) => match CheckedQuadric::new(q, w + 1, h) {
+                    Some(c) => (Surface::Checked(c, method), Fallback::None),
+                    None => (Surface::Guarded(q, method), Fallback::None),
+                },
+                Err(_) => match linear() {
+                    Some(q) => (Surface::Linear(q), Fallback::Linear),
+                    None => (constant(), Fallback::Constant),
+                },
+            }
+        }
+    }
+}
+
+/// The depth plane of a whole triangle, local to `origin`.
+pub(crate) fn depth_plane(nodes: &TriangleNodes, origin: (i32, i32)) -> Plane {
+    Plane::fit(&nodes.position, origin, nodes.depth).unwrap_or(Plane {
+        d: 0,
+        e: 0,
+        f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
+    })
 }
 
 impl ShadedTriangle {
     /// Sets up one triangle. `midpoints` is asked only by quadric modes.
+    ///
+    /// In [`ShadingMode::Adaptive`] a lone triangle cannot be split: where
+    /// the estimate asks for a split it is shaded by Phong. To split, go
+    /// through [`crate::subdivide::shade_triangle`], as the renderers do.
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
@@ -131,84 +240,77 @@ impl ShadedTriangle {
     ) -> Result<ShadedTriangle, Reject> {
         let raster = Setup::new(&nodes.position, size.0, size.1, cull)?;
         let origin = (raster.x_first, raster.y_first);
-        let v = &nodes.position;
-        let (w, h) = (
-            raster.x_last - raster.x_first,
-            raster.y_last - raster.y_first,
-        );
-        let depth = Plane::fit(v, origin, nodes.depth).unwrap_or(Plane {
-            d: 0,
-            e: 0,
-            f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
-        });
-        let linear = || {
-            Quadric::fit_linear(v, origin, &nodes.vertex)
-                .ok()
-                .and_then(|q| CheckedQuadric::new(q, w + 1, h))
-        };
-        let constant = || Surface::Constant(flat_intensity(nodes, lighting));
+        let depth = depth_plane(nodes, origin);
         // The midpoints are lit (or looked up) once, and only by the modes
         // that use them.
         let mids =
             matches!(mode, ShadingMode::Quadric(_) | ShadingMode::Adaptive { .. }).then(midpoints);
+        let corners = Corners {
+            position: nodes.position,
+            fine: 0,
+            normal: nodes.normal,
+            vertex: nodes.vertex,
+        };
         let (mode, choice) = match (mode, mids) {
             (ShadingMode::Adaptive { budget }, Some(mids)) => {
-                let choice = choose(nodes, &mids, lighting, budget);
-                let mode = match choice {
-                    Choice::Gouraud => ShadingMode::Gouraud,
-                    Choice::Quadric => ShadingMode::Quadric(SpanMethod::ForwardDifference),
-                    Choice::Phong => ShadingMode::Phong,
-                };
-                (mode, Some(choice))
+                let piece = Piece::whole(&corners, mids);
+                let choice = choose(&piece.candidate(false), budget, |w| {
+                    piece.truth(&nodes.normal, lighting, w)
+                })
+                .choice;
+                (chosen_mode(choice), Some(choice))
             }
             (other, _) => (other, None),
         };
-        let (surface, fallback) = match mode {
-            ShadingMode::Flat => (constant(), Fallback::None),
-            ShadingMode::Gouraud => match linear() {
-                Some(q) => (Surface::Linear(q), Fallback::None),
-                None => (constant(), Fallback::Constant),
-            },
-            // Adaptive has been resolved above; were it not, Phong is the
-            // mode that is always within budget.
-            ShadingMode::Phong | ShadingMode::Adaptive { .. } => {
-                // Planes of Q4.20 normals: 2^8 more gradient range than
-                // Q4.28, so slivers a fraction of a pixel across still fit
-                // in `i32`; normalising per pixel restores the length, and
-                // 2^-20 per component costs under 0.02 LSB at n = 200.
-                let plane = |c: usize| {
-                    Plane::fit(v, origin, nodes.normal.map(|n| n.0[c] >> PHONG_PLANE_SHIFT)).ok()
-                };
-                match (plane(0), plane(1), plane(2)) {
-                    (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
-                    _ => (constant(), Fallback::Constant),
-                }
-            }
-            ShadingMode::Quadric(method) => {
-                let six = Nodes {
-                    vertex: nodes.vertex,
-                    midpoint: mids.unwrap_or_default(),
-                };
-                match Quadric::fit(v, origin, &six) {
-                    // + 1: the last segment's end point lies one past the span.
-                    Ok(q) => match CheckedQuadric::new(q, w + 1, h) {
-                        Some(c) => (Surface::Checked(c, method), Fallback::None),
-                        None => (Surface::Guarded(q, method), Fallback::None),
-                    },
-                    Err(_) => match linear() {
-                        Some(q) => (Surface::Linear(q), Fallback::Linear),
-                        None => (constant(), Fallback::Constant),
-                    },
-                }
-            }
-        };
+        let (surface, fallback) = build_surface(&corners, mids, mode, &raster, lighting);
         Ok(ShadedTriangle {
             raster,
             origin,
             depth,
+            depth_origin: origin,
             surface,
             fallback,
             choice,
+        })
+    }
+
+    /// Sets up one piece of a split triangle with the surface `choice`
+    /// (not [`Choice::Split`]); depth comes from the whole triangle's plane
+    /// `depth` local to `depth_origin`, so a split changes no depth bit.
+    ///
+    /// # Errors
+    /// [`Reject`] when the piece has no pixels in the target.
+    pub(crate) fn piece(
+        piece: &Piece,
+        normal: &[Vec3q; 3],
+        choice: Choice,
+        (depth, depth_origin): (Plane, (i32, i32)),
+        lighting: &Lighting,
+        size: (u32, u32),
+    ) -> Result<ShadedTriangle, Reject> {
+        // The whole triangle passed the cull; its pieces share its winding.
+        let raster = Setup::new_fine(&piece.position, piece.level, size.0, size.1, Cull::None)?;
+        let corners = Corners {
+            position: piece.position,
+            fine: piece.level,
+            normal: piece.normals(normal),
+            vertex: piece.vertex,
+        };
+        let (surface, fallback) = build_surface(
+            &corners,
+            Some(piece.midpoint),
+            chosen_mode(choice),
+            &raster,
+            lighting,
+        );
+        Ok(ShadedTriangle {
+            raster,
+            origin: (raster.x_first, raster.y_first),
+            depth,
+            depth_origin,
+            surface,
+            fallback,
+            choice: Some(choice),
         })
     }
 
@@ -234,7 +336,10 @@ impl ShadedTriangle {
         };
         // Local coordinates stay within the target, so the domain holds.
         let path = path.ok()?;
-        let depth = self.depth.value_wide(u0, v).clamp(0, i64::from(i32::MAX)) as i32;
+        let depth = self
+            .depth
+            .value_wide(x0 - self.depth_origin.0, py - self.depth_origin.1)
+            .clamp(0, i64::from(i32::MAX)) as i32;
         Some(Row {
             x: x0,
             len,

@@ -53,6 +53,9 @@ enum Command {
         /// Output PNG.
         #[arg(long)]
         out: PathBuf,
+        /// Rows per strip (scenes and meshes).
+        #[arg(long, default_value_t = 16)]
+        rows: u32,
     },
     /// Compare a firmware run's hashes with the host's, and print its
     /// instruction counts.
@@ -125,6 +128,7 @@ fn run(cli: Cli) -> Result<(), String> {
             method,
             size,
             out,
+            rows,
         } => {
             let mode = methods::parse(&method)?;
             let write_err = |e: image::ImageError| format!("{}: {e}", out.display());
@@ -143,7 +147,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 let frame =
                     render::prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
                 let map = palette(scene.colour, Rgb888::BLACK);
-                let (px, _) = render::render_frame(&frame, mode, &map, 16);
+                let (px, _) = render::render_frame(&frame, mode, &map, rows.max(1));
                 let rgb: Vec<[u8; 3]> = px.iter().map(|c| [c.r(), c.g(), c.b()]).collect();
                 images::rgb(w, h, &rgb).save(&out).map_err(write_err)?;
             }

@@ -32,6 +32,8 @@ pub struct HostStorage {
     pub vertices: Vec<VertexNode>,
     /// Midpoint intensities.
     pub midpoints: Vec<Intensity>,
+    /// Adaptive choices kept across strips.
+    pub choices: Vec<u8>,
 }
 
 impl HostStorage {
@@ -41,6 +43,7 @@ impl HostStorage {
         HostStorage {
             vertices: vec![VertexNode::default(); scene.mesh.positions.len()],
             midpoints: vec![Intensity::ZERO; scene.mesh.edges],
+            choices: vec![0; scene.mesh.triangles.len()],
         }
     }
 }
@@ -64,6 +67,7 @@ pub fn prepare<'s>(
         FrameStorage {
             vertices: &mut storage.vertices,
             midpoints: &mut storage.midpoints,
+            choices: &mut storage.choices,
         },
     )
 }

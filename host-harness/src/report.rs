@@ -38,9 +38,10 @@ pub struct MethodResult {
     pub fallbacks: u32,
     /// Spans that took the guarded path.
     pub guarded_spans: u32,
-    /// Adaptive mode: setups that chose Gouraud, quadric, Phong.
+    /// Adaptive mode: surfaces that chose Gouraud, quadric, Phong, and the
+    /// splits at edge midpoints.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub adaptive_choices: Option<[u32; 3]>,
+    pub adaptive_choices: Option<[u32; 4]>,
     /// The peer: pixels its coverage differs from the core's (its errors
     /// are measured where both cover).
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -9,6 +9,7 @@ use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
 use quadshade::shade::{ShadedTriangle, ShadingMode};
+use quadshade::subdivide::shade_triangle;
 use quadshade::vector::{Vec3q, VEC_ONE};
 use quadshade::{Intensity, SubpixelPoint};
 
@@ -78,20 +79,30 @@ pub fn render(
         let Some((nodes, mid)) = core_nodes(t, &lighting) else {
             continue;
         };
-        let Ok(shaded) =
-            ShadedTriangle::new(&nodes, || mid, &lighting, mode, (width, height), Cull::None)
-        else {
-            continue;
-        };
-        for py in shaded.raster.y_first..=shaded.raster.y_last {
-            if let Some(r) = shaded.shade_row(py, &lighting, &mut row) {
-                let base = (py as u32 * width) as usize + r.x as usize;
-                for (j, &i) in row[..r.len].iter().enumerate() {
-                    pixels[base + j] = Some(i);
-                    owner[base + j] = Some(index);
+        let draw = |shaded: &ShadedTriangle| {
+            for py in shaded.raster.y_first..=shaded.raster.y_last {
+                if let Some(r) = shaded.shade_row(py, &lighting, &mut row) {
+                    let base = (py as u32 * width) as usize + r.x as usize;
+                    for (j, &i) in row[..r.len].iter().enumerate() {
+                        pixels[base + j] = Some(i);
+                        owner[base + j] = Some(index);
+                    }
                 }
             }
-        }
+        };
+        let rows = (0, height as i32 - 1);
+        // A triangle with no pixels draws nothing.
+        let _ = shade_triangle(
+            &nodes,
+            || mid,
+            &lighting,
+            mode,
+            (width, height),
+            Cull::None,
+            rows,
+            None,
+            draw,
+        );
     }
     Ok((pixels, owner))
 }

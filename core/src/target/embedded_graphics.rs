@@ -16,7 +16,7 @@
 //!
 //! // Caller storage: one node per vertex, a strip of 16 x 4 pixels.
 //! let mut vertices = [VertexNode::default(); 3];
-//! let storage = FrameStorage { vertices: &mut vertices, midpoints: &mut [] };
+//! let storage = FrameStorage { vertices: &mut vertices, midpoints: &mut [], choices: &mut [] };
 //! let frame = Frame::prepare(mesh, None, &camera, [0.3, 0.5, 1.0], ReflectionModel::Blinn, material, storage).unwrap();
 //! let (mut colour, mut depth, mut row) = ([Rgb565::BLACK; 64], [0u16; 64], [Intensity::ZERO; 16]);
 //! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, row: &mut row };

@@ -8,11 +8,13 @@
 //! bits do not depend on the strip height: every row is shaded from its
 //! own exact seed.
 
+use crate::adaptive::Choice;
 use crate::intensity::Intensity;
 use crate::raster::Cull;
 use crate::scene::Frame;
 use crate::shade::{Fallback, ShadedTriangle, ShadingMode};
 use crate::span::SpanPath;
+use crate::subdivide::shade_triangle;
 
 /// The caller's buffers for one strip.
 #[derive(Debug)]
@@ -41,7 +43,7 @@ impl<C> StripBuffers<'_, C> {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RenderStats {
     /// Triangle setups that produced a surface (a triangle in k strips
-    /// counts k times).
+    /// counts k times; each piece of a split triangle counts).
     pub setups: u32,
     /// Triangles dropped: invalid vertex, zero area, back face, outside.
     pub rejected: u32,
@@ -53,8 +55,9 @@ pub struct RenderStats {
     pub spans: u32,
     /// Pixels shaded (before the depth test).
     pub pixels: u64,
-    /// Adaptive mode: setups that chose Gouraud, the quadric, Phong.
-    pub adaptive: [u32; 3],
+    /// Adaptive mode: setups that chose Gouraud, the quadric, Phong, and
+    /// the splits (indexed by [`Choice`]).
+    pub adaptive: [u32; 4],
 }
 
 /// Why a frame could not be drawn.
@@ -132,6 +135,10 @@ pub fn render_strip<M: ColourMap>(
     buf.colour[..pixels].fill(palette.background());
     buf.depth[..pixels].fill(u16::MAX);
     let (top, bottom) = (y0 as i32, (y0 + rows) as i32 - 1);
+    let kept = match mode {
+        ShadingMode::Adaptive { budget } => frame.choices(budget),
+        _ => None,
+    };
     for t in 0..frame.mesh().triangles().len() {
         let Some(nodes) = frame.triangle(t) else {
             stats.rejected += 1;
@@ -144,50 +151,52 @@ pub fn render_strip<M: ColourMap>(
         if y_max < top || y_min > bottom {
             continue;
         }
-        let shaded = match ShadedTriangle::new(
+        let mut draw = |shaded: &ShadedTriangle| {
+            stats.setups += 1;
+            if shaded.fallback != Fallback::None {
+                stats.fallbacks += 1;
+            }
+            if let Some(choice) = shaded.choice {
+                stats.adaptive[choice as usize] += 1;
+            }
+            let first = shaded.raster.y_first.max(top);
+            let last = shaded.raster.y_last.min(bottom);
+            for py in first..=last {
+                let Some(row) = shaded.shade_row(py, frame.lighting(), buf.row) else {
+                    continue;
+                };
+                stats.spans += 1;
+                stats.pixels += row.len as u64;
+                if row.path == SpanPath::Guarded {
+                    stats.guarded_spans += 1;
+                }
+                let base = (py - top) as usize * width + row.x as usize;
+                let colour = &mut buf.colour[base..base + row.len];
+                let depth = &mut buf.depth[base..base + row.len];
+                write_span(
+                    (t as u32, row.x as u32, py as u32),
+                    &buf.row[..row.len],
+                    row.depth,
+                    row.depth_step,
+                    palette,
+                    colour,
+                    depth,
+                );
+            }
+        };
+        match shade_triangle(
             &nodes,
             || frame.midpoints(t, &nodes),
             frame.lighting(),
             mode,
             (frame.width(), frame.height()),
             cull,
+            (top, bottom),
+            kept.and_then(|k| k.get(t)),
+            &mut draw,
         ) {
-            Ok(s) => s,
-            Err(_) => {
-                stats.rejected += 1;
-                continue;
-            }
-        };
-        stats.setups += 1;
-        if shaded.fallback != Fallback::None {
-            stats.fallbacks += 1;
-        }
-        if let Some(choice) = shaded.choice {
-            stats.adaptive[choice as usize] += 1;
-        }
-        let first = shaded.raster.y_first.max(top);
-        let last = shaded.raster.y_last.min(bottom);
-        for py in first..=last {
-            let Some(row) = shaded.shade_row(py, frame.lighting(), buf.row) else {
-                continue;
-            };
-            stats.spans += 1;
-            stats.pixels += row.len as u64;
-            if row.path == SpanPath::Guarded {
-                stats.guarded_spans += 1;
-            }
-            let base = (py - top) as usize * width + row.x as usize;
-            let colour = &mut buf.colour[base..base + row.len];
-            let depth = &mut buf.depth[base..base + row.len];
-            write_span(
-                (t as u32, row.x as u32, py as u32),
-                &buf.row[..row.len],
-                row.depth,
-                row.depth_step,
-                palette,
-                colour,
-                depth,
-            );
+            Ok(done) => stats.adaptive[Choice::Split as usize] += done.splits,
+            Err(_) => stats.rejected += 1,
         }
     }
 }
