@@ -13,6 +13,7 @@ struct Board {
     scenes: &'static [&'static str],
     size: (u32, u32),
     strip_rows: u32,
+    ram_bytes: usize,
 }
 
 fn board(target: &str) -> Board {
@@ -22,7 +23,11 @@ fn board(target: &str) -> Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
             scenes: &["icosphere-1", "icosphere-2"],
             size: (128, 128),
-            strip_rows: 8,
+            // 2 rows: 1 KiB of colour and depth, so that icosphere-2's node
+            // cache (7 KiB) and adaptive shading's deepest call chain fit;
+            // the firmware prints the stack it never touched.
+            strip_rows: 2,
+            ram_bytes: 16 << 10,
         }
     } else {
         // MPS2 AN386 (Cortex-M4F): 4 MiB code SRAM, 4 MiB data SRAM.
@@ -31,6 +36,7 @@ fn board(target: &str) -> Board {
             scenes: &["icosphere-2", "icosphere-3", "torus", "bunny"],
             size: (240, 240),
             strip_rows: 16,
+            ram_bytes: 4 << 20,
         }
     }
 }
@@ -52,13 +58,14 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
 
     let mut src = String::new();
-    let (mut max_v, mut max_e) = (0, 0);
+    let (mut max_v, mut max_e, mut max_t) = (0, 0, 0);
     let mut list = String::new();
     for (k, name) in b.scenes.iter().enumerate() {
         let s = scenes::built_in(name).expect("a built-in scene");
         let m = &s.mesh;
         max_v = max_v.max(m.positions.len());
         max_e = max_e.max(m.edges);
+        max_t = max_t.max(m.triangles.len());
         let join = |items: Vec<String>| items.join(", ");
         let _ = writeln!(src, "static POSITIONS_{k}: [[f32; 3]; {}] = [{}];", m.positions.len(), join(m.positions.iter().map(|&p| v3(p)).collect()));
         let _ = writeln!(src, "static NORMALS_{k}: [[f32; 3]; {}] = [{}];", m.normals.len(), join(m.normals.iter().map(|&p| v3(p)).collect()));
@@ -78,6 +85,7 @@ fn main() {
     let _ = writeln!(src, "pub static SCENES: [SceneData; {}] = [\n{list}];", b.scenes.len());
     let _ = writeln!(src, "pub const WIDTH: u32 = {};\npub const HEIGHT: u32 = {};", b.size.0, b.size.1);
     let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {};", b.strip_rows);
-    let _ = writeln!(src, "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};");
+    let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);
+    let _ = writeln!(src, "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};");
     std::fs::write(out.join("scenes.rs"), src).expect("write scenes.rs");
 }

@@ -147,8 +147,42 @@ fn spans() {
     }
 }
 
+/// The word painted over the free stack at start.
+const PAINT: u32 = 0x5EED_F00D;
+
+extern "C" {
+    /// End of .bss and .data (cortex-m-rt): the stack may grow down to it.
+    static __sheap: u32;
+}
+
+/// Paints the free stack between the end of the statics and 256 bytes
+/// below the current stack pointer.
+fn paint_stack() {
+    let bottom = core::ptr::addr_of!(__sheap) as usize;
+    let top = cortex_m::register::msp::read() as usize - 256;
+    let mut p = bottom;
+    while p < top {
+        // SAFETY: [bottom, top) is RAM that no live frame uses yet.
+        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+}
+
+/// Bytes of stack never used since [`paint_stack`]: the painted words
+/// still intact above the end of the statics.
+fn stack_free() -> usize {
+    let bottom = core::ptr::addr_of!(__sheap) as usize;
+    let mut p = bottom;
+    // SAFETY: reads of RAM between the statics and the stack pointer.
+    while unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
+        p += 4;
+    }
+    p - bottom
+}
+
 #[entry]
 fn main() -> ! {
+    paint_stack();
     let mut core = cortex_m::Peripherals::take().expect("first take");
     core.SYST.set_clock_source(SystClkSource::Core);
     core.SYST.set_reload(RELOAD);
@@ -168,6 +202,7 @@ fn main() -> ! {
 
     let mut vertices = [VertexNode::default(); MAX_VERTICES];
     let mut midpoints = [Intensity::ZERO; MAX_EDGES];
+    let mut choices = [0u8; MAX_TRIANGLES];
     let mut colour = [Rgb565::BLACK; (WIDTH * STRIP_ROWS) as usize];
     let mut depth = [0u16; (WIDTH * STRIP_ROWS) as usize];
     let mut row = [Intensity::ZERO; WIDTH as usize];
@@ -183,6 +218,7 @@ fn main() -> ! {
             let storage = FrameStorage {
                 vertices: &mut vertices[..scene.positions.len()],
                 midpoints: &mut midpoints[..scene.edges],
+                choices: &mut choices[..scene.triangles.len()],
             };
             let frame = Frame::prepare(mesh, Some(scene.edge_map), &camera, scene.light, model, material, storage)
                 .expect("valid frame");
@@ -198,6 +234,7 @@ fn main() -> ! {
             );
         }
     }
+    hprintln!("stack never-used={} ram={}", stack_free(), RAM_BYTES);
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
     loop {
