@@ -44,7 +44,7 @@ pub use alu::Counting;
 pub use alu::{Alu, OpCounts, Wrapping};
 pub use intensity::Intensity;
 pub use point::SubpixelPoint;
-pub use quadric::{FitError, Nodes, Quadric};
+pub use quadric::{FitError, Nodes, Quadric, WideQuadric};
 pub use span::{fill_span, CheckedQuadric, SpanError, SpanMethod, SpanPath};
 
 /// Everything a firmware needs to draw a mesh.

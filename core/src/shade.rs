@@ -19,9 +19,10 @@ use crate::adaptive::{choose, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::point::SubpixelPoint;
-use crate::quadric::{Nodes, Plane, Quadric};
+use crate::quadric::{Nodes, Plane, Quadric, WideQuadric};
 use crate::raster::{Cull, Reject, Setup};
 use crate::scene::TriangleNodes;
+use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
 use crate::subdivide::Piece;
 use crate::vector::Vec3q;
@@ -79,6 +80,8 @@ enum Surface {
     /// Not proven (for example a tiny triangle whose last segment reaches
     /// far outside it): every span guarded.
     Guarded(Quadric, SpanMethod),
+    /// The wide fit of [`SpanMethod::Wide`], every span guarded.
+    Wide(WideQuadric),
     Phong([Plane; 3]),
 }
 
@@ -190,6 +193,19 @@ fn build_surface(
             match (plane(0), plane(1), plane(2)) {
                 (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
                 _ => (constant(), Fallback::Constant),
+            }
+        }
+        ShadingMode::Quadric(SpanMethod::Wide) => {
+            let six = Nodes {
+                vertex: c.vertex,
+                midpoint: mids.unwrap_or_default(),
+            };
+            match Quadric::fit_wide_fine(v, fine, origin, &six) {
+                Ok(q) => (Surface::Wide(q), Fallback::None),
+                Err(_) => match linear() {
+                    Some(q) => (Surface::Linear(q), Fallback::Linear),
+                    None => (constant(), Fallback::Constant),
+                },
             }
         }
         ShadingMode::Quadric(method) => {
@@ -329,6 +345,7 @@ impl ShadedTriangle {
             Surface::Linear(q) => q.fill_linear(u0, v, out),
             Surface::Checked(q, method) => q.fill(*method, u0, v, out),
             Surface::Guarded(q, method) => fill_span(q, *method, u0, v, out),
+            Surface::Wide(q) => fill_wide(q, u0, v, out),
             Surface::Phong(planes) => {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)

@@ -74,10 +74,14 @@ pub fn count(method: SpanMethod, n: usize) -> OpCounts {
 }
 
 /// The methods of the table: the fixed ones, then segments and bisection
-/// with k = 2, 3, 4.
+/// with k = 2, 3, 4. `wide` is left out: its per-segment work is in
+/// `i128`, which the 32-bit operation counts do not express.
 #[must_use]
 pub fn table_methods() -> Vec<SpanMethod> {
-    let mut m = SpanMethod::FIXED.to_vec();
+    let mut m: Vec<SpanMethod> = SpanMethod::FIXED
+        .into_iter()
+        .filter(|&m| m != SpanMethod::Wide)
+        .collect();
     for k in 2..=4 {
         m.push(SpanMethod::Segments { k });
     }

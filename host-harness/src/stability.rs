@@ -9,8 +9,10 @@
 //! first `n` pixels, in LSB, maximised over the surfaces.
 
 use quadshade::alu::Wrapping;
+use quadshade::quadric::WIDE_FRAC;
+use quadshade::span::wide::run_wide;
 use quadshade::span::{run_method, step_cubic, step_cubic_shift, step_second, step_third};
-use quadshade::{Intensity, Quadric, SpanMethod};
+use quadshade::{Intensity, Quadric, SpanMethod, WideQuadric};
 use serde::Serialize;
 
 /// Longest span measured.
@@ -87,7 +89,20 @@ pub fn methods() -> Vec<SpanMethod> {
         SpanMethod::CubicShift,
         SpanMethod::ForwardDifference,
         SpanMethod::Bisection { k: 12 },
+        SpanMethod::Wide,
     ]
+}
+
+/// The parabola with 40 fraction bits per coefficient, as a wide fit
+/// would give it.
+fn wide_quantised(p: Parabola) -> WideQuadric {
+    let w = |x: f64| (x * (1u64 << WIDE_FRAC) as f64).round() as i64;
+    WideQuadric {
+        a: w(p.0),
+        d: w(p.1),
+        f: w(p.2),
+        ..WideQuadric::default()
+    }
 }
 
 /// Fills `out` with `method` from seeds rounded independently from f64
@@ -145,7 +160,13 @@ fn curve(method: SpanMethod, seeds: &'static str) -> Curve {
     let mut worst = vec![0f64; MAX_N];
     for p in parabolas() {
         let mut out = vec![0i32; MAX_N];
-        if seeds == "exact" {
+        if method == SpanMethod::Wide {
+            // Its own wide surface; its seeds are rounded per segment by
+            // construction, so both curves are this one.
+            let mut tmp = vec![Intensity::ZERO; MAX_N];
+            run_wide(&mut Wrapping, &wide_quantised(p), 0, 0, &mut tmp);
+            out = tmp.iter().map(|i| i.to_bits()).collect();
+        } else if seeds == "exact" {
             let mut tmp = vec![Intensity::ZERO; MAX_N];
             run_method(&mut Wrapping, &quantised(p), method, 0, 0, &mut tmp);
             out = tmp.iter().map(|i| i.to_bits()).collect();

@@ -235,6 +235,36 @@ fn six_node_numerators<W: Wide>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Opti
     Some(p)
 }
 
+/// `round(num 2^shift / den)` half up, `den > 0`, if it fits `i64`.
+fn rounded_quotient_wide(num: i128, den: i128, shift: u32) -> Option<i64> {
+    let num = num.checked_mul(1 << shift)?;
+    let q = num.div_euclid(den);
+    let r = num - q * den;
+    let q = if r >= den - r { q + 1 } else { q };
+    i64::try_from(q).ok()
+}
+
+/// The exact numerators of A..F and their common denominator `S^2`.
+fn numerators(
+    v: &[SubpixelPoint; 3],
+    fine: u32,
+    origin: (i32, i32),
+    nodes: &Nodes,
+) -> Result<(Poly, i128), FitError> {
+    let (e, s) = edge_functions(v, fine, origin);
+    if s == 0 {
+        return Err(FitError::ZeroArea);
+    }
+    let p = if numerators_fit(&e, s, nodes) {
+        six_node_numerators::<Proven>(&e, s, nodes)
+    } else {
+        six_node_numerators::<Checked>(&e, s, nodes)
+    }
+    .ok_or(FitError::OutOfRange)?;
+    let den = s.checked_mul(s).ok_or(FitError::OutOfRange)?;
+    Ok((p, den))
+}
+
 fn coefficients(p: &Poly, den: i128) -> Result<Quadric, FitError> {
     let mut c = [0i32; 6];
     for (out, &num) in c.iter_mut().zip(p) {
@@ -250,7 +280,88 @@ fn coefficients(p: &Poly, den: i128) -> Result<Quadric, FitError> {
     })
 }
 
+/// Fraction bits of a [`WideQuadric`]'s coefficients below one LSB: 24
+/// more than Q16.16.
+pub const WIDE_FRAC: u32 = 40;
+
+/// The extra fraction bits of [`WideQuadric`] over [`Quadric`].
+pub const WIDE_EXTRA: u32 = WIDE_FRAC - 16;
+
+/// The six coefficients of formula (2) with [`WIDE_FRAC`] fraction bits,
+/// for the long-span method [`crate::span::wide`]: rounded to 2^-41 LSB,
+/// their quantisation costs under 2^-11 LSB anywhere within +-16384 px
+/// of the origin, where Q16.16 coefficients cost up to 2^12.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct WideQuadric {
+    /// Coefficient of u^2.
+    pub a: i64,
+    /// Coefficient of v^2.
+    pub b: i64,
+    /// Coefficient of u v.
+    pub c: i64,
+    /// Coefficient of u.
+    pub d: i64,
+    /// Coefficient of v.
+    pub e: i64,
+    /// Constant term.
+    pub f: i64,
+}
+
+impl WideQuadric {
+    /// The same surface as `q`, exactly (its coefficients shifted up).
+    #[must_use]
+    pub fn from_quadric(q: &Quadric) -> WideQuadric {
+        let w = |c: i32| i64::from(c) << WIDE_EXTRA;
+        WideQuadric {
+            a: w(q.a),
+            b: w(q.b),
+            c: w(q.c),
+            d: w(q.d),
+            e: w(q.e),
+            f: w(q.f),
+        }
+    }
+
+    /// Exact value of formula (2) at `(u, v)`, [`WIDE_FRAC`] fraction bits
+    /// (exact for `|u|, |v| <= 2^14`: 63 + 28 + 2 bits at most).
+    #[must_use]
+    pub fn value(&self, u: i32, v: i32) -> i128 {
+        let (u, v) = (i128::from(u), i128::from(v));
+        i128::from(self.a) * u * u
+            + i128::from(self.b) * v * v
+            + i128::from(self.c) * u * v
+            + i128::from(self.d) * u
+            + i128::from(self.e) * v
+            + i128::from(self.f)
+    }
+}
+
 impl Quadric {
+    /// Fits the six-node surface like [`Quadric::fit`], with [`WIDE_FRAC`]
+    /// fraction bits per coefficient (the same exact numerators, divided
+    /// once each).
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`]; [`FitError::OutOfRange`] when a coefficient
+    /// leaves `i64`.
+    pub fn fit_wide_fine(
+        v: &[SubpixelPoint; 3],
+        fine: u32,
+        origin: (i32, i32),
+        nodes: &Nodes,
+    ) -> Result<WideQuadric, FitError> {
+        let (p, den) = numerators(v, fine, origin, nodes)?;
+        let c = |k: usize| rounded_quotient_wide(p[k], den, WIDE_EXTRA).ok_or(FitError::OutOfRange);
+        Ok(WideQuadric {
+            a: c(0)?,
+            b: c(1)?,
+            c: c(2)?,
+            d: c(3)?,
+            e: c(4)?,
+            f: c(5)?,
+        })
+    }
+
     /// Fits the surface through the six nodes of a triangle (METHOD.md
     /// section 2), in pixel coordinates local to `origin`.
     ///
@@ -286,17 +397,7 @@ impl Quadric {
         origin: (i32, i32),
         nodes: &Nodes,
     ) -> Result<Quadric, FitError> {
-        let (e, s) = edge_functions(v, fine, origin);
-        if s == 0 {
-            return Err(FitError::ZeroArea);
-        }
-        let p = if numerators_fit(&e, s, nodes) {
-            six_node_numerators::<Proven>(&e, s, nodes)
-        } else {
-            six_node_numerators::<Checked>(&e, s, nodes)
-        }
-        .ok_or(FitError::OutOfRange)?;
-        let den = s.checked_mul(s).ok_or(FitError::OutOfRange)?;
+        let (p, den) = numerators(v, fine, origin, nodes)?;
         coefficients(&p, den)
     }
 

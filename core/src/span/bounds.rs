@@ -36,6 +36,9 @@ pub fn method_bound(method: SpanMethod, a: i32) -> i64 {
             let k = segment_exponent_for(a, super::AUTO_SEGMENT_BUDGET);
             method_bound(SpanMethod::Segments { k: k as u8 }, a)
         }
+        // Against its own wide surface (see `wide`); on a Q16.16 surface
+        // its seeds are exact and so are its bits.
+        SpanMethod::Wide => super::wide::WIDE_BOUND,
         _ => 0,
     }
 }

@@ -23,6 +23,7 @@
 pub mod bounds;
 mod recurrence;
 mod segment;
+pub mod wide;
 
 pub use recurrence::{
     first_difference, step_cubic, step_cubic_shift, step_first, step_second, step_third,
@@ -31,7 +32,7 @@ pub use segment::{Jump, MAX_K};
 
 use crate::alu::{Alu, Wrapping};
 use crate::intensity::Intensity;
-use crate::quadric::Quadric;
+use crate::quadric::{Quadric, WideQuadric};
 
 /// Bound on the magnitude of every value a fast span path may hold, raw.
 pub const SAFE_LIMIT: i64 = 1 << 30;
@@ -73,6 +74,12 @@ pub enum SpanMethod {
         /// Segment exponent, `0..=MAX_K`.
         k: u8,
     },
+    /// Wide segment end points ([`wide`]): the surface in 40 fraction
+    /// bits, segment starts stepped exactly in `i128`, the forward
+    /// difference in Q16.16 inside; within 1/16 LSB of the exact surface
+    /// on spans of any length. A renderer fits its surface wide; given a
+    /// Q16.16 [`Quadric`] it gives formula (2)'s bits.
+    Wide,
 }
 
 /// The error budget of [`SpanMethod::SegmentsAuto`], raw: 1/16 LSB.
@@ -96,7 +103,7 @@ pub enum SpanError {
 
 impl SpanMethod {
     /// The methods without a parameter: the paper's order, then ours.
-    pub const FIXED: [SpanMethod; 9] = [
+    pub const FIXED: [SpanMethod; 10] = [
         SpanMethod::Direct,
         SpanMethod::Horner,
         SpanMethod::FirstDifference,
@@ -106,14 +113,17 @@ impl SpanMethod {
         SpanMethod::CubicShift,
         SpanMethod::ForwardDifference,
         SpanMethod::SegmentsAuto,
+        SpanMethod::Wide,
     ];
 
-    /// True for the methods that give exactly the bits of formula (2).
+    /// True for the methods that give exactly the bits of formula (2) on
+    /// the Q16.16 fit. ([`SpanMethod::Wide`] renders a wider fit: other
+    /// bits, closer to the exact surface.)
     #[must_use]
     pub const fn is_exact(self) -> bool {
         // Segments of one pixel have no inside to interpolate.
         !matches!(self, SpanMethod::Segments { k } if k > 0)
-            && !matches!(self, SpanMethod::SegmentsAuto)
+            && !matches!(self, SpanMethod::SegmentsAuto | SpanMethod::Wide)
     }
 
     /// True for the methods with no multiply in their per-pixel loop.
@@ -192,6 +202,7 @@ impl SpanMethod {
             SpanMethod::CubicShift => "cubic-shift",
             SpanMethod::ForwardDifference => "forward-diff",
             SpanMethod::SegmentsAuto => "segments-auto",
+            SpanMethod::Wide => "wide",
             _ => return None,
         })
     }
@@ -269,6 +280,7 @@ pub fn run_method<A: Alu>(
             segment::fill_segments(alu, q, u0, v, k, out);
         }
         SpanMethod::Bisection { k } => segment::fill_bisection(alu, q, u0, v, u32::from(k), out),
+        SpanMethod::Wide => wide::run_wide(alu, &WideQuadric::from_quadric(q), u0, v, out),
     }
 }
 
