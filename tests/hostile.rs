@@ -66,6 +66,8 @@ fn render(
         ShadingMode::Quadric(SpanMethod::ForwardDifference),
         ShadingMode::Quadric(SpanMethod::Segments { k: 12 }),
         ShadingMode::Quadric(SpanMethod::Bisection { k: 5 }),
+        ShadingMode::Quadric(SpanMethod::Wide),
+        ShadingMode::ADAPTIVE,
     ] {
         let buffers = StripBuffers {
             colour: &mut colour,

@@ -1,0 +1,139 @@
+//! The whole render path on arbitrary meshes (any f32, any index, any
+//! size): no panic (every strip and target write is bounds-checked), and
+//! no overdraw or gap from subdivision: the triangle that owns each pixel
+//! is the same in every mode, so adaptive's pieces cover exactly what
+//! their triangle covers.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use quadshade::prelude::*;
+use quadshade::target::strip::ColourMap;
+
+/// Stores the triangle that wrote each pixel.
+struct Owner;
+
+impl ColourMap for Owner {
+    type Colour = u32;
+    fn colour(&self, _i: Intensity, triangle: u32, _x: u32, _y: u32) -> u32 {
+        triangle
+    }
+    fn background(&self) -> u32 {
+        u32::MAX
+    }
+}
+
+/// Reads the input as little-endian fields, zero past its end.
+struct Bytes<'a>(&'a [u8]);
+
+impl Bytes<'_> {
+    fn u8(&mut self) -> u8 {
+        let (b, rest) = self.0.split_first().map_or((0, &[][..]), |(b, r)| (*b, r));
+        self.0 = rest;
+        b
+    }
+    fn f32(&mut self) -> f32 {
+        f32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
+    }
+    fn small_f32(&mut self) -> f32 {
+        // Half the coordinates in a visible range, the rest any bits.
+        match self.u8() % 2 {
+            0 => f32::from(self.u8()) / 64.0 - 2.0,
+            _ => self.f32(),
+        }
+    }
+}
+
+fn owners(frame: &Frame<'_, '_>, mode: ShadingMode, rows: u32) -> Vec<u32> {
+    let (w, h) = (frame.width(), frame.height());
+    let mut colour = vec![0u32; (w * rows) as usize];
+    let mut depth = vec![0u16; (w * rows) as usize];
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let style = Style {
+        mode,
+        cull: Cull::None,
+        palette: &Owner,
+    };
+    let mut stats = RenderStats::default();
+    let mut out = Vec::with_capacity((w * h) as usize);
+    let mut y0 = 0;
+    while y0 < h {
+        let mut buf = StripBuffers {
+            colour: &mut colour,
+            depth: &mut depth,
+            row: &mut row,
+        };
+        render_strip(frame, &style, y0, rows, &mut buf, &mut stats);
+        let n = rows.min(h - y0);
+        out.extend_from_slice(&colour[..(w * n) as usize]);
+        y0 += n;
+    }
+    assert!(stats.pixels <= u64::from(w * h) * frame.mesh().triangles().len() as u64 * 4);
+    out
+}
+
+fuzz_target!(|data: &[u8]| {
+    let mut b = Bytes(data);
+    let (w, h, rows) = (
+        1 + u32::from(b.u8() % 48),
+        1 + u32::from(b.u8() % 48),
+        1 + u32::from(b.u8() % 8),
+    );
+    let nv = 3 + usize::from(b.u8() % 10);
+    let positions: Vec<[f32; 3]> = (0..nv)
+        .map(|_| [b.small_f32(), b.small_f32(), b.small_f32() - 0.5])
+        .collect();
+    let normals: Vec<[f32; 3]> = (0..nv)
+        .map(|_| [b.small_f32(), b.small_f32(), b.small_f32()])
+        .collect();
+    let nt = 1 + usize::from(b.u8() % 12);
+    let triangles: Vec<[u16; 3]> = (0..nt)
+        .map(|_| [b.u8(), b.u8(), b.u8()].map(|i| u16::from(i) % nv as u16))
+        .collect();
+    let shininess = [0.0, 1.0, 20.0, 200.0, 10_000.0][usize::from(b.u8() % 5)];
+    let Ok(mesh) = Mesh::new(&positions, &normals, &triangles) else {
+        return;
+    };
+    let Ok(material) = Material::new(0.1, 0.6, 0.3, shininess, [255; 3]) else {
+        return;
+    };
+    let camera = Camera::look_at(
+        [0.0, 0.0, 3.0],
+        [0.0; 3],
+        [0.0, 1.0, 0.0],
+        1.0,
+        0.1,
+        10.0,
+        w,
+        h,
+    );
+    let mut vertices = vec![VertexNode::default(); nv];
+    let mut choices = vec![0u8; nt];
+    let storage = FrameStorage {
+        vertices: &mut vertices,
+        midpoints: &mut [],
+        choices: &mut choices,
+    };
+    let light = [b.small_f32(), b.small_f32(), b.small_f32()];
+    let Ok(frame) = Frame::prepare(
+        mesh,
+        None,
+        &camera,
+        light,
+        ReflectionModel::Blinn,
+        material,
+        storage,
+    ) else {
+        return;
+    };
+    let reference = owners(&frame, ShadingMode::Gouraud, rows);
+    for mode in [
+        ShadingMode::Flat,
+        ShadingMode::Phong,
+        ShadingMode::ADAPTIVE,
+        ShadingMode::Quadric(SpanMethod::ForwardDifference),
+        ShadingMode::Quadric(SpanMethod::SegmentsAuto),
+        ShadingMode::Quadric(SpanMethod::Wide),
+    ] {
+        assert_eq!(owners(&frame, mode, rows), reference, "{mode:?}");
+    }
+});
