@@ -45,7 +45,7 @@ pub struct SceneData {
 include!(concat!(env!("OUT_DIR"), "/scenes.rs"));
 
 /// The modes measured on the MCU.
-const MODES: [&str; 11] = [
+const MODES: [&str; 12] = [
     "flat",
     "gouraud",
     "phong",
@@ -57,6 +57,7 @@ const MODES: [&str; 11] = [
     "forward-diff",
     "segments-4",
     "bisection-4",
+    "wide",
 ];
 
 fn mode(name: &str) -> ShadingMode {
