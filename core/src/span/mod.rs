@@ -242,17 +242,22 @@ fn parabola_in_range(q: &Quadric, first: i32, last: i32, v: i32) -> bool {
     if !ok(first) || !ok(last) {
         return false;
     }
-    if q.a == 0 {
-        return true;
-    }
-    // Vertex of A u^2 + (C v + D) u + ...: u* = -(C v + D) / (2 A).
-    let slope = i64::from(q.c) * i64::from(v) + i64::from(q.d);
-    let vertex = (-slope).div_euclid(2 * i64::from(q.a));
-    let lo = i64::from(first);
-    let hi = i64::from(last);
-    [vertex, vertex + 1]
+    let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
+    vertex_columns(i128::from(q.a), slope, first, last)
         .iter()
-        .all(|&u| ok(u.clamp(lo, hi) as i32))
+        .all(|&u| ok(u))
+}
+
+/// The columns in `first..=last` nearest the vertex of the parabola
+/// `a u^2 + slope u + ...`, `u* = -slope / (2 a)`, where its extreme lies;
+/// `first` twice for a line (its ends are checked anyway).
+pub(crate) fn vertex_columns(a: i128, slope: i128, first: i32, last: i32) -> [i32; 2] {
+    if a == 0 {
+        return [first; 2];
+    }
+    let vertex = (-slope).div_euclid(2 * a);
+    let (lo, hi) = (i128::from(first), i128::from(last));
+    [vertex, vertex + 1].map(|u| u.clamp(lo, hi) as i32)
 }
 
 /// Runs `method` with the given arithmetic, no guard.

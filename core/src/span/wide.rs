@@ -26,7 +26,9 @@
 //! within [`AUTO_SEGMENT_BUDGET`], 1/16 LSB: `k = 7`, 4065 + 25 raw.
 
 use super::recurrence::forward_difference_pixels;
-use super::{SpanError, SpanPath, AUTO_SEGMENT_BUDGET, COORD_LIMIT, MAX_K, SAFE_LIMIT};
+use super::{
+    vertex_columns, SpanError, SpanPath, AUTO_SEGMENT_BUDGET, COORD_LIMIT, MAX_K, SAFE_LIMIT,
+};
 use crate::alu::{Alu, Wrapping};
 use crate::intensity::Intensity;
 use crate::quadric::{WideQuadric, WIDE_EXTRA};
@@ -98,15 +100,10 @@ fn in_range(q: &WideQuadric, first: i32, last: i32, v: i32) -> bool {
     if !ok(first) || !ok(last) {
         return false;
     }
-    if q.a == 0 {
-        return true;
-    }
     let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
-    let vertex = (-slope).div_euclid(2 * i128::from(q.a));
-    let (lo, hi) = (i128::from(first), i128::from(last));
-    [vertex, vertex + 1]
+    vertex_columns(i128::from(q.a), slope, first, last)
         .iter()
-        .all(|&u| ok(u.clamp(lo, hi) as i32))
+        .all(|&u| ok(u))
 }
 
 /// Fills one span of a wide surface, guarded: a span whose values could
