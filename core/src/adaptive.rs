@@ -58,9 +58,11 @@ pub const ESTIMATE_MIN_PX: i64 = 24;
 
 /// Pieces below this many pixels go to Phong rather than split: a split
 /// lights no new node (they are samples already) but samples four
-/// children (4 x 13 lightings) and fits four surfaces, about what
-/// per-pixel Phong spends on 150 to 250 pixels.
-pub const SPLIT_MIN_PX: i64 = 256;
+/// children once per frame (4 x 13 lightings) and sets up four surfaces
+/// in every strip it touches. Measured (README, "Adaptive shading"): 512
+/// splits where it pays on the host's 16-row strips and leaves the M0's
+/// 2-row strips, where it does not, unsplit.
+pub const SPLIT_MIN_PX: i64 = 512;
 
 /// Barycentric sample points, in 1/12 (so every weight is a whole number):
 /// the centroid, the three points with one weight 1/2, the three at

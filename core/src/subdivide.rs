@@ -143,18 +143,29 @@ impl Piece {
     /// estimate's `samples` (see [`crate::adaptive::Estimate`]); `None`
     /// lights them instead (twelve lightings, the inner three twice).
     #[must_use]
-    #[inline(never)]
     pub fn split(
         &self,
         n: &[Vec3q; 3],
         lighting: &Lighting,
         samples: Option<&[Intensity; 13]>,
     ) -> [Piece; 4] {
+        let mut kids = self.split_corners();
+        for (c, kid) in kids.iter_mut().enumerate() {
+            kid.midpoint = self.child_midpoints(c, n, lighting, samples);
+        }
+        kids
+    }
+
+    /// The four children with their corners only: their midpoints are
+    /// zero until [`Piece::child_midpoints`] fills them (only a quadric
+    /// child needs them).
+    #[must_use]
+    pub fn split_corners(&self) -> [Piece; 4] {
         let node = |k: usize| {
             let [a, b] = ENDS[k];
             let (pa, pb) = (self.position[a], self.position[b]);
+            // Both rows sum to 2^level < 2^MAX_FINE_BITS: no overflow.
             let w = [0, 1, 2].map(|j| self.weight[a][j] + self.weight[b][j]);
-            // Both rows sum to 2^level < 2^MAX_LEVEL: no overflow.
             let i = if a == b {
                 self.vertex[a]
             } else {
@@ -163,21 +174,36 @@ impl Piece {
             (SubpixelPoint::new(pa.x + pb.x, pa.y + pb.y), w, i)
         };
         let nodes = [0, 1, 2, 3, 4, 5].map(node);
-        // The midpoint of nodes a and b, in the piece's own weights (1/12):
-        // a sample when there are samples, else lit (the same bits).
-        let midpoint = |a: usize, b: usize| {
-            let w = [0, 1, 2].map(|j| (OWN[a][j] + OWN[b][j]) / 2);
-            match (samples, SAMPLES.iter().position(|s| *s == w)) {
-                (Some(s), Some(i)) => s[i],
-                _ => self.truth(n, lighting, w),
-            }
-        };
         CHILDREN.map(|c| Piece {
             position: c.map(|k| nodes[k].0),
             level: self.level + 1,
             weight: c.map(|k| nodes[k].1),
             vertex: c.map(|k| nodes[k].2),
-            midpoint: [0, 1, 2].map(|e| midpoint(c[e], c[(e + 1) % 3])),
+            midpoint: [Intensity::ZERO; 3],
+        })
+    }
+
+    /// The edge midpoints of child `c` (0..4, as [`Piece::split`] orders
+    /// them): samples of the estimate when given, else three lightings
+    /// with the same bits.
+    #[must_use]
+    #[inline(never)]
+    pub fn child_midpoints(
+        &self,
+        c: usize,
+        n: &[Vec3q; 3],
+        lighting: &Lighting,
+        samples: Option<&[Intensity; 13]>,
+    ) -> [Intensity; 3] {
+        let corners = CHILDREN[c % 4];
+        [0, 1, 2].map(|e| {
+            let (a, b) = (corners[e], corners[(e + 1) % 3]);
+            // The midpoint of nodes a and b, in the piece's own weights.
+            let w = [0, 1, 2].map(|j| (OWN[a][j] + OWN[b][j]) / 2);
+            match (samples, SAMPLES.iter().position(|s| *s == w)) {
+                (Some(s), Some(i)) => s[i],
+                _ => self.truth(n, lighting, w),
+            }
         })
     }
 }
@@ -349,12 +375,19 @@ fn shade_adaptive(
         }
         Plan::Split(choices) => {
             out.splits = 1;
-            let kids = children.unwrap_or_else(|| root.split(normal, lighting, None));
-            for (kid, c) in kids.iter().zip(choices) {
+            // A kept plan lights only what this strip's quadric children
+            // need: three midpoints each.
+            let fresh = children.is_some();
+            let kids = children.unwrap_or_else(|| root.split_corners());
+            for (i, (mut kid, c)) in kids.into_iter().zip(choices).enumerate() {
                 let (lo, hi) = kid.rows();
-                if hi >= rows.0 && lo <= rows.1 {
-                    out.surfaces += u32::from(emit(kid, normal, c, depth, lighting, size, draw));
+                if hi < rows.0 || lo > rows.1 {
+                    continue;
                 }
+                if !fresh && c == Choice::Quadric {
+                    kid.midpoint = root.child_midpoints(i, normal, lighting, None);
+                }
+                out.surfaces += u32::from(emit(&kid, normal, c, depth, lighting, size, draw));
             }
         }
     }
