@@ -18,7 +18,9 @@
 //! centre is covered by exactly one child when the parent covers it and by
 //! none otherwise; an outer child edge is half of the parent's, with the
 //! same direction and so the same ownership. Neighbours see the same edge
-//! they always saw: no crack, no pixel twice.
+//! they always saw: no crack, no pixel twice. Their intensities along it
+//! may differ (each side is within the budget of Phong, so by at most
+//! twice the budget): a T-junction in the shading, not in the coverage.
 //!
 //! Normals at the new nodes are blended from the whole triangle's vertex
 //! normals with the node's exact barycentric weights, as per-pixel Phong
