@@ -14,7 +14,11 @@ RV_BRANCH = {"beq", "bne", "blt", "bge", "bltu", "bgeu", "beqz", "bnez", "blez",
              "bgt", "ble", "bgtu", "bleu"}
 MUL = re.compile(r"^(mul|muls|mulh|mulhu|mulhsu|umull|smull|umlal|smlal|mla)$")
 MUL_CALL = re.compile(r"__mul[sdt]i3|__aeabi_lmul")
-HEADER = re.compile(r"^[0-9a-f]+ <(.*)::h[0-9a-f]+>:$")
+# Every function's header, so that no function's instructions run on into
+# the previous one's; the name is the last path segment before the hash (a
+# header may also carry a suffix such as " (.llvm.123)").
+HEADER = re.compile(r"^[0-9a-f]+ <(.*)>:$")
+HASH = re.compile(r"::h[0-9a-f]{16}\b.*$")
 INSN = re.compile(r"^\s*([0-9a-f]+):\s+(\S+)\s*(.*)$")
 
 
@@ -23,8 +27,13 @@ def functions(path):
     for line in open(path):
         line = line.rstrip("\n")
         m = HEADER.match(line)
-        if m:
-            name = m.group(1).split("::")[-1]
+        # Local labels (.LBB0_2) and mapping symbols ($t, $d) are inside a
+        # function, not the start of one.
+        if m and not m.group(1).startswith((".", "$")):
+            base = HASH.sub("", m.group(1)).split("::")[-1]
+            # A name seen again is another instance: audited as well.
+            n = sum(1 for k in funcs if k == base or k.startswith(base + " #"))
+            name = base if n == 0 else f"{base} #{n + 1}"
             funcs[name] = []
             continue
         m = INSN.match(line)
@@ -132,8 +141,11 @@ def main():
     known = set(sys.argv[4].split(",")) if len(sys.argv) > 4 and sys.argv[4] else set()
     funcs = functions(path)
     ok = True
-    for f in loops_wanted:
+    instances = [k for f in loops_wanted for k in funcs if k == f or k.startswith(f + " #")]
+    missing = [f for f in loops_wanted if f not in funcs]
+    for f in missing + instances:
         code = funcs.get(f)
+        base = f.split(" #")[0]
         if not code:
             print(f"audit: {target_name}: {f} not found", file=sys.stderr)
             ok = False
@@ -145,14 +157,14 @@ def main():
         if not loops:
             print(f"audit: {target_name}: {f}: no loop found", file=sys.stderr)
             ok = False
-        elif inside and f in known:
+        elif inside and base in known:
             print(f"audit: {target_name}: {f}: KNOWN compiler multiply in the loop: {inside} "
                   f"(LLVM turns 2x + x into x * 3 and keeps a 1-cycle muls on this target)")
         elif inside:
             print(f"audit: {target_name}: {f}: MULTIPLY IN THE PER-PIXEL LOOP: {inside}", file=sys.stderr)
             ok = False
         else:
-            if f in known:
+            if base in known:
                 print(f"audit: {target_name}: {f}: the known compiler multiply is gone; drop it from the list",
                       file=sys.stderr)
                 ok = False
