@@ -210,22 +210,14 @@ impl Piece {
     }
 }
 
-/// What shading one triangle did.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Shaded {
-    /// Splits carried out.
-    pub splits: u32,
-    /// Pieces (or the whole) that produced a surface.
-    pub surfaces: u32,
-}
-
 /// Shades one triangle in `mode`, handing every surface to `draw`: the
 /// whole triangle in every mode but adaptive, which may hand four pieces
 /// that together cover exactly the triangle's pixels. Only pieces that
 /// reach rows `rows.0 ..= rows.1` are set up and handed; which surface a
 /// piece gets does not depend on `rows`, so strips of any height give the
 /// same bits. `kept` holds the triangle's adaptive plan across calls (0:
-/// not made yet), so later strips skip the estimates.
+/// not made yet), so later strips skip the estimates. Returns the splits
+/// made (0 or 1).
 ///
 /// # Errors
 /// [`Reject`] when the triangle has no pixels.
@@ -240,15 +232,12 @@ pub fn shade_triangle(
     rows: (i32, i32),
     kept: Option<&Cell<u8>>,
     mut draw: impl FnMut(&ShadedTriangle),
-) -> Result<Shaded, Reject> {
+) -> Result<u32, Reject> {
     let ShadingMode::Adaptive { budget } = mode else {
         draw(&ShadedTriangle::new(
             nodes, midpoints, lighting, mode, size, cull,
         )?);
-        return Ok(Shaded {
-            splits: 0,
-            surfaces: 1,
-        });
+        return Ok(0);
     };
     let window = Window { size, cull, rows };
     shade_adaptive(
@@ -330,7 +319,7 @@ fn shade_adaptive(
     Window { size, cull, rows }: Window,
     kept: Option<&Cell<u8>>,
     draw: &mut dyn FnMut(&ShadedTriangle),
-) -> Result<Shaded, Reject> {
+) -> Result<u32, Reject> {
     // The whole triangle's setup decides culling and rejection, and its
     // depth plane serves every piece.
     let origin =
@@ -370,13 +359,12 @@ fn shade_adaptive(
             plan
         }
     };
-    let mut out = Shaded::default();
     match plan {
         Plan::Whole(c) => {
-            out.surfaces += u32::from(emit(&root, normal, c, depth, lighting, size, draw));
+            emit(&root, normal, c, depth, lighting, size, draw);
+            Ok(0)
         }
         Plan::Split(choices) => {
-            out.splits = 1;
             // A kept plan lights only what this strip's quadric children
             // need: three midpoints each.
             let fresh = children.is_some();
@@ -389,14 +377,14 @@ fn shade_adaptive(
                 if !fresh && c == Choice::Quadric {
                     kid.midpoint = root.child_midpoints(i, normal, lighting, None);
                 }
-                out.surfaces += u32::from(emit(&kid, normal, c, depth, lighting, size, draw));
+                emit(&kid, normal, c, depth, lighting, size, draw);
             }
+            Ok(1)
         }
     }
-    Ok(out)
 }
 
-/// Sets up one leaf and draws it; false when it has no pixels. Out of
+/// Sets up one leaf and draws it, if it has pixels in the target. Out of
 /// line, so the walk's frame does not hold a [`ShadedTriangle`] (the M0's
 /// 16 KiB count).
 #[inline(never)]
@@ -408,13 +396,9 @@ fn emit(
     lighting: &Lighting,
     size: (u32, u32),
     draw: &mut dyn FnMut(&ShadedTriangle),
-) -> bool {
-    match ShadedTriangle::piece(piece, normal, choice, depth, lighting, size) {
-        Ok(s) => {
-            draw(&s);
-            true
-        }
-        Err(_) => false,
+) {
+    if let Ok(s) = ShadedTriangle::piece(piece, normal, choice, depth, lighting, size) {
+        draw(&s);
     }
 }
 

@@ -195,7 +195,7 @@ pub fn render_strip<M: ColourMap>(
             kept.and_then(|k| k.get(t)),
             &mut draw,
         ) {
-            Ok(done) => stats.adaptive[Choice::Split as usize] += done.splits,
+            Ok(splits) => stats.adaptive[Choice::Split as usize] += splits,
             Err(_) => stats.rejected += 1,
         }
     }
