@@ -238,26 +238,39 @@ impl core::fmt::Display for SpanMethod {
 /// True when `|I(u, v)| < SAFE_LIMIT` for every integer `u` in
 /// `first..=last`.
 fn parabola_in_range(q: &Quadric, first: i32, last: i32, v: i32) -> bool {
-    let ok = |u: i32| q.value_wide(u, v).abs() < SAFE_LIMIT;
+    let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
+    parabola_within(
+        |u| i128::from(q.value_wide(u, v)),
+        i128::from(q.a),
+        slope,
+        (first, last),
+        i128::from(SAFE_LIMIT),
+    )
+}
+
+/// True when `|value(u)| < limit` for every integer `u` in `first..=last`,
+/// `value` being the parabola `a u^2 + slope u + ...` along a row: its
+/// ends and the columns beside its vertex `u* = -slope / (2 a)`, where
+/// its extreme lies, are all that need checking.
+pub(crate) fn parabola_within(
+    value: impl Fn(i32) -> i128,
+    a: i128,
+    slope: i128,
+    (first, last): (i32, i32),
+    limit: i128,
+) -> bool {
+    let ok = |u: i32| value(u).abs() < limit;
     if !ok(first) || !ok(last) {
         return false;
     }
-    let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
-    vertex_columns(i128::from(q.a), slope, first, last)
-        .iter()
-        .all(|&u| ok(u))
-}
-
-/// The columns in `first..=last` nearest the vertex of the parabola
-/// `a u^2 + slope u + ...`, `u* = -slope / (2 a)`, where its extreme lies;
-/// `first` twice for a line (its ends are checked anyway).
-pub(crate) fn vertex_columns(a: i128, slope: i128, first: i32, last: i32) -> [i32; 2] {
     if a == 0 {
-        return [first; 2];
+        return true;
     }
     let vertex = (-slope).div_euclid(2 * a);
     let (lo, hi) = (i128::from(first), i128::from(last));
-    [vertex, vertex + 1].map(|u| u.clamp(lo, hi) as i32)
+    [vertex, vertex + 1]
+        .iter()
+        .all(|&u| ok(u.clamp(lo, hi) as i32))
 }
 
 /// Runs `method` with the given arithmetic, no guard.
@@ -296,7 +309,12 @@ fn fill_saturated(q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
     }
 }
 
-fn check_domain(method: SpanMethod, u0: i32, v: i32, n: usize) -> Result<i32, SpanError> {
+pub(crate) fn check_domain(
+    method: SpanMethod,
+    u0: i32,
+    v: i32,
+    n: usize,
+) -> Result<i32, SpanError> {
     let reach = n + method.overhang(n);
     let in_domain = |x: i32| (-COORD_LIMIT..=COORD_LIMIT).contains(&x);
     let k_ok = method.segment_exponent().is_none_or(|k| k <= MAX_K);

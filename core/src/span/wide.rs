@@ -27,13 +27,12 @@
 
 use super::recurrence::forward_difference_pixels;
 use super::{
-    vertex_columns, SpanError, SpanPath, AUTO_SEGMENT_BUDGET, COORD_LIMIT, MAX_K, SAFE_LIMIT,
+    check_domain, parabola_within, SpanError, SpanMethod, SpanPath, AUTO_SEGMENT_BUDGET,
+    COORD_LIMIT, MAX_K, SAFE_LIMIT,
 };
 use crate::alu::{Alu, Wrapping};
 use crate::intensity::Intensity;
 use crate::quadric::{WideQuadric, WIDE_EXTRA};
-#[cfg(doc)]
-use crate::span::SpanMethod;
 
 /// Largest error of the rounded seeds inside a segment of `2^k` pixels,
 /// raw: `ceil((1 + j + j (j - 1) / 2) / 2)` at `j = 2^k - 1`.
@@ -95,15 +94,14 @@ pub fn run_wide<A: Alu>(alu: &mut A, q: &WideQuadric, u0: i32, v: i32, out: &mut
 /// True when the exact surface stays within `SAFE_LIMIT` less the bound
 /// at every integer `u` in `first..=last` of row `v`.
 fn in_range(q: &WideQuadric, first: i32, last: i32, v: i32) -> bool {
-    let limit = i128::from(SAFE_LIMIT - WIDE_BOUND) << WIDE_EXTRA;
-    let ok = |u: i32| q.value(u, v).abs() < limit;
-    if !ok(first) || !ok(last) {
-        return false;
-    }
     let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
-    vertex_columns(i128::from(q.a), slope, first, last)
-        .iter()
-        .all(|&u| ok(u))
+    parabola_within(
+        |u| q.value(u, v),
+        i128::from(q.a),
+        slope,
+        (first, last),
+        i128::from(SAFE_LIMIT - WIDE_BOUND) << WIDE_EXTRA,
+    )
 }
 
 /// Fills one span of a wide surface, guarded: a span whose values could
@@ -130,12 +128,7 @@ pub fn fill_wide(
     v: i32,
     out: &mut [Intensity],
 ) -> Result<SpanPath, SpanError> {
-    let in_domain = |x: i32| (-COORD_LIMIT..=COORD_LIMIT).contains(&x);
-    let last = i32::try_from(out.len())
-        .ok()
-        .and_then(|n| u0.checked_add(n.max(1) - 1))
-        .filter(|&l| in_domain(l) && in_domain(u0) && in_domain(v))
-        .ok_or(SpanError::OutOfDomain)?;
+    let last = check_domain(SpanMethod::Wide, u0, v, out.len())?;
     if out.is_empty() {
         return Ok(SpanPath::Fast);
     }
