@@ -1,8 +1,7 @@
-//! The shared conformance vectors (`../shared/vectors`, see its README):
-//! every case rendered with `render --tris`'s code path must match the
-//! reference alpha exactly and each gray within 1 LSB of the reference for
-//! the same method. The directory can be moved with QUADSHADE_VECTORS; a
-//! missing directory fails the test, it never skips.
+//! The conformance vectors (`tests/vectors`, see its README): every case
+//! rendered with `render --tris`'s code path must match the reference
+//! alpha exactly and each gray within 1 LSB of the reference for the same
+//! method. A missing case fails the test, it never skips.
 
 use quadshade::shade::ShadingMode;
 use quadshade::span::SpanMethod;
@@ -10,10 +9,7 @@ use quadshade_harness::{methods, tri_render, trifile};
 use std::path::{Path, PathBuf};
 
 fn vectors_dir() -> PathBuf {
-    std::env::var_os("QUADSHADE_VECTORS").map_or_else(
-        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/vectors"),
-        PathBuf::from,
-    )
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/vectors")
 }
 
 fn cases() -> Vec<PathBuf> {
@@ -26,7 +22,7 @@ fn cases() -> Vec<PathBuf> {
     cases.sort();
     assert!(
         cases.len() >= 10,
-        "expected the 10 shared cases, found {}",
+        "expected the 10 cases, found {}",
         cases.len()
     );
     cases
