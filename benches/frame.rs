@@ -5,9 +5,9 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
-use quadshade::shade::ShadingMode;
+use quadshade::display::palette;
+use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
-use quadshade::target::embedded_graphics::palette;
 use quadshade_harness::peer_euc::EucFrame;
 use quadshade_harness::render::{prepare, render_frame, render_strips, HostStorage, ProbeMap};
 use quadshade_harness::scenes::built_in;

@@ -5,9 +5,10 @@
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use quadshade::mode::Surface;
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
-use quadshade::shade::{ShadedTriangle, ShadingMode};
+use quadshade::shade::ShadedTriangle;
 use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use std::hint::black_box;
 
@@ -25,13 +26,17 @@ fn setup(c: &mut Criterion) {
             let n = black_box(normal);
             let vertex = n.map(|v| l.intensity(v));
             let midpoint = [0, 1, 2].map(|k| l.midpoint_intensity(n[k], n[(k + 1) % 3]));
-            Quadric::fit(black_box(&position), (3, 3), &Nodes { vertex, midpoint })
+            Quadric::fit(
+                &black_box(position).into(),
+                (3, 3),
+                &Nodes { vertex, midpoint },
+            )
         });
     });
     group.bench_function("three-node-lighting+plane", |b| {
         b.iter(|| {
             let vertex = black_box(normal).map(|v| l.intensity(v));
-            Quadric::fit_linear(black_box(&position), (3, 3), &vertex)
+            Quadric::fit_linear(&black_box(position).into(), (3, 3), &vertex)
         });
     });
     let nodes = TriangleNodes {
@@ -43,13 +48,10 @@ fn setup(c: &mut Criterion) {
     let mid: [Intensity; 3] =
         [0, 1, 2].map(|k| l.midpoint_intensity(normal[k], normal[(k + 1) % 3]));
     for (name, mode) in [
-        ("flat", ShadingMode::Flat),
-        ("gouraud", ShadingMode::Gouraud),
-        ("phong", ShadingMode::Phong),
-        (
-            "quadric",
-            ShadingMode::Quadric(SpanMethod::ForwardDifference),
-        ),
+        ("flat", Surface::Flat),
+        ("gouraud", Surface::Gouraud),
+        ("phong", Surface::Phong),
+        ("quadric", Surface::Quadric(SpanMethod::ForwardDifference)),
     ] {
         group.bench_function(format!("shaded-triangle/{name}"), |b| {
             b.iter(|| {

@@ -8,9 +8,10 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use quadshade::light::Lighting;
+use quadshade::mode::Surface;
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
-use quadshade::shade::{ShadedTriangle, ShadingMode};
+use quadshade::shade::ShadedTriangle;
 use quadshade::span::{fill_linear, MAX_K};
 use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use quadshade_harness::baseline::phong_f32_span;
@@ -38,7 +39,7 @@ fn triangle() -> (TriangleNodes, [Intensity; 3], Lighting) {
 fn spans(c: &mut Criterion) {
     let (nodes, mid, lighting) = triangle();
     let q = Quadric::fit(
-        &nodes.position,
+        &nodes.position.into(),
         (0, 0),
         &Nodes {
             vertex: nodes.vertex,
@@ -46,12 +47,12 @@ fn spans(c: &mut Criterion) {
         },
     )
     .unwrap();
-    let plane = Quadric::fit_linear(&nodes.position, (0, 0), &nodes.vertex).unwrap();
+    let plane = Quadric::fit_linear(&nodes.position.into(), (0, 0), &nodes.vertex).unwrap();
     let phong = ShadedTriangle::new(
         &nodes,
         || mid,
         &lighting,
-        ShadingMode::Phong,
+        Surface::Phong,
         (512, 512),
         Cull::None,
     )

@@ -3,7 +3,7 @@
 //! alpha exactly and each gray within 1 LSB of the reference for the same
 //! method. A missing case fails the test, it never skips.
 
-use quadshade::shade::ShadingMode;
+use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
 use quadshade_harness::{methods, tri_render, trifile};
 use std::path::{Path, PathBuf};

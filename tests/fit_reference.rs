@@ -1,7 +1,7 @@
 //! The integer six-node fit against the f64 quadric (issue 2, item 3).
 
 use proptest::prelude::*;
-use quadshade::{FitError, Intensity, Nodes, Quadric, SubpixelPoint};
+use quadshade::{FitError, GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
 use quadshade_harness::reference::quadric_value;
 
 fn to_px(p: SubpixelPoint) -> [f64; 2] {
@@ -40,7 +40,7 @@ proptest! {
             vertex: [0, 1, 2].map(|k| Intensity::from_bits(nodes[k])),
             midpoint: [3, 4, 5].map(|k| Intensity::from_bits(nodes[k])),
         };
-        let q = match Quadric::fit(&tri, origin, &n) {
+        let q = match Quadric::fit(&tri.into(), origin, &n) {
             Ok(q) => q,
             Err(FitError::ZeroArea) => {
                 let s = i64::from(tri[1].x - tri[0].x) * i64::from(tri[2].y - tri[0].y)
@@ -64,7 +64,7 @@ proptest! {
                 n.midpoint.map(|i| lsb(i.to_bits())),
                 centre,
             ).unwrap();
-            let got = q.value_wide(u, v) as f64 / 65536.0;
+            let got = q.value_i64(u, v) as f64 / 65536.0;
             let (uf, vf) = (f64::from(u), f64::from(v));
             let bound = (uf * uf + vf * vf + uf * vf + uf + vf + 1.0) * 0.5 / 65536.0;
             // f64's own rounding on values that may reach 2^40 before cancelling.
@@ -80,15 +80,27 @@ fn zero_area_and_repeated_vertices_are_refused() {
     let n = Nodes::default();
     let p = SubpixelPoint::new;
     assert_eq!(
-        Quadric::fit(&[p(0, 0), p(256, 256), p(512, 512)], (0, 0), &n),
+        Quadric::fit(
+            &GridTriangle::new([p(0, 0), p(256, 256), p(512, 512)]),
+            (0, 0),
+            &n
+        ),
         Err(FitError::ZeroArea)
     );
     assert_eq!(
-        Quadric::fit(&[p(7, 7), p(7, 7), p(300, 9)], (0, 0), &n),
+        Quadric::fit(
+            &GridTriangle::new([p(7, 7), p(7, 7), p(300, 9)]),
+            (0, 0),
+            &n
+        ),
         Err(FitError::ZeroArea)
     );
     assert_eq!(
-        Quadric::fit_linear(&[p(7, 7), p(7, 7), p(7, 7)], (0, 0), &n.vertex),
+        Quadric::fit_linear(
+            &GridTriangle::new([p(7, 7), p(7, 7), p(7, 7)]),
+            (0, 0),
+            &n.vertex
+        ),
         Err(FitError::ZeroArea)
     );
 }
@@ -102,10 +114,10 @@ fn the_fit_is_independent_of_winding_and_vertex_order() {
         vertex: [i(10), i(200), i(90)],
         midpoint: [i(120), i(180), i(60)],
     };
-    let q = Quadric::fit(&t, (0, 0), &n).unwrap();
+    let q = Quadric::fit(&t.into(), (0, 0), &n).unwrap();
     // Reversed: vertices 0, 2, 1; midpoints 02 (= 20), 21 (= 12), 10 (= 01).
     let r = Quadric::fit(
-        &[t[0], t[2], t[1]],
+        &GridTriangle::new([t[0], t[2], t[1]]),
         (0, 0),
         &Nodes {
             vertex: [n.vertex[0], n.vertex[2], n.vertex[1]],
@@ -126,9 +138,9 @@ fn linear_nodes_give_a_plane_and_the_linear_fit_agrees() {
         vertex: [i(0), i(64), i(128)],
         midpoint: [i(32), i(96), i(64)],
     };
-    let q = Quadric::fit(&t, (0, 0), &n).unwrap();
+    let q = Quadric::fit(&t.into(), (0, 0), &n).unwrap();
     assert!(q.is_linear(), "{q:?}");
-    let l = Quadric::fit_linear(&t, (0, 0), &n.vertex).unwrap();
+    let l = Quadric::fit_linear(&t.into(), (0, 0), &n.vertex).unwrap();
     assert_eq!(q, l);
     // I = 4 x + 8 y LSB; the origin pixel's centre is (0.5, 0.5).
     assert_eq!((q.d, q.e), (4 << 16, 8 << 16));
@@ -145,8 +157,8 @@ fn huge_coordinates_do_not_overflow() {
         midpoint: [Intensity::ZERO; 3],
     };
     // Either a quadric or a clear error; never a panic or a wrapped value.
-    match Quadric::fit(&t, (0, 0), &n) {
-        Ok(q) => assert!(q.value_wide(0, 0).abs() < 256 << 16),
+    match Quadric::fit(&t.into(), (0, 0), &n) {
+        Ok(q) => assert!(q.value_i64(0, 0).abs() < 256 << 16),
         Err(e) => assert_eq!(e, FitError::OutOfRange),
     }
 }

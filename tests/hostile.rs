@@ -1,12 +1,14 @@
-//! Hostile input (issue 6, item 4): every bad input gets a defined result
-//! or a clear error, never a panic, never a write outside the target.
+//! Hostile input: every bad input gets a defined result or a clear error,
+//! never a panic, never a write outside the target.
 
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+use embedded_graphics::prelude::*;
+use embedded_graphics::primitives::Rectangle;
 use proptest::prelude::*;
+use quadshade::display::hash::HashTarget;
 use quadshade::light::MaterialError;
 use quadshade::prelude::*;
 use quadshade::scene::SceneError;
-use quadshade::target::hash::HashTarget;
 use quadshade_harness::{obj, trifile};
 
 fn material() -> Material {
@@ -26,25 +28,43 @@ fn camera(w: u32, h: u32) -> Camera {
     )
 }
 
-/// Renders a mesh of arbitrary data through the whole path; returns the
-/// stats, or the scene error.
+/// The modes every hostile input goes through.
+const MODES: [ShadingMode; 8] = [
+    ShadingMode::Flat,
+    ShadingMode::Gouraud,
+    ShadingMode::Phong,
+    ShadingMode::Quadric(SpanMethod::ForwardDifference),
+    ShadingMode::Quadric(SpanMethod::Segments { k: 12 }),
+    ShadingMode::Quadric(SpanMethod::Bisection { k: 5 }),
+    ShadingMode::Quadric(SpanMethod::Wide),
+    ShadingMode::ADAPTIVE,
+];
+
+/// One mode's render: its statistics and the hash of what the target got.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Drawn {
+    stats: RenderStats,
+    hash: u32,
+    pixels_out: u32,
+}
+
+/// Renders a mesh of arbitrary data through the whole path in every mode
+/// of [`MODES`], strips of 4 rows; or the scene error.
 fn render(
     positions: &[[f32; 3]],
     normals: &[[f32; 3]],
     tris: &[[u16; 3]],
     w: u32,
     h: u32,
-) -> Result<RenderStats, SceneError> {
+) -> Result<[Drawn; MODES.len()], SceneError> {
     let mesh = Mesh::new(positions, normals, tris)?;
     let mut vertices = vec![VertexNode::default(); positions.len()];
     let storage = FrameStorage {
         vertices: &mut vertices,
-        midpoints: &mut [],
-        choices: &mut [],
+        edges: None,
     };
     let frame = Frame::prepare(
         mesh,
-        None,
         &camera(w, h),
         [0.3, 0.5, 1.0],
         ReflectionModel::Blinn,
@@ -57,34 +77,42 @@ fn render(
         vec![0u16; (w * rows) as usize],
     );
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut target = HashTarget::new(w, h);
-    let mut stats = RenderStats::default();
-    for mode in [
-        ShadingMode::Flat,
-        ShadingMode::Gouraud,
-        ShadingMode::Phong,
-        ShadingMode::Quadric(SpanMethod::ForwardDifference),
-        ShadingMode::Quadric(SpanMethod::Segments { k: 12 }),
-        ShadingMode::Quadric(SpanMethod::Bisection { k: 5 }),
-        ShadingMode::Quadric(SpanMethod::Wide),
-        ShadingMode::ADAPTIVE,
-    ] {
+    let mut plans = vec![0u8; tris.len()];
+    Ok(MODES.map(|mode| {
+        let mut target = HashTarget::new(w, h);
         let buffers = StripBuffers {
             colour: &mut colour,
             depth: &mut depth,
             row: &mut row,
         };
-        stats = draw_frame(
+        let storage = RenderStorage {
+            plans: Some(&mut plans),
+        };
+        let stats = draw_frame(
             &mut target,
             &frame,
             mode,
             Cull::None,
             buffers,
+            storage,
             Rgb565::BLACK,
         )
         .unwrap();
-    }
-    Ok(stats)
+        Drawn {
+            stats,
+            hash: target.hash,
+            pixels_out: target.pixels,
+        }
+    }))
+}
+
+/// The hash of a `w x h` target that received only the background.
+fn background_hash(w: u32, h: u32) -> u32 {
+    let mut t = HashTarget::new(w, h);
+    let area = Rectangle::new(Point::zero(), Size::new(w, h));
+    t.fill_contiguous(&area, std::iter::repeat_n(Rgb565::BLACK, (w * h) as usize))
+        .unwrap();
+    t.hash
 }
 
 const TRI: [[f32; 3]; 3] = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
@@ -95,39 +123,53 @@ fn nan_and_infinite_positions_drop_their_triangles() {
     for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e9, -1e30] {
         let mut p = TRI;
         p[1][0] = bad;
-        let stats = render(&p, &UP, &[[0, 1, 2]], 32, 32).unwrap();
-        assert_eq!(stats.pixels, 0, "{bad}");
-        assert_eq!(stats.rejected, 8, "{bad}: one rejection per strip");
+        for (mode, d) in MODES
+            .iter()
+            .zip(render(&p, &UP, &[[0, 1, 2]], 32, 32).unwrap())
+        {
+            assert_eq!(d.stats.pixels, 0, "{bad} {mode}");
+            assert_eq!(d.stats.rejected, 8, "{bad} {mode}: one rejection per strip");
+            assert_eq!(d.hash, background_hash(32, 32), "{bad} {mode}");
+        }
     }
 }
 
 #[test]
 fn nan_zero_and_long_normals_are_defined() {
     let good = render(&TRI, &UP, &[[0, 1, 2]], 32, 32).unwrap();
-    assert!(good.pixels > 0);
+    for (mode, d) in MODES.iter().zip(&good) {
+        assert!(d.stats.pixels > 0, "{mode}");
+        assert_ne!(d.hash, background_hash(32, 32), "{mode}");
+    }
     // Non-unit normals are normalised: same picture as unit ones.
     let long = render(&TRI, &[[0.0, 0.0, 7.5]; 3], &[[0, 1, 2]], 32, 32).unwrap();
     assert_eq!(long, good);
-    // NaN and zero normals light as ambient only; still drawn.
+    // NaN and zero normals light as ambient only; still drawn, every
+    // pixel at the ambient level: the flat picture, in every mode.
     for n in [
         [f32::NAN, 0.0, 1.0],
         [0.0, 0.0, 0.0],
         [f32::INFINITY, 0.0, 0.0],
     ] {
-        let s = render(&TRI, &[n; 3], &[[0, 1, 2]], 32, 32).unwrap();
-        assert_eq!(s.pixels, good.pixels, "{n:?}");
+        let drawn = render(&TRI, &[n; 3], &[[0, 1, 2]], 32, 32).unwrap();
+        for ((mode, d), g) in MODES.iter().zip(&drawn).zip(&good) {
+            assert_eq!(d.stats.pixels, g.stats.pixels, "{n:?} {mode}");
+            assert_eq!(
+                d.hash, drawn[0].hash,
+                "{n:?} {mode}: not the ambient picture"
+            );
+        }
     }
 }
 
 #[test]
 fn degenerate_triangles_draw_nothing() {
     let p = [[0.0, 0.0, 0.0], [0.5, 0.5, 0.0], [1.0, 1.0, 0.0]];
-    assert_eq!(
-        render(&p, &UP, &[[0, 1, 2], [0, 0, 1], [2, 2, 2]], 32, 32)
-            .unwrap()
-            .pixels,
-        0
-    );
+    let drawn = render(&p, &UP, &[[0, 1, 2], [0, 0, 1], [2, 2, 2]], 32, 32).unwrap();
+    for (mode, d) in MODES.iter().zip(drawn) {
+        assert_eq!(d.stats.pixels, 0, "{mode}");
+        assert_eq!(d.hash, background_hash(32, 32), "{mode}");
+    }
 }
 
 #[test]
@@ -145,12 +187,10 @@ fn bad_meshes_and_lights_are_errors() {
     for light in [[0.0; 3], [f32::NAN, 0.0, 1.0]] {
         let storage = FrameStorage {
             vertices: &mut v,
-            midpoints: &mut [],
-            choices: &mut [],
+            edges: None,
         };
         let r = Frame::prepare(
             mesh,
-            None,
             &camera(8, 8),
             light,
             ReflectionModel::Blinn,
@@ -161,12 +201,10 @@ fn bad_meshes_and_lights_are_errors() {
     }
     let storage = FrameStorage {
         vertices: &mut v[..2],
-        midpoints: &mut [],
-        choices: &mut [],
+        edges: None,
     };
     let r = Frame::prepare(
         mesh,
-        None,
         &camera(8, 8),
         [0.0, 0.0, 1.0],
         ReflectionModel::Blinn,
@@ -178,8 +216,12 @@ fn bad_meshes_and_lights_are_errors() {
 
 #[test]
 fn an_empty_mesh_draws_the_background() {
-    let stats = render(&[], &[], &[], 16, 16).unwrap();
-    assert_eq!((stats.pixels, stats.setups), (0, 0));
+    for (mode, d) in MODES.iter().zip(render(&[], &[], &[], 16, 16).unwrap()) {
+        assert_eq!((d.stats.pixels, d.stats.setups), (0, 0), "{mode}");
+        // Every pixel of the target was sent, and every one is background.
+        assert_eq!(d.pixels_out, 16 * 16, "{mode}");
+        assert_eq!(d.hash, background_hash(16, 16), "{mode}");
+    }
 }
 
 #[test]
@@ -202,12 +244,10 @@ fn buffers_too_small_are_an_error() {
     let mut v = [VertexNode::default(); 3];
     let storage = FrameStorage {
         vertices: &mut v,
-        midpoints: &mut [],
-        choices: &mut [],
+        edges: None,
     };
     let frame = Frame::prepare(
         mesh,
-        None,
         &camera(32, 32),
         [0.0, 0.0, 1.0],
         ReflectionModel::Blinn,
@@ -229,10 +269,37 @@ fn buffers_too_small_are_an_error() {
             ShadingMode::Flat,
             Cull::None,
             buffers,
+            RenderStorage::default(),
             Rgb565::BLACK
         )
         .err(),
         Some(RenderError::BuffersTooSmall)
+    );
+    let (mut c, mut d, mut r) = ([Rgb565::BLACK; 64], [0u16; 64], [Intensity::ZERO; 32]);
+    let buffers = StripBuffers {
+        colour: &mut c,
+        depth: &mut d,
+        row: &mut r,
+    };
+    let storage = RenderStorage {
+        plans: Some(&mut []),
+    };
+    assert_eq!(
+        draw_frame(
+            &mut target,
+            &frame,
+            ShadingMode::ADAPTIVE,
+            Cull::None,
+            buffers,
+            storage,
+            Rgb565::BLACK
+        )
+        .err(),
+        Some(RenderError::StorageTooSmall)
+    );
+    assert_eq!(
+        target.pixels, 0,
+        "nothing is drawn before the storage is checked"
     );
 }
 
@@ -262,8 +329,10 @@ proptest! {
         h in 1u32..40,
     ) {
         let tris: Vec<[u16; 3]> = t.into_iter().map(|x| x.map(|i| i % p.len() as u16)).collect();
-        let stats = render(&p, &n[..p.len()], &tris, w, h).unwrap();
-        prop_assert!(stats.pixels <= u64::from(w * h) * tris.len() as u64);
+        for (mode, d) in MODES.iter().zip(render(&p, &n[..p.len()], &tris, w, h).unwrap()) {
+            prop_assert!(d.stats.pixels <= u64::from(w * h) * tris.len() as u64, "{}", mode);
+            prop_assert_eq!(d.pixels_out, w * h, "{}", mode);
+        }
     }
 
     /// The file parsers take any text without panicking.

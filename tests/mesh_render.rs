@@ -1,5 +1,5 @@
-//! Whole meshes through the embedded-graphics adapter, strip by strip
-//! (issue 3): every mode draws the bunny, strips equal one pass bit for bit,
+//! Whole meshes through the embedded-graphics adapter, strip by strip:
+//! every mode draws the bunny, strips equal one pass bit for bit,
 //! and small triangles match ASCII patterns on a `MockDisplay` that panics
 //! on overdraw.
 
@@ -10,14 +10,13 @@ use embedded_graphics::primitives::Rectangle;
 use quadshade::prelude::*;
 use quadshade::raster::Setup;
 use quadshade::span::MAX_K;
-use quadshade::SubpixelPoint;
+use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::framebuffer::FrameBuffer;
 use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap};
 use quadshade_harness::scenes::{built_in, Scene};
 
 fn all_modes() -> Vec<ShadingMode> {
-    let mut m = vec![ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
-    m.extend(SpanMethod::FIXED.iter().map(|&s| ShadingMode::Quadric(s)));
+    let mut m = ShadingMode::NAMED.to_vec();
     for k in [0u8, 3, MAX_K as u8] {
         m.push(ShadingMode::Quadric(SpanMethod::Segments { k }));
         m.push(ShadingMode::Quadric(SpanMethod::Bisection { k }));
@@ -49,7 +48,11 @@ where
         depth: &mut depth,
         row: &mut row,
     };
-    let stats = draw_frame(&mut fb, &frame, mode, Cull::Back, buffers, bg).unwrap();
+    let mut plans = vec![0u8; scene.mesh.triangles.len()];
+    let storage = RenderStorage {
+        plans: Some(&mut plans),
+    };
+    let stats = draw_frame(&mut fb, &frame, mode, Cull::Back, buffers, storage, bg).unwrap();
     (fb, stats)
 }
 
@@ -83,8 +86,12 @@ fn gray_and_rgb888_targets_work_too() {
     let mode = ShadingMode::Quadric(SpanMethod::ForwardDifference);
     let (gray, _) = draw(&sphere, mode, 64, 8, Gray8::BLACK);
     let (rgb, _) = draw(&sphere, mode, 64, 8, Rgb888::BLACK);
+    let lit = rgb.pixels.iter().filter(|&&c| c != Rgb888::BLACK).count();
+    assert!(lit > 64 * 64 / 10, "only {lit} pixels drawn");
+    // The same intensities through both palettes: each gray pixel is the
+    // gray of the colour pixel.
     for (g, c) in gray.pixels.iter().zip(&rgb.pixels) {
-        assert_eq!(*g == Gray8::BLACK, *c == Rgb888::BLACK);
+        assert_eq!(*g, Gray8::from(*c));
     }
 }
 
@@ -131,7 +138,7 @@ fn exact_quadric_methods_agree_pixel_for_pixel() {
 fn spans_on_mock(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> MockDisplay<BinaryColor> {
     let mut display = MockDisplay::new();
     for t in tris {
-        let Ok(s) = Setup::new(t, w, h, Cull::None) else {
+        let Ok(s) = Setup::new(&GridTriangle::new(*t), w, h, Cull::None) else {
             continue;
         };
         for y in s.y_first..=s.y_last {

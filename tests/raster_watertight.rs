@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 use quadshade::point::SUBPIXEL_ONE;
 use quadshade::raster::{Cull, Setup};
-use quadshade::SubpixelPoint;
+use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::reference::covers;
 
 const W: u32 = 48;
@@ -14,7 +14,7 @@ const H: u32 = 40;
 fn core_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
     let mut counts = vec![0u8; (w * h) as usize];
     for t in tris {
-        let Ok(s) = Setup::new(t, w, h, Cull::None) else {
+        let Ok(s) = Setup::new(&GridTriangle::new(*t), w, h, Cull::None) else {
             continue;
         };
         for y in s.y_first..=s.y_last {

@@ -8,7 +8,9 @@ use proptest::prelude::*;
 use quadshade::raster::{Cull, Setup};
 use quadshade::span::wide::{fill_wide, WIDE_BOUND};
 use quadshade::span::AUTO_SEGMENT_BUDGET;
-use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SpanPath, SubpixelPoint};
+use quadshade::{
+    fill_span, GridTriangle, Intensity, Nodes, Quadric, SpanMethod, SpanPath, SubpixelPoint,
+};
 
 /// The P2 surface through `nodes` at pixel centre `(px, py)`, raw
 /// Q16.16, in f64.
@@ -36,13 +38,14 @@ fn p2(tri: &[SubpixelPoint; 3], nodes: &Nodes, px: i32, py: i32) -> f64 {
 /// The worst raw error of one row's span of `tri` under the wide fit and,
 /// for the control, under the Q16.16 fit with forward differences.
 fn worst_errors(tri: &[SubpixelPoint; 3], nodes: &Nodes, row: i32) -> Option<(f64, f64, usize)> {
-    let setup = Setup::new(tri, 8192, 8192, Cull::None).ok()?;
+    let grid_tri = GridTriangle::new(*tri);
+    let setup = Setup::new(&grid_tri, 8192, 8192, Cull::None).ok()?;
     let (x0, x1) = setup.row_span(row)?;
     let origin = (setup.x_first, setup.y_first);
     let (u0, v) = (x0 - origin.0, row - origin.1);
     let n = (x1 - x0 + 1) as usize;
     let mut out = vec![Intensity::ZERO; n];
-    let wide = Quadric::fit_wide_fine(tri, 0, origin, nodes).ok()?;
+    let wide = Quadric::fit_wide(&grid_tri, origin, nodes).ok()?;
     assert_eq!(fill_wide(&wide, u0, v, &mut out), Ok(SpanPath::Fast));
     let err = |out: &[Intensity]| {
         out.iter()
@@ -51,7 +54,7 @@ fn worst_errors(tri: &[SubpixelPoint; 3], nodes: &Nodes, row: i32) -> Option<(f6
             .fold(0f64, f64::max)
     };
     let e_wide = err(&out);
-    let q = Quadric::fit(tri, origin, nodes).ok()?;
+    let q = Quadric::fit(&grid_tri, origin, nodes).ok()?;
     fill_span(&q, SpanMethod::ForwardDifference, u0, v, &mut out).ok()?;
     Some((e_wide, err(&out), n))
 }

@@ -82,15 +82,15 @@ fn main() {
     let material = Material::new(0.1, 0.6, 0.3, 40.0, [255, 170, 60]).expect("valid material");
     let mut vertices = [VertexNode::default(); POSITIONS.len()];
     let mut midpoints = [Intensity::ZERO; 12];
-    let mut choices = [0u8; TRIANGLES.len()];
     let storage = FrameStorage {
         vertices: &mut vertices,
-        midpoints: &mut midpoints[..edges],
-        choices: &mut choices,
+        edges: Some(EdgeCache {
+            map: &edge_map,
+            midpoints: &mut midpoints[..edges],
+        }),
     };
     let frame = Frame::prepare(
         mesh,
-        Some(&edge_map),
         &camera,
         [0.5, 0.6, 1.0],
         ReflectionModel::Blinn,
@@ -113,6 +113,11 @@ fn main() {
         pixels: 0,
         bursts: 0,
     };
+    // Adaptive shading keeps one plan byte per triangle for the frame.
+    let mut plans = [0u8; TRIANGLES.len()];
+    let storage = RenderStorage {
+        plans: Some(&mut plans),
+    };
     let mode = ShadingMode::Quadric(SpanMethod::ForwardDifference);
     let stats = draw_frame(
         &mut display,
@@ -120,6 +125,7 @@ fn main() {
         mode,
         Cull::Back,
         buffers,
+        storage,
         Rgb565::BLACK,
     )
     .expect("infallible");

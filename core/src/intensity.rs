@@ -12,7 +12,7 @@
 //!
 //! # Why the unit is one output LSB
 //!
-//! METHOD.md section 5: an intensity held in [0, 1] would leave only 8
+//! docs/method.md section 5: an intensity held in [0, 1] would leave only 8
 //! fraction bits below the output's LSB, so a recurrence that loses 2^-16 per
 //! step reaches half an LSB after about 2^7 steps of a quadratic. Held in LSB
 //! units the same 32 bits leave 16 fraction bits below the LSB, and the 16
@@ -96,7 +96,7 @@ impl Intensity {
     /// Saturating conversion from a wider raw value with 16 fraction bits.
     #[must_use]
     #[inline]
-    pub const fn saturating_from_wide(bits: i64) -> Self {
+    pub const fn saturating_from_i64(bits: i64) -> Self {
         if bits > i32::MAX as i64 {
             Intensity::from_bits(i32::MAX)
         } else if bits < i32::MIN as i64 {

@@ -185,7 +185,7 @@ impl Lighting {
     }
 
     /// The intensity at an edge midpoint: the normal is the normalised sum
-    /// of the two vertex normals (METHOD.md section 2).
+    /// of the two vertex normals (docs/method.md section 2).
     #[must_use]
     pub fn midpoint_intensity(&self, a: Vec3q, b: Vec3q) -> Intensity {
         self.intensity(a.saturating_add(b).normalised().unwrap_or(Vec3q::ZERO))

@@ -64,3 +64,82 @@ impl SubpixelPoint {
         }
     }
 }
+
+/// A sub-pixel grid: `1 / (256 * 2^k)` px for `k` in `0..=`[`Grid::MAX_EXTRA_BITS`].
+///
+/// Triangles sit on the base grid (`k = 0`, [`SUBPIXEL_BITS`] bits). Each
+/// split of a triangle at its edge midpoints halves the grid, so every
+/// midpoint of a triangle on grid `k` is an exact point of grid `k + 1`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Grid(u8);
+
+impl Grid {
+    /// Extra bits the finest grid has over the base grid: three splits.
+    /// Coordinates within the guard band then need 26 bits, edge function
+    /// terms 56: still `i64`.
+    pub const MAX_EXTRA_BITS: u32 = 3;
+
+    /// The base grid, 1/256 px.
+    pub const BASE: Grid = Grid(0);
+
+    /// The grid with `extra` bits below the base grid's, if there is one.
+    #[must_use]
+    pub const fn with_extra_bits(extra: u32) -> Option<Grid> {
+        if extra <= Grid::MAX_EXTRA_BITS {
+            Some(Grid(extra as u8))
+        } else {
+            None
+        }
+    }
+
+    /// The grid twice as fine, if there is one.
+    #[must_use]
+    pub const fn finer(self) -> Option<Grid> {
+        Grid::with_extra_bits(self.0 as u32 + 1)
+    }
+
+    /// Bits below the base grid.
+    #[must_use]
+    pub const fn extra_bits(self) -> u32 {
+        self.0 as u32
+    }
+
+    /// Bits below one pixel.
+    #[must_use]
+    pub const fn bits(self) -> u32 {
+        SUBPIXEL_BITS + self.0 as u32
+    }
+
+    /// One pixel in units of this grid.
+    #[must_use]
+    pub const fn one(self) -> i64 {
+        1 << self.bits()
+    }
+}
+
+/// Three corners of a triangle on one sub-pixel [`Grid`]; the
+/// [`SubpixelPoint`]s count that grid's units.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct GridTriangle {
+    /// The corners, in units of `grid`.
+    pub corners: [SubpixelPoint; 3],
+    /// The grid of the corners.
+    pub grid: Grid,
+}
+
+impl GridTriangle {
+    /// Corners on the base grid, 1/256 px.
+    #[must_use]
+    pub const fn new(corners: [SubpixelPoint; 3]) -> GridTriangle {
+        GridTriangle {
+            corners,
+            grid: Grid::BASE,
+        }
+    }
+}
+
+impl From<[SubpixelPoint; 3]> for GridTriangle {
+    fn from(corners: [SubpixelPoint; 3]) -> GridTriangle {
+        GridTriangle::new(corners)
+    }
+}

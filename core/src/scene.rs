@@ -9,20 +9,19 @@
 //! | [`VertexNode`]           | vertex     | `size_of::<VertexNode>()` (32) |
 //! | midpoint intensities     | edge       | 4                           |
 //! | edge map (`[u32; 3]`)    | triangle   | 12, built once per mesh     |
-//! | adaptive choices (optional) | triangle | 1                         |
 //!
 //! A closed mesh of V vertices has about 3V edges and 2V triangles: about
 //! 32 V + 12 V = 44 V bytes per frame plus 24 V for the edge map, which
-//! does not change and can live in flash. Without the edge map the
+//! does not change and can live in flash. Without an [`EdgeCache`] the
 //! midpoints are lit per triangle instead (3 lightings per triangle, no
-//! storage).
+//! storage). Adaptive plans are render state, one byte per triangle
+//! ([`crate::render::RenderStorage`]).
 
 use crate::camera::Camera;
 use crate::intensity::Intensity;
 use crate::light::{Lighting, Material, ReflectionModel};
 use crate::point::SubpixelPoint;
 use crate::vector::Vec3q;
-use core::cell::Cell;
 
 /// Why a mesh or a frame was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,18 +138,22 @@ pub struct VertexNode {
     pub intensity: Intensity,
 }
 
+/// The midpoint cache: the mesh's edge map and one intensity per edge.
+#[derive(Debug)]
+pub struct EdgeCache<'m, 's> {
+    /// The edge map of [`build_edge_map`], one entry per triangle.
+    pub map: &'m [[u32; 3]],
+    /// One intensity per edge of the map.
+    pub midpoints: &'s mut [Intensity],
+}
+
 /// The caller's per-frame storage.
 #[derive(Debug)]
-pub struct FrameStorage<'s> {
+pub struct FrameStorage<'m, 's> {
     /// One per mesh vertex.
     pub vertices: &'s mut [VertexNode],
-    /// One per edge of the edge map, or empty to light midpoints per
-    /// triangle.
-    pub midpoints: &'s mut [Intensity],
-    /// One per triangle, or empty: adaptive shading keeps each triangle's
-    /// choice here, so a triangle that spans several strips is estimated
-    /// once per frame instead of once per strip.
-    pub choices: &'s mut [u8],
+    /// The midpoint cache, or `None` to light midpoints per triangle.
+    pub edges: Option<EdgeCache<'m, 's>>,
 }
 
 /// Largest depth value, in whole units.
@@ -160,12 +163,9 @@ pub const DEPTH_MAX: i32 = 32767;
 #[derive(Debug)]
 pub struct Frame<'m, 's> {
     mesh: Mesh<'m>,
-    edge_map: Option<&'m [[u32; 3]]>,
+    /// The edge map and its lit midpoints.
+    edges: Option<(&'m [[u32; 3]], &'s [Intensity])>,
     vertices: &'s [VertexNode],
-    midpoints: &'s [Intensity],
-    choices: &'s [Cell<u8>],
-    /// The budget the kept choices were made for.
-    choice_budget: Cell<Option<Intensity>>,
     lighting: Lighting,
     width: u32,
     height: u32,
@@ -192,24 +192,16 @@ impl<'m, 's> Frame<'m, 's> {
     /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
     pub fn prepare(
         mesh: Mesh<'m>,
-        edge_map: Option<&'m [[u32; 3]]>,
         camera: &Camera,
         light: [f32; 3],
         model: ReflectionModel,
         material: Material,
-        storage: FrameStorage<'s>,
+        storage: FrameStorage<'m, 's>,
     ) -> Result<Frame<'m, 's>, SceneError> {
         let (nv, nt) = (mesh.positions.len(), mesh.triangles.len());
-        if storage.vertices.len() < nv
-            || edge_map.is_some_and(|m| m.len() < nt)
-            || (!storage.choices.is_empty() && storage.choices.len() < nt)
-        {
+        if storage.vertices.len() < nv || storage.edges.as_ref().is_some_and(|e| e.map.len() < nt) {
             return Err(SceneError::StorageTooSmall);
         }
-        let choices = match storage.choices.len() {
-            0 => &mut [],
-            _ => &mut storage.choices[..nt],
-        };
         let light_q = normalise_f32(camera.direction_to_screen(light))
             .and_then(Vec3q::from_f32)
             .ok_or(SceneError::BadLight)?;
@@ -252,18 +244,18 @@ impl<'m, 's> Frame<'m, 's> {
             node.depth = units << 16;
         }
 
-        let midpoints: &'s mut [Intensity] = match edge_map {
-            Some(map) => {
+        let edges = match storage.edges {
+            Some(EdgeCache { map, midpoints }) => {
                 let edges = map
                     .iter()
                     .flatten()
                     .map(|&e| e as usize + 1)
                     .max()
                     .unwrap_or(0);
-                if storage.midpoints.len() < edges {
+                if midpoints.len() < edges {
                     return Err(SceneError::StorageTooSmall);
                 }
-                let mid = &mut storage.midpoints[..edges];
+                let mid = &mut midpoints[..edges];
                 for (tri, ids) in mesh.triangles.iter().zip(map) {
                     for k in 0..3 {
                         let (a, b) = (tri[k], tri[(k + 1) % 3]);
@@ -273,17 +265,14 @@ impl<'m, 's> Frame<'m, 's> {
                         );
                     }
                 }
-                mid
+                Some((map, &*mid))
             }
-            None => &mut [],
+            None => None,
         };
         Ok(Frame {
             mesh,
-            edge_map,
+            edges,
             vertices,
-            midpoints,
-            choices: Cell::from_mut(choices).as_slice_of_cells(),
-            choice_budget: Cell::new(None),
             lighting,
             width: camera.width(),
             height: camera.height(),
@@ -333,27 +322,12 @@ impl<'m, 's> Frame<'m, 's> {
         })
     }
 
-    /// The kept adaptive choices for `budget` (one cell per triangle, 0 for
-    /// not chosen yet), or `None` without storage. Choices made for another
-    /// budget are forgotten first.
-    #[must_use]
-    pub fn choices(&self, budget: Intensity) -> Option<&[Cell<u8>]> {
-        if self.choices.is_empty() {
-            return None;
-        }
-        if self.choice_budget.get() != Some(budget) {
-            self.choices.iter().for_each(|c| c.set(0));
-            self.choice_budget.set(Some(budget));
-        }
-        Some(self.choices)
-    }
-
     /// The three midpoint intensities of triangle `t` (edges 01, 12, 20):
     /// from the cache, or lit now when there is no edge map.
     #[must_use]
     pub fn midpoints(&self, t: usize, nodes: &TriangleNodes) -> [Intensity; 3] {
-        match self.edge_map {
-            Some(map) => map[t].map(|e| self.midpoints[e as usize]),
+        match self.edges {
+            Some((map, midpoints)) => map[t].map(|e| midpoints[e as usize]),
             None => [0, 1, 2].map(|k| {
                 self.lighting
                     .midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3])

@@ -1,8 +1,9 @@
-//! The shading modes, all through the one rasteriser so comparisons are
-//! fair: per triangle a [`ShadedTriangle`] (raster setup, depth plane and
-//! the mode's surface), per row [`ShadedTriangle::shade_row`].
+//! One triangle, or one piece of one, shaded with a surface already
+//! chosen, all through the one rasteriser so comparisons are fair: per
+//! triangle a [`ShadedTriangle`] (raster setup, depth plane and the
+//! surface's coefficients), per row [`ShadedTriangle::shade_row`].
 //!
-//! | mode                | setup per triangle            | per pixel                       |
+//! | surface             | setup per triangle            | per pixel                       |
 //! |---------------------|-------------------------------|---------------------------------|
 //! | `Flat`              | 1 lighting (mean normal)      | none (a constant)               |
 //! | `Gouraud`           | plane through 3 vertex values | 1 add                           |
@@ -15,74 +16,75 @@
 //! beyond Q16.16: slivers, sub-pixel triangles) does the triangle fall
 //! back, quadric to Gouraud to flat, and the fallback is counted.
 
-use crate::adaptive::{choose, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
-use crate::point::SubpixelPoint;
+use crate::mode::Surface;
+use crate::point::GridTriangle;
 use crate::quadric::{Nodes, Plane, Quadric, WideQuadric};
 use crate::raster::{Cull, Reject, Setup};
 use crate::scene::TriangleNodes;
 use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
-use crate::subdivide::Piece;
 use crate::vector::Vec3q;
 
 /// Fraction bits dropped from the vertex normals before the per-pixel
 /// Phong planes are fitted (Q4.28 to Q4.20).
 pub const PHONG_PLANE_SHIFT: u32 = 8;
 
-/// How triangles are shaded.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ShadingMode {
-    /// One intensity per triangle, lit at the normalised mean normal.
-    Flat,
-    /// Vertex intensities interpolated linearly.
-    Gouraud,
-    /// Per-pixel normal interpolation, normalisation and lighting.
-    Phong,
-    /// The six-node quadric, filled by a span method.
-    Quadric(SpanMethod),
-    /// Per triangle the cheapest of Gouraud, quadric (forward difference)
-    /// and Phong that the estimate of [`crate::adaptive`] puts within
-    /// `budget` of per-pixel Phong.
-    Adaptive {
-        /// The error budget, one output LSB by default.
-        budget: Intensity,
-    },
-}
-
-impl ShadingMode {
-    /// The default adaptive budget: one output LSB.
-    pub const ADAPTIVE_BUDGET: Intensity = Intensity::from_lsb(1);
-    /// Adaptive shading with the default budget.
-    pub const ADAPTIVE: ShadingMode = ShadingMode::Adaptive {
-        budget: ShadingMode::ADAPTIVE_BUDGET,
-    };
-}
-
-/// What a triangle's surface ended up as.
+/// What a triangle's surface ended up as, when it is not the one asked.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Fallback {
-    /// The mode's own surface.
+    /// The surface asked for.
     None,
     /// The fit left Q16.16: Gouraud instead.
-    Linear,
+    Gouraud,
     /// No plane either: flat instead.
-    Constant,
+    Flat,
 }
 
+/// A surface ready to fill rows.
 #[derive(Clone, Copy, Debug)]
-enum Surface {
-    Constant(Intensity),
-    Linear(CheckedQuadric),
+enum Fill {
+    Flat(Intensity),
+    Gouraud(CheckedQuadric),
     /// Proven in range over the triangle's rectangle: no per-span guard.
-    Checked(CheckedQuadric, SpanMethod),
+    Quadric(CheckedQuadric, SpanMethod),
     /// Not proven (for example a tiny triangle whose last segment reaches
     /// far outside it): every span guarded.
-    Guarded(Quadric, SpanMethod),
+    GuardedQuadric(Quadric, SpanMethod),
     /// The wide fit of [`SpanMethod::Wide`], every span guarded.
     Wide(WideQuadric),
     Phong([Plane; 3]),
+}
+
+/// A triangle's depth plane, local to its origin: pieces of a split
+/// triangle share their whole triangle's, so a split changes no depth bit.
+#[derive(Clone, Copy, Debug)]
+pub struct DepthPlane {
+    plane: Plane,
+    origin: (i32, i32),
+}
+
+impl DepthPlane {
+    /// The depth plane of a whole triangle, local to `origin`; a triangle
+    /// whose depth gradient leaves `i32` gets its nearest vertex depth.
+    #[must_use]
+    pub fn of(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
+        let plane =
+            Plane::fit(&GridTriangle::new(nodes.position), origin, nodes.depth).unwrap_or(Plane {
+                d: 0,
+                e: 0,
+                f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
+            });
+        DepthPlane { plane, origin }
+    }
+
+    /// Depth at pixel `(x, y)`, Q15.16, clamped to `0..=i32::MAX`.
+    fn at(&self, x: i32, y: i32) -> i32 {
+        self.plane
+            .value_i64(x - self.origin.0, y - self.origin.1)
+            .clamp(0, i64::from(i32::MAX)) as i32
+    }
 }
 
 /// One triangle ready to shade rows.
@@ -91,14 +93,10 @@ pub struct ShadedTriangle {
     /// The raster setup.
     pub raster: Setup,
     origin: (i32, i32),
-    depth: Plane,
-    /// The depth plane's origin (the whole triangle's, for a piece).
-    depth_origin: (i32, i32),
-    surface: Surface,
+    depth: DepthPlane,
+    fill: Fill,
     /// What the surface fell back to, if anything.
     pub fallback: Fallback,
-    /// What the adaptive mode chose (`None` in the other modes).
-    pub choice: Option<Choice>,
 }
 
 /// One row of a triangle: the first column and the count of pixels.
@@ -117,18 +115,28 @@ pub struct Row {
 }
 
 /// What a surface is built from: three corners on a sub-pixel grid, their
-/// unit normals and intensities (a whole triangle, or a piece of one).
+/// normals and intensities (a whole triangle, or a piece of one).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Corners {
-    /// Positions in `1 / (256 * 2^fine)` px.
-    pub(crate) position: [SubpixelPoint; 3],
-    /// Extra sub-pixel bits.
-    pub(crate) fine: u32,
+pub struct Corners {
+    /// Positions.
+    pub position: GridTriangle,
     /// Normals: unit at a triangle's vertices, interpolated (shorter) at
     /// a piece's; only their directions are used after interpolation.
-    pub(crate) normal: [Vec3q; 3],
+    pub normal: [Vec3q; 3],
     /// Intensities.
-    pub(crate) vertex: [Intensity; 3],
+    pub vertex: [Intensity; 3],
+}
+
+impl Corners {
+    /// The corners of a whole triangle.
+    #[must_use]
+    pub const fn of(nodes: &TriangleNodes) -> Corners {
+        Corners {
+            position: GridTriangle::new(nodes.position),
+            normal: nodes.normal,
+            vertex: nodes.vertex,
+        }
+    }
 }
 
 fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
@@ -136,113 +144,80 @@ fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
     lighting.intensity(sum.normalised().unwrap_or(Vec3q::ZERO))
 }
 
-/// The mode a choice of [`crate::adaptive`] shades with. A split that
-/// cannot be carried out (a lone [`ShadedTriangle`]) is shaded by Phong,
-/// the mode that is always within budget.
-pub(crate) const fn chosen_mode(choice: Choice) -> ShadingMode {
-    match choice {
-        Choice::Gouraud => ShadingMode::Gouraud,
-        Choice::Quadric => ShadingMode::Quadric(SpanMethod::ForwardDifference),
-        Choice::Phong | Choice::Split => ShadingMode::Phong,
-    }
-}
-
-/// The surface of `mode` (adaptive already resolved) over `c`, local to
-/// `raster`'s clipped corner.
-fn build_surface(
+/// The fill of `surface` over `c` with edge midpoints `mids` (asked only
+/// by quadrics), local to `raster`'s clipped corner.
+fn build_fill(
     c: &Corners,
-    mids: Option<[Intensity; 3]>,
-    mode: ShadingMode,
+    mids: impl FnOnce() -> [Intensity; 3],
+    surface: Surface,
     raster: &Setup,
     lighting: &Lighting,
-) -> (Surface, Fallback) {
+) -> (Fill, Fallback) {
     let origin = (raster.x_first, raster.y_first);
-    let (v, fine) = (&c.position, c.fine);
+    let tri = &c.position;
     let (w, h) = (
         raster.x_last - raster.x_first,
         raster.y_last - raster.y_first,
     );
-    let linear = || {
-        Quadric::fit_linear_fine(v, fine, origin, &c.vertex)
+    let gouraud = || {
+        Quadric::fit_linear(tri, origin, &c.vertex)
             .ok()
             .and_then(|q| CheckedQuadric::new(q, w + 1, h))
     };
-    let constant = || Surface::Constant(flat_intensity(&c.normal, lighting));
-    match mode {
-        ShadingMode::Flat => (constant(), Fallback::None),
-        ShadingMode::Gouraud => match linear() {
-            Some(q) => (Surface::Linear(q), Fallback::None),
-            None => (constant(), Fallback::Constant),
+    let flat = || Fill::Flat(flat_intensity(&c.normal, lighting));
+    let gouraud_or_flat = || match gouraud() {
+        Some(q) => (Fill::Gouraud(q), Fallback::Gouraud),
+        None => (flat(), Fallback::Flat),
+    };
+    match surface {
+        Surface::Flat => (flat(), Fallback::None),
+        Surface::Gouraud => match gouraud() {
+            Some(q) => (Fill::Gouraud(q), Fallback::None),
+            None => (flat(), Fallback::Flat),
         },
-        // Adaptive has been resolved by the caller; were it not, Phong is
-        // the mode that is always within budget.
-        ShadingMode::Phong | ShadingMode::Adaptive { .. } => {
+        Surface::Phong => {
             // Planes of Q4.20 normals: 2^8 more gradient range than Q4.28,
             // so slivers a fraction of a pixel across still fit in `i32`;
             // normalising per pixel restores the length, and 2^-20 per
             // component costs under 0.02 LSB at n = 200.
             let plane = |k: usize| {
-                Plane::fit_fine(
-                    v,
-                    fine,
-                    origin,
-                    c.normal.map(|n| n.0[k] >> PHONG_PLANE_SHIFT),
-                )
-                .ok()
+                Plane::fit(tri, origin, c.normal.map(|n| n.0[k] >> PHONG_PLANE_SHIFT)).ok()
             };
             match (plane(0), plane(1), plane(2)) {
-                (Some(x), Some(y), Some(z)) => (Surface::Phong([x, y, z]), Fallback::None),
-                _ => (constant(), Fallback::Constant),
+                (Some(x), Some(y), Some(z)) => (Fill::Phong([x, y, z]), Fallback::None),
+                _ => (flat(), Fallback::Flat),
             }
         }
-        ShadingMode::Quadric(SpanMethod::Wide) => {
+        Surface::Quadric(SpanMethod::Wide) => {
             let six = Nodes {
                 vertex: c.vertex,
-                midpoint: mids.unwrap_or_default(),
+                midpoint: mids(),
             };
-            match Quadric::fit_wide_fine(v, fine, origin, &six) {
-                Ok(q) => (Surface::Wide(q), Fallback::None),
-                Err(_) => match linear() {
-                    Some(q) => (Surface::Linear(q), Fallback::Linear),
-                    None => (constant(), Fallback::Constant),
-                },
+            match Quadric::fit_wide(tri, origin, &six) {
+                Ok(q) => (Fill::Wide(q), Fallback::None),
+                Err(_) => gouraud_or_flat(),
             }
         }
-        ShadingMode::Quadric(method) => {
+        Surface::Quadric(method) => {
             let six = Nodes {
                 vertex: c.vertex,
-                midpoint: mids.unwrap_or_default(),
+                midpoint: mids(),
             };
-            match Quadric::fit_fine(v, fine, origin, &six) {
+            match Quadric::fit(tri, origin, &six) {
                 // + 1: the last segment's end point lies one past the span.
                 Ok(q) => match CheckedQuadric::new(q, w + 1, h) {
-                    Some(c) => (Surface::Checked(c, method), Fallback::None),
-                    None => (Surface::Guarded(q, method), Fallback::None),
+                    Some(c) => (Fill::Quadric(c, method), Fallback::None),
+                    None => (Fill::GuardedQuadric(q, method), Fallback::None),
                 },
-                Err(_) => match linear() {
-                    Some(q) => (Surface::Linear(q), Fallback::Linear),
-                    None => (constant(), Fallback::Constant),
-                },
+                Err(_) => gouraud_or_flat(),
             }
         }
     }
 }
 
-/// The depth plane of a whole triangle, local to `origin`.
-pub(crate) fn depth_plane(nodes: &TriangleNodes, origin: (i32, i32)) -> Plane {
-    Plane::fit(&nodes.position, origin, nodes.depth).unwrap_or(Plane {
-        d: 0,
-        e: 0,
-        f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
-    })
-}
-
 impl ShadedTriangle {
-    /// Sets up one triangle. `midpoints` is asked only by quadric modes.
-    ///
-    /// In [`ShadingMode::Adaptive`] a lone triangle cannot be split: where
-    /// the estimate asks for a split it is shaded by Phong. To split, go
-    /// through [`crate::subdivide::shade_triangle`], as the renderers do.
+    /// Sets up one whole triangle with `surface`. `midpoints` is asked
+    /// only by quadrics, so the others never light one.
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
@@ -250,83 +225,46 @@ impl ShadedTriangle {
         nodes: &TriangleNodes,
         midpoints: impl FnOnce() -> [Intensity; 3],
         lighting: &Lighting,
-        mode: ShadingMode,
+        surface: Surface,
         size: (u32, u32),
         cull: Cull,
     ) -> Result<ShadedTriangle, Reject> {
-        let raster = Setup::new(&nodes.position, size.0, size.1, cull)?;
+        let corners = Corners::of(nodes);
+        let raster = Setup::new(&corners.position, size.0, size.1, cull)?;
         let origin = (raster.x_first, raster.y_first);
-        let depth = depth_plane(nodes, origin);
-        // The midpoints are lit (or looked up) once, and only by the modes
-        // that use them.
-        let mids =
-            matches!(mode, ShadingMode::Quadric(_) | ShadingMode::Adaptive { .. }).then(midpoints);
-        let corners = Corners {
-            position: nodes.position,
-            fine: 0,
-            normal: nodes.normal,
-            vertex: nodes.vertex,
-        };
-        let (mode, choice) = match (mode, mids) {
-            (ShadingMode::Adaptive { budget }, Some(mids)) => {
-                let piece = Piece::whole(&corners, mids);
-                let choice = choose(&piece.candidate(false), budget, |w| {
-                    piece.truth(&nodes.normal, lighting, w)
-                })
-                .choice;
-                (chosen_mode(choice), Some(choice))
-            }
-            (other, _) => (other, None),
-        };
-        let (surface, fallback) = build_surface(&corners, mids, mode, &raster, lighting);
+        let depth = DepthPlane::of(nodes, origin);
+        let (fill, fallback) = build_fill(&corners, midpoints, surface, &raster, lighting);
         Ok(ShadedTriangle {
             raster,
             origin,
             depth,
-            depth_origin: origin,
-            surface,
+            fill,
             fallback,
-            choice,
         })
     }
 
-    /// Sets up one piece of a split triangle with the surface `choice`
-    /// (not [`Choice::Split`]); depth comes from the whole triangle's plane
-    /// `depth` local to `depth_origin`, so a split changes no depth bit.
+    /// Sets up one piece of a triangle (corners on any grid) with
+    /// `surface` and the whole triangle's `depth`. Pieces are not culled:
+    /// the whole triangle was, and its pieces share its winding.
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
-    pub(crate) fn piece(
-        piece: &Piece,
-        normal: &[Vec3q; 3],
-        choice: Choice,
-        (depth, depth_origin): (Plane, (i32, i32)),
+    pub fn piece(
+        corners: &Corners,
+        midpoints: impl FnOnce() -> [Intensity; 3],
+        surface: Surface,
+        depth: DepthPlane,
         lighting: &Lighting,
         size: (u32, u32),
     ) -> Result<ShadedTriangle, Reject> {
-        // The whole triangle passed the cull; its pieces share its winding.
-        let raster = Setup::new_fine(&piece.position, piece.level, size.0, size.1, Cull::None)?;
-        let corners = Corners {
-            position: piece.position,
-            fine: piece.level,
-            normal: piece.normals(normal),
-            vertex: piece.vertex,
-        };
-        let (surface, fallback) = build_surface(
-            &corners,
-            Some(piece.midpoint),
-            chosen_mode(choice),
-            &raster,
-            lighting,
-        );
+        let raster = Setup::new(&corners.position, size.0, size.1, Cull::None)?;
+        let (fill, fallback) = build_fill(corners, midpoints, surface, &raster, lighting);
         Ok(ShadedTriangle {
             raster,
             origin: (raster.x_first, raster.y_first),
             depth,
-            depth_origin,
-            surface,
+            fill,
             fallback,
-            choice: Some(choice),
         })
     }
 
@@ -337,31 +275,27 @@ impl ShadedTriangle {
         let len = (x1 - x0 + 1) as usize;
         let out = out.get_mut(..len)?;
         let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
-        let path = match &self.surface {
-            Surface::Constant(i) => {
+        let path = match &self.fill {
+            Fill::Flat(i) => {
                 out.fill(*i);
                 Ok(SpanPath::Fast)
             }
-            Surface::Linear(q) => q.fill_linear(u0, v, out),
-            Surface::Checked(q, method) => q.fill(*method, u0, v, out),
-            Surface::Guarded(q, method) => fill_span(q, *method, u0, v, out),
-            Surface::Wide(q) => fill_wide(q, u0, v, out),
-            Surface::Phong(planes) => {
+            Fill::Gouraud(q) => q.fill_linear(u0, v, out),
+            Fill::Quadric(q, method) => q.fill(*method, u0, v, out),
+            Fill::GuardedQuadric(q, method) => fill_span(q, *method, u0, v, out),
+            Fill::Wide(q) => fill_wide(q, u0, v, out),
+            Fill::Phong(planes) => {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)
             }
         };
         // Local coordinates stay within the target, so the domain holds.
         let path = path.ok()?;
-        let depth = self
-            .depth
-            .value_wide(x0 - self.depth_origin.0, py - self.depth_origin.1)
-            .clamp(0, i64::from(i32::MAX)) as i32;
         Some(Row {
             x: x0,
             len,
-            depth,
-            depth_step: self.depth.d,
+            depth: self.depth.at(x0, py),
+            depth_step: self.depth.plane.d,
             path,
         })
     }
@@ -371,7 +305,7 @@ impl ShadedTriangle {
 /// normalised, lit.
 fn phong_row(planes: &[Plane; 3], lighting: &Lighting, u0: i32, v: i32, out: &mut [Intensity]) {
     let mut n = planes.map(|p| {
-        p.value_wide(u0, v)
+        p.value_i64(u0, v)
             .clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     });
     let step = planes.map(|p| p.d);

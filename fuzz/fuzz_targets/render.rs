@@ -7,7 +7,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use quadshade::prelude::*;
-use quadshade::target::strip::ColourMap;
+use quadshade::render::ColourMap;
 
 /// Stores the triangle that wrote each pixel.
 struct Owner;
@@ -48,25 +48,27 @@ fn owners(frame: &Frame<'_, '_>, mode: ShadingMode, rows: u32) -> Vec<u32> {
     let mut colour = vec![0u32; (w * rows) as usize];
     let mut depth = vec![0u16; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
+    let mut plans = vec![0u8; frame.mesh().triangles().len()];
     let style = Style {
         mode,
         cull: Cull::None,
         palette: &Owner,
     };
-    let mut stats = RenderStats::default();
+    let storage = RenderStorage {
+        plans: Some(&mut plans),
+    };
+    let mut renderer = FrameRenderer::new::<()>(frame, style, storage).expect("plans fit");
     let mut out = Vec::with_capacity((w * h) as usize);
-    let mut y0 = 0;
-    while y0 < h {
-        let mut buf = StripBuffers {
-            colour: &mut colour,
-            depth: &mut depth,
-            row: &mut row,
-        };
-        render_strip(frame, &style, y0, rows, &mut buf, &mut stats);
-        let n = rows.min(h - y0);
-        out.extend_from_slice(&colour[..(w * n) as usize]);
-        y0 += n;
+    let mut buf = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+    };
+    while let Some(strip) = renderer.next_strip(&mut buf) {
+        out.extend_from_slice(&buf.colour[..(w * strip.rows) as usize]);
     }
+    assert_eq!(out.len(), (w * h) as usize);
+    let stats = renderer.stats();
     assert!(stats.pixels <= u64::from(w * h) * frame.mesh().triangles().len() as u64 * 4);
     out
 }
@@ -107,16 +109,13 @@ fuzz_target!(|data: &[u8]| {
         h,
     );
     let mut vertices = vec![VertexNode::default(); nv];
-    let mut choices = vec![0u8; nt];
     let storage = FrameStorage {
         vertices: &mut vertices,
-        midpoints: &mut [],
-        choices: &mut choices,
+        edges: None,
     };
     let light = [b.small_f32(), b.small_f32(), b.small_f32()];
     let Ok(frame) = Frame::prepare(
         mesh,
-        None,
         &camera,
         light,
         ReflectionModel::Blinn,

@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quadshade::shade::ShadingMode;
+use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
 use quadshade_harness::{tri_render, trifile};
 

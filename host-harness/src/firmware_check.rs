@@ -8,8 +8,8 @@ use crate::methods;
 use crate::render::{prepare, HostStorage};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+use quadshade::display::hash::HashTarget;
 use quadshade::prelude::*;
-use quadshade::target::hash::HashTarget;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
@@ -140,11 +140,15 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     let n = (f.size.0 * f.rows) as usize;
     let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u16; n]);
     let mut row = vec![Intensity::ZERO; f.size.0 as usize];
+    let mut plans = vec![0u8; scene.mesh.triangles.len()];
     let mut target = HashTarget::new(f.size.0, f.size.1);
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+    };
+    let storage = RenderStorage {
+        plans: Some(&mut plans),
     };
     draw_frame(
         &mut target,
@@ -152,6 +156,7 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
         mode,
         Cull::Back,
         buffers,
+        storage,
         Rgb565::BLACK,
     )
     .map_err(|e| format!("{e:?}"))?;

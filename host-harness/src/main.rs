@@ -3,7 +3,7 @@
 use clap::{Parser, Subcommand};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadshade::target::embedded_graphics::palette;
+use quadshade::display::palette;
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};

@@ -1,24 +1,13 @@
-//! Method names on the command line: `flat`, `gouraud`, `phong`, and the
-//! span methods of the core (`direct`, ..., `segments-K`, `bisection-K`).
+//! Method names on the command line: the core's one table
+//! ([`ShadingMode::parse`], its `Display`), and the list the report runs.
 
-use quadshade::shade::ShadingMode;
+use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
 
 /// The name of a mode.
 #[must_use]
 pub fn name(mode: ShadingMode) -> String {
-    match mode {
-        ShadingMode::Flat => "flat".into(),
-        ShadingMode::Gouraud => "gouraud".into(),
-        ShadingMode::Phong => "phong".into(),
-        ShadingMode::Quadric(m) => m.to_string(),
-        ShadingMode::Adaptive { budget } if budget == ShadingMode::ADAPTIVE_BUDGET => {
-            "adaptive".into()
-        }
-        ShadingMode::Adaptive { budget } => {
-            format!("adaptive-{}", f64::from(budget.to_bits()) / 65536.0)
-        }
-    }
+    mode.to_string()
 }
 
 /// Parses a method name.
@@ -26,31 +15,14 @@ pub fn name(mode: ShadingMode) -> String {
 /// # Errors
 /// An unknown name, with the list of known ones.
 pub fn parse(s: &str) -> Result<ShadingMode, String> {
-    match s {
-        "flat" => Ok(ShadingMode::Flat),
-        "gouraud" => Ok(ShadingMode::Gouraud),
-        "phong" => Ok(ShadingMode::Phong),
-        "adaptive" => Ok(ShadingMode::ADAPTIVE),
-        _ => SpanMethod::parse(s).map(ShadingMode::Quadric).ok_or_else(|| {
-            format!(
-                "unknown method '{s}' (flat, gouraud, phong, adaptive, direct, horner, first-diff, second-diff, \
-                 third-diff, cubic, cubic-shift, forward-diff, segments-K, bisection-K with K in 0..=12)"
-            )
-        }),
-    }
+    ShadingMode::parse(s).map_err(|e| format!("unknown method '{s}' ({e})"))
 }
 
-/// Every mode the report runs: the baselines, every fixed span method, and
-/// the segment methods for `k` in `ks`.
+/// Every mode the report runs: every mode without a parameter, and the
+/// segment methods for `k` in `ks`.
 #[must_use]
 pub fn report_modes(ks: &[u8]) -> Vec<ShadingMode> {
-    let mut m = vec![
-        ShadingMode::Flat,
-        ShadingMode::Gouraud,
-        ShadingMode::Phong,
-        ShadingMode::ADAPTIVE,
-    ];
-    m.extend(SpanMethod::FIXED.iter().map(|&s| ShadingMode::Quadric(s)));
+    let mut m = ShadingMode::NAMED.to_vec();
     for &k in ks {
         m.push(ShadingMode::Quadric(SpanMethod::Segments { k }));
     }
@@ -70,6 +42,10 @@ mod tests {
             assert_eq!(parse(&name(m)), Ok(m));
         }
         assert!(parse("segments-13").is_err());
-        assert!(parse("gooraud").is_err());
+        let err = parse("gooraud").unwrap_err();
+        // The message lists every name, from the core's table.
+        for m in ShadingMode::NAMED {
+            assert!(err.contains(&name(m)), "{err}");
+        }
     }
 }

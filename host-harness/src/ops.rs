@@ -2,7 +2,7 @@
 //!
 //! The counts come from running the core's own span fillers with the
 //! counting arithmetic ([`quadshade::Counting`]) on one span of `n` pixels;
-//! the paper's figures come from its per-n formulas (METHOD.md section 4),
+//! the paper's figures come from its per-n formulas (docs/method.md section 4),
 //! which give Table 1 at n = 16.
 
 use quadshade::span::run_method;
@@ -60,7 +60,7 @@ fn sample_quadric() -> Quadric {
         vertex: [lsb(40), lsb(180), lsb(90)],
         midpoint: [lsb(150), lsb(200), lsb(110)],
     };
-    Quadric::fit(&tri, (0, 0), &nodes).expect("the sample triangle has area")
+    Quadric::fit(&tri.into(), (0, 0), &nodes).expect("the sample triangle has area")
 }
 
 /// Counts one span of `n` pixels.

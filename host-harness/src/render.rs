@@ -4,9 +4,7 @@
 
 use crate::scenes::Scene;
 use quadshade::prelude::*;
-use quadshade::raster::Cull;
 use quadshade::scene::SceneError;
-use quadshade::target::strip::ColourMap;
 
 /// One probed pixel: the raw intensity and the triangle, or nothing.
 pub type Probe = Option<(Intensity, u32)>;
@@ -32,8 +30,8 @@ pub struct HostStorage {
     pub vertices: Vec<VertexNode>,
     /// Midpoint intensities.
     pub midpoints: Vec<Intensity>,
-    /// Adaptive choices kept across strips.
-    pub choices: Vec<u8>,
+    /// Adaptive plans kept across strips.
+    pub plans: Vec<u8>,
 }
 
 impl HostStorage {
@@ -43,7 +41,7 @@ impl HostStorage {
         HostStorage {
             vertices: vec![VertexNode::default(); scene.mesh.positions.len()],
             midpoints: vec![Intensity::ZERO; scene.mesh.edges],
-            choices: vec![0; scene.mesh.triangles.len()],
+            plans: vec![0; scene.mesh.triangles.len()],
         }
     }
 }
@@ -59,15 +57,16 @@ pub fn prepare<'s>(
 ) -> Result<Frame<'s, 's>, SceneError> {
     Frame::prepare(
         scene.mesh.core()?,
-        Some(&scene.mesh.edge_map),
         camera,
         scene.light,
         scene.model,
         scene.material(),
         FrameStorage {
             vertices: &mut storage.vertices,
-            midpoints: &mut storage.midpoints,
-            choices: &mut storage.choices,
+            edges: Some(EdgeCache {
+                map: &scene.mesh.edge_map,
+                midpoints: &mut storage.midpoints,
+            }),
         },
     )
 }
@@ -86,25 +85,26 @@ pub fn render_strips<M: ColourMap>(
     let mut colour = vec![map.background(); (w * rows) as usize];
     let mut depth = vec![0u16; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut stats = RenderStats::default();
+    let mut plans = vec![0u8; frame.mesh().triangles().len()];
     let style = Style {
         mode,
         cull: Cull::Back,
         palette: map,
     };
-    let mut y0 = 0;
-    while y0 < h {
-        let n = rows.min(h - y0);
-        let mut buf = StripBuffers {
-            colour: &mut colour,
-            depth: &mut depth,
-            row: &mut row,
-        };
-        render_strip(frame, &style, y0, n, &mut buf, &mut stats);
-        sink(&colour[..(w * n) as usize]);
-        y0 += n;
+    let storage = RenderStorage {
+        plans: Some(&mut plans),
+    };
+    let mut renderer =
+        FrameRenderer::new::<()>(frame, style, storage).expect("plans sized for the mesh");
+    let mut buf = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+    };
+    while let Some(strip) = renderer.next_strip(&mut buf) {
+        sink(&buf.colour[..(w * strip.rows) as usize]);
     }
-    stats
+    renderer.stats()
 }
 
 /// Renders a prepared frame into a full-frame buffer of `M::Colour`,

@@ -15,9 +15,10 @@ use crate::scenes::Scene;
 use crate::stability::{self, Curve};
 use crate::stress::Outcome;
 use embedded_graphics::pixelcolor::{Rgb565, Rgb888, RgbColor};
-use quadshade::shade::ShadingMode;
+use quadshade::display::palette;
+use quadshade::mode::ShadingMode;
+use quadshade::render::AdaptiveCounts;
 use quadshade::span::SpanMethod;
-use quadshade::target::embedded_graphics::palette;
 use quadshade::Intensity;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -41,11 +42,35 @@ pub struct MethodResult {
     /// Adaptive mode: surfaces that chose Gouraud, quadric, Phong, and the
     /// splits at edge midpoints.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub adaptive_choices: Option<[u32; 4]>,
+    pub adaptive_choices: Option<AdaptiveChoices>,
     /// The peer: pixels its coverage differs from the core's (its errors
     /// are measured where both cover).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub coverage_differs: Option<usize>,
+}
+
+/// What adaptive shading chose on a frame, every strip counted.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct AdaptiveChoices {
+    /// Surfaces drawn by Gouraud.
+    pub gouraud: u32,
+    /// Surfaces drawn by the quadric.
+    pub quadric: u32,
+    /// Surfaces drawn by per-pixel Phong.
+    pub phong: u32,
+    /// Triangles split at their edge midpoints.
+    pub splits: u32,
+}
+
+impl From<AdaptiveCounts> for AdaptiveChoices {
+    fn from(c: AdaptiveCounts) -> AdaptiveChoices {
+        AdaptiveChoices {
+            gouraud: c.gouraud,
+            quadric: c.quadric,
+            phong: c.phong,
+            splits: c.splits,
+        }
+    }
 }
 
 /// One scene.
@@ -187,7 +212,7 @@ pub fn run_scene(
             fallbacks: stats.fallbacks,
             guarded_spans: stats.guarded_spans,
             adaptive_choices: matches!(mode, ShadingMode::Adaptive { .. })
-                .then_some(stats.adaptive),
+                .then(|| stats.adaptive.into()),
             coverage_differs: None,
         });
     }

@@ -7,7 +7,7 @@
 use crate::reference::{covers, normalise, phong_value, Lighting, Model, ScreenTri};
 use crate::tri_render;
 use crate::trifile::TriFile;
-use quadshade::shade::ShadingMode;
+use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
 use serde::Serialize;
 

@@ -5,11 +5,13 @@
 
 use crate::reference::{Model, ScreenTri};
 use crate::trifile::TriFile;
+use quadshade::adaptive::Window;
 use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::mode::ShadingMode;
 use quadshade::raster::Cull;
+use quadshade::render::shade_triangle;
 use quadshade::scene::TriangleNodes;
-use quadshade::shade::{ShadedTriangle, ShadingMode};
-use quadshade::subdivide::shade_triangle;
+use quadshade::shade::ShadedTriangle;
 use quadshade::vector::{Vec3q, VEC_ONE};
 use quadshade::{Intensity, SubpixelPoint};
 
@@ -79,7 +81,7 @@ pub fn render(
         let Some((nodes, mid)) = core_nodes(t, &lighting) else {
             continue;
         };
-        let draw = |shaded: &ShadedTriangle| {
+        let mut draw = |shaded: &ShadedTriangle, _| {
             for py in shaded.raster.y_first..=shaded.raster.y_last {
                 if let Some(r) = shaded.shade_row(py, &lighting, &mut row) {
                     let base = (py as u32 * width) as usize + r.x as usize;
@@ -90,19 +92,13 @@ pub fn render(
                 }
             }
         };
-        let rows = (0, height as i32 - 1);
+        let window = Window {
+            size: (width, height),
+            cull: Cull::None,
+            rows: (0, height as i32 - 1),
+        };
         // A triangle with no pixels draws nothing.
-        let _ = shade_triangle(
-            &nodes,
-            || mid,
-            &lighting,
-            mode,
-            (width, height),
-            Cull::None,
-            rows,
-            None,
-            draw,
-        );
+        let _ = shade_triangle(&nodes, || mid, &lighting, mode, window, None, &mut draw);
     }
     Ok((pixels, owner))
 }

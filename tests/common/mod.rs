@@ -5,7 +5,7 @@ use quadshade::Quadric;
 
 /// Formula (2) on the quantised coefficients, in `i128`: the definition
 /// of "exact" for the span methods (a test oracle computed a different way
-/// from the core's `value_wide`).
+/// from the core's `value_i64`).
 pub fn exact(q: &Quadric, u: i32, v: i32) -> i128 {
     let (u, v) = (i128::from(u), i128::from(v));
     i128::from(q.a) * u * u

@@ -9,7 +9,7 @@
 //! leaves `i64`, and inside a triangle the terms stay near the intensity
 //! range.
 //!
-//! The fit is the quadratic Lagrange (P2) element of METHOD.md section 2,
+//! The fit is the quadratic Lagrange (P2) element of docs/method.md section 2,
 //! written out with integer edge functions: with `e_i` the edge function
 //! opposite vertex `i` and `S = e_0 + e_1 + e_2` (twice the signed area),
 //! `w_i = e_i / S` and
@@ -28,8 +28,7 @@ pub use eval::{direct, horner};
 pub use plane::Plane;
 
 use crate::intensity::Intensity;
-use crate::point::{SubpixelPoint, SUBPIXEL_ONE};
-use crate::raster::MAX_FINE_BITS;
+use crate::point::GridTriangle;
 
 /// Why a triangle has no quadric.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,24 +82,23 @@ pub(crate) struct Affine {
 type Poly = [i128; 6];
 
 /// The three edge functions of a triangle in local pixel coordinates, and
-/// their sum `S`; `v` in units of `1 / (256 * 2^fine)` px.
-pub(crate) fn edge_functions(
-    v: &[SubpixelPoint; 3],
-    fine: u32,
-    origin: (i32, i32),
-) -> ([Affine; 3], i128) {
-    let one = i128::from(SUBPIXEL_ONE) << fine.min(MAX_FINE_BITS);
-    let sx = i128::from(origin.0) * one + one / 2;
-    let sy = i128::from(origin.1) * one + one / 2;
+/// their sum `S`, in units of the triangle's grid.
+pub(crate) fn edge_functions(tri: &GridTriangle, origin: (i32, i32)) -> ([Affine; 3], i128) {
+    let v = &tri.corners;
+    // One pixel is 2^bits grid units: shifts, not multiplies.
+    let bits = tri.grid.bits();
+    let half = 1i128 << (bits - 1);
+    let sx = (i128::from(origin.0) << bits) + half;
+    let sy = (i128::from(origin.1) << bits) + half;
     let mut e = [Affine { a: 0, b: 0, c: 0 }; 3];
     for (i, ei) in e.iter_mut().enumerate() {
         let pj = v[(i + 1) % 3];
         let pk = v[(i + 2) % 3];
         let (dx, dy) = (i128::from(pk.x - pj.x), i128::from(pk.y - pj.y));
-        // e_i(p) = (pk - pj) x (p - pj), one pixel step is `one` units.
+        // e_i(p) = (pk - pj) x (p - pj), one pixel step is 2^bits units.
         *ei = Affine {
-            a: -dy * one,
-            b: dx * one,
+            a: -dy << bits,
+            b: dx << bits,
             c: dx * (sy - i128::from(pj.y)) - dy * (sx - i128::from(pj.x)),
         };
     }
@@ -110,7 +108,7 @@ pub(crate) fn edge_functions(
 
 /// `i128` multiply-add, checked or not: the unchecked form is used only
 /// when a magnitude bound has proved that nothing can overflow.
-trait Wide: Copy {
+trait Arith128: Copy {
     fn mul(a: i128, b: i128) -> Option<i128>;
     fn add(a: i128, b: i128) -> Option<i128>;
 }
@@ -120,7 +118,7 @@ struct Checked;
 #[derive(Clone, Copy)]
 struct Proven;
 
-impl Wide for Checked {
+impl Arith128 for Checked {
     #[inline(always)]
     fn mul(a: i128, b: i128) -> Option<i128> {
         a.checked_mul(b)
@@ -131,7 +129,7 @@ impl Wide for Checked {
     }
 }
 
-impl Wide for Proven {
+impl Arith128 for Proven {
     #[inline(always)]
     fn mul(a: i128, b: i128) -> Option<i128> {
         Some(a.wrapping_mul(b))
@@ -144,7 +142,7 @@ impl Wide for Proven {
 
 /// `p += k * e_i * e_j`.
 #[inline(always)]
-fn add_product<W: Wide>(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
+fn add_product<W: Arith128>(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
     let terms = [
         W::mul(x.a, y.a)?,
         W::mul(x.b, y.b)?,
@@ -161,7 +159,7 @@ fn add_product<W: Wide>(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<(
 
 /// `p += k * e` (the linear part of a polynomial).
 #[inline(always)]
-fn add_affine<W: Wide>(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
+fn add_affine<W: Arith128>(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
     p[3] = W::add(p[3], W::mul(x.a, k)?)?;
     p[4] = W::add(p[4], W::mul(x.b, k)?)?;
     p[5] = W::add(p[5], W::mul(x.c, k)?)?;
@@ -224,7 +222,7 @@ pub(crate) fn rounded_quotient(num: i128, den: i128) -> Option<i32> {
 /// the midpoint deviations `M_ij = 2 I_ij - I_i - I_j` (expand
 /// `sum_{j != i} e_j = S - e_i` to see it): the same integers with three
 /// products of edge functions instead of six.
-fn six_node_numerators<W: Wide>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
+fn six_node_numerators<W: Arith128>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
     let mut p: Poly = [0; 6];
     let m = deviations(nodes);
     for i in 0..3 {
@@ -246,12 +244,11 @@ fn rounded_quotient_wide(num: i128, den: i128, shift: u32) -> Option<i64> {
 
 /// The exact numerators of A..F and their common denominator `S^2`.
 fn numerators(
-    v: &[SubpixelPoint; 3],
-    fine: u32,
+    tri: &GridTriangle,
     origin: (i32, i32),
     nodes: &Nodes,
 ) -> Result<(Poly, i128), FitError> {
-    let (e, s) = edge_functions(v, fine, origin);
+    let (e, s) = edge_functions(tri, origin);
     if s == 0 {
         return Err(FitError::ZeroArea);
     }
@@ -344,13 +341,12 @@ impl Quadric {
     /// # Errors
     /// As [`Quadric::fit`]; [`FitError::OutOfRange`] when a coefficient
     /// leaves `i64`.
-    pub fn fit_wide_fine(
-        v: &[SubpixelPoint; 3],
-        fine: u32,
+    pub fn fit_wide(
+        tri: &GridTriangle,
         origin: (i32, i32),
         nodes: &Nodes,
     ) -> Result<WideQuadric, FitError> {
-        let (p, den) = numerators(v, fine, origin, nodes)?;
+        let (p, den) = numerators(tri, origin, nodes)?;
         let c = |k: usize| rounded_quotient_wide(p[k], den, WIDE_EXTRA).ok_or(FitError::OutOfRange);
         Ok(WideQuadric {
             a: c(0)?,
@@ -362,42 +358,25 @@ impl Quadric {
         })
     }
 
-    /// Fits the surface through the six nodes of a triangle (METHOD.md
+    /// Fits the surface through the six nodes of a triangle (docs/method.md
     /// section 2), in pixel coordinates local to `origin`.
     ///
-    /// Integer arithmetic only. Works for either winding.
+    /// Integer arithmetic only. Works for either winding and on any
+    /// [`Grid`](crate::point::Grid).
     ///
     /// # Errors
     /// [`FitError::ZeroArea`] for collinear vertices,
     /// [`FitError::OutOfRange`] when a coefficient leaves Q16.16.
     ///
     /// ```
-    /// use quadshade::{Intensity, Nodes, Quadric, SubpixelPoint};
-    /// let tri = [SubpixelPoint::new(0, 0), SubpixelPoint::new(4096, 0), SubpixelPoint::new(0, 4096)];
+    /// use quadshade::{GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
+    /// let tri = GridTriangle::new([SubpixelPoint::new(0, 0), SubpixelPoint::new(4096, 0), SubpixelPoint::new(0, 4096)]);
     /// let flat = Intensity::from_lsb(100);
     /// let q = Quadric::fit(&tri, (0, 0), &Nodes { vertex: [flat; 3], midpoint: [flat; 3] }).unwrap();
     /// assert_eq!((q.a, q.b, q.c, q.d, q.e, q.f), (0, 0, 0, 0, 0, 100 << 16));
     /// ```
-    pub fn fit(
-        v: &[SubpixelPoint; 3],
-        origin: (i32, i32),
-        nodes: &Nodes,
-    ) -> Result<Quadric, FitError> {
-        Quadric::fit_fine(v, 0, origin, nodes)
-    }
-
-    /// [`Quadric::fit`] for vertices in units of `1 / (256 * 2^fine)` px
-    /// (the pieces of [`crate::subdivide`]).
-    ///
-    /// # Errors
-    /// As [`Quadric::fit`].
-    pub fn fit_fine(
-        v: &[SubpixelPoint; 3],
-        fine: u32,
-        origin: (i32, i32),
-        nodes: &Nodes,
-    ) -> Result<Quadric, FitError> {
-        let (p, den) = numerators(v, fine, origin, nodes)?;
+    pub fn fit(tri: &GridTriangle, origin: (i32, i32), nodes: &Nodes) -> Result<Quadric, FitError> {
+        let (p, den) = numerators(tri, origin, nodes)?;
         coefficients(&p, den)
     }
 
@@ -407,25 +386,11 @@ impl Quadric {
     /// # Errors
     /// As [`Quadric::fit`].
     pub fn fit_linear(
-        v: &[SubpixelPoint; 3],
+        tri: &GridTriangle,
         origin: (i32, i32),
         vertex: &[Intensity; 3],
     ) -> Result<Quadric, FitError> {
-        Quadric::fit_linear_fine(v, 0, origin, vertex)
-    }
-
-    /// [`Quadric::fit_linear`] for vertices in units of
-    /// `1 / (256 * 2^fine)` px.
-    ///
-    /// # Errors
-    /// As [`Quadric::fit`].
-    pub fn fit_linear_fine(
-        v: &[SubpixelPoint; 3],
-        fine: u32,
-        origin: (i32, i32),
-        vertex: &[Intensity; 3],
-    ) -> Result<Quadric, FitError> {
-        let p = Plane::fit_fine(v, fine, origin, vertex.map(Intensity::to_bits))?;
+        let p = Plane::fit(tri, origin, vertex.map(Intensity::to_bits))?;
         Ok(Quadric {
             d: p.d,
             e: p.e,
@@ -453,7 +418,7 @@ impl Quadric {
     /// Exact (no rounding, no overflow) for `|u|, |v| <= 2^14`.
     #[must_use]
     #[inline]
-    pub fn value_wide(&self, u: i32, v: i32) -> i64 {
+    pub fn value_i64(&self, u: i32, v: i32) -> i64 {
         debug_assert!(u.unsigned_abs() <= 1 << 14 && v.unsigned_abs() <= 1 << 14);
         let (u, v) = (i64::from(u), i64::from(v));
         i64::from(self.a) * u * u
@@ -477,7 +442,8 @@ mod tests {
 
     #[test]
     fn the_proven_path_equals_the_checked_path() {
-        let p = SubpixelPoint::new;
+        use crate::point::SubpixelPoint;
+        let p = |x, y| SubpixelPoint::new(x, y);
         let i = |x: i16| Intensity::from_lsb(x);
         let nodes = Nodes {
             vertex: [i(10), i(250), i(90)],
@@ -488,7 +454,7 @@ mod tests {
             [p(-800_000, 5), p(1_000_000, 700_000), p(3, -900_000)],
             [p(0, 0), p(256, 1), p(3, 255)],
         ] {
-            let (e, s) = edge_functions(&t, 0, (7, 3));
+            let (e, s) = edge_functions(&GridTriangle::new(t), (7, 3));
             assert!(numerators_fit(&e, s, &nodes));
             assert_eq!(
                 six_node_numerators::<Proven>(&e, s, &nodes),
@@ -498,8 +464,8 @@ mod tests {
         // Coordinates at the guard band with node values at the ends of
         // Q16.16 make the bound fail: the checked path, and a clear error.
         let big = 32767 * 256;
-        let t = [p(-big, -big), p(big, -big), p(0, big)];
-        let (e, s) = edge_functions(&t, 0, (0, 0));
+        let t = GridTriangle::new([p(-big, -big), p(big, -big), p(0, big)]);
+        let (e, s) = edge_functions(&t, (0, 0));
         let extreme = Nodes {
             vertex: [Intensity::from_bits(i32::MIN); 3],
             midpoint: [Intensity::from_bits(i32::MAX); 3],

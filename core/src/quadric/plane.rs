@@ -4,7 +4,7 @@
 //! the six-node fit.
 
 use super::{edge_functions, rounded_quotient, FitError};
-use crate::point::SubpixelPoint;
+use crate::point::GridTriangle;
 
 /// `D u + E v + F` in local pixel coordinates; raw values in the unit and
 /// fraction bits of the values it was fitted to.
@@ -19,31 +19,18 @@ pub struct Plane {
 }
 
 impl Plane {
-    /// Fits the plane through `values` at the three vertices, rounding each
-    /// coefficient half up.
+    /// Fits the plane through `values` at the three corners of `tri`,
+    /// rounding each coefficient half up.
     ///
     /// # Errors
     /// [`FitError::ZeroArea`], or [`FitError::OutOfRange`] when a coefficient
     /// leaves `i32`.
     pub fn fit(
-        v: &[SubpixelPoint; 3],
+        tri: &GridTriangle,
         origin: (i32, i32),
         values: [i32; 3],
     ) -> Result<Plane, FitError> {
-        Plane::fit_fine(v, 0, origin, values)
-    }
-
-    /// [`Plane::fit`] for vertices in units of `1 / (256 * 2^fine)` px.
-    ///
-    /// # Errors
-    /// As [`Plane::fit`].
-    pub fn fit_fine(
-        v: &[SubpixelPoint; 3],
-        fine: u32,
-        origin: (i32, i32),
-        values: [i32; 3],
-    ) -> Result<Plane, FitError> {
-        let (e, s) = edge_functions(v, fine, origin);
+        let (e, s) = edge_functions(tri, origin);
         if s == 0 {
             return Err(FitError::ZeroArea);
         }
@@ -66,7 +53,7 @@ impl Plane {
     /// The exact value at `(u, v)`, in `i64`.
     #[must_use]
     #[inline]
-    pub fn value_wide(&self, u: i32, v: i32) -> i64 {
+    pub fn value_i64(&self, u: i32, v: i32) -> i64 {
         i64::from(self.d) * i64::from(u) + i64::from(self.e) * i64::from(v) + i64::from(self.f)
     }
 }

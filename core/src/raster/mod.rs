@@ -1,7 +1,7 @@
 //! Triangle setup and scanline spans: pixel-centre sampling, the top-left
 //! fill rule, clipping to the target by construction.
 //!
-//! Vertices are snapped to 1/256 pixel ([`SubpixelPoint`]). For each edge
+//! Vertices are snapped to 1/256 pixel ([`SubpixelPoint`](crate::point::SubpixelPoint)). For each edge
 //! `a -> b`, wound so that the interior is positive,
 //! `E(p) = dx (py - ay) - dy (px - ax)`; a pixel centre is covered when
 //! `E > 0` for all three edges, or `E = 0` on a top edge (`dy = 0, dx > 0`:
@@ -14,7 +14,7 @@
 //! 50 bits. The span is then cut to the target, so a triangle far outside
 //! costs nothing per pixel and nothing is ever written outside.
 
-use crate::point::{SubpixelPoint, SUBPIXEL_BITS, SUBPIXEL_ONE};
+use crate::point::{Grid, GridTriangle};
 
 /// Largest target side accepted, in pixels (the span guard's domain).
 pub const MAX_TARGET: u32 = 8192;
@@ -56,8 +56,8 @@ struct Edge {
 #[derive(Clone, Copy, Debug)]
 pub struct Setup {
     edges: [Edge; 3],
-    /// Extra sub-pixel bits of the coordinates.
-    fine: u32,
+    /// The grid of the corners.
+    grid: Grid,
     /// First and last candidate column, inside the target.
     pub x_first: i32,
     /// Last candidate column.
@@ -66,7 +66,7 @@ pub struct Setup {
     pub y_first: i32,
     /// Last candidate row.
     pub y_last: i32,
-    /// Twice the signed area in (fine) sub-pixel units squared (negative for a
+    /// Twice the signed area in grid units squared (negative for a
     /// triangle that appears counter-clockwise on screen).
     pub area2: i64,
 }
@@ -76,52 +76,27 @@ fn floor_div(a: i64, b: i64) -> i64 {
     a.div_euclid(b)
 }
 
-/// Extra sub-pixel bits a [`Setup::new_fine`] accepts: pieces of a
-/// triangle split at its edge midpoints three times over lie on a grid of
-/// `1 / (256 * 2^3)` px. Coordinates within the guard band then need 26
-/// bits, edge function terms 56: still `i64`.
-pub const MAX_FINE_BITS: u32 = 3;
-
-/// First and last pixel whose centre lies in `[lo, hi]` units of `one`.
-fn centre_range(lo: i32, hi: i32, one: i64) -> (i64, i64) {
-    let half = one / 2;
-    let first = -floor_div(-(i64::from(lo) - half), one);
-    let last = floor_div(i64::from(hi) - half, one);
+/// First and last pixel whose centre lies in `[lo, hi]` units of `grid`:
+/// a ceiling and a floor division by one pixel, `2^bits` units, so
+/// arithmetic shifts.
+fn centre_range(lo: i32, hi: i32, grid: Grid) -> (i64, i64) {
+    let (bits, half) = (grid.bits(), grid.one() / 2);
+    let first = -((half - i64::from(lo)) >> bits);
+    let last = (i64::from(hi) - half) >> bits;
     (first, last)
 }
 
 impl Setup {
-    /// Sets up `v` for a `width x height` target.
+    /// Sets up `tri` for a `width x height` target. The coverage is the
+    /// same function of the true positions on every [`Grid`]: a triangle
+    /// moved to a finer grid covers what it covered before, and pieces
+    /// whose corners are exact edge midpoints cover exactly what the whole
+    /// did (see [`crate::adaptive`]).
     ///
     /// # Errors
     /// [`Reject`] says why the triangle has no pixels.
-    pub fn new(
-        v: &[SubpixelPoint; 3],
-        width: u32,
-        height: u32,
-        cull: Cull,
-    ) -> Result<Setup, Reject> {
-        Setup::new_fine(v, 0, width, height, cull)
-    }
-
-    /// Sets up `v` given in units of `1 / (256 * 2^fine)` px, `fine` at most
-    /// [`MAX_FINE_BITS`] (larger values are treated as that). The coverage
-    /// is the same function of the true positions at every `fine`: a
-    /// triangle scaled up by `2^fine` covers what it covered before, and
-    /// pieces whose corners are exact edge midpoints cover exactly what the
-    /// whole did (see [`crate::subdivide`]).
-    ///
-    /// # Errors
-    /// [`Reject`] says why the triangle has no pixels.
-    pub fn new_fine(
-        v: &[SubpixelPoint; 3],
-        fine: u32,
-        width: u32,
-        height: u32,
-        cull: Cull,
-    ) -> Result<Setup, Reject> {
-        let fine = fine.min(MAX_FINE_BITS);
-        let one = i64::from(SUBPIXEL_ONE) << fine;
+    pub fn new(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<Setup, Reject> {
+        let (v, grid) = (&tri.corners, tri.grid);
         let p = v.map(|p| (i64::from(p.x), i64::from(p.y)));
         let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
         if area2 == 0 {
@@ -131,8 +106,8 @@ impl Setup {
             return Err(Reject::BackFacing);
         }
         let (xs, ys) = (v.map(|p| p.x), v.map(|p| p.y));
-        let (x_first, x_last) = centre_range(min3(xs), max3(xs), one);
-        let (y_first, y_last) = centre_range(min3(ys), max3(ys), one);
+        let (x_first, x_last) = centre_range(min3(xs), max3(xs), grid);
+        let (y_first, y_last) = centre_range(min3(ys), max3(ys), grid);
         let w = i64::from(width.min(MAX_TARGET));
         let h = i64::from(height.min(MAX_TARGET));
         let (x_first, x_last) = (x_first.max(0), x_last.min(w - 1));
@@ -155,7 +130,7 @@ impl Setup {
         });
         Ok(Setup {
             edges,
-            fine,
+            grid,
             x_first: x_first as i32,
             x_last: x_last as i32,
             y_first: y_first as i32,
@@ -170,13 +145,13 @@ impl Setup {
         if py < self.y_first || py > self.y_last {
             return None;
         }
-        let one = i64::from(SUBPIXEL_ONE) << self.fine;
+        let one = self.grid.one();
         let yc = i64::from(py) * one + one / 2;
         let (mut lo, mut hi) = (i64::from(self.x_first), i64::from(self.x_last));
         for e in &self.edges {
             // E(px) = k - dy * 256 * px, k = dx (yc - ay) - dy (128 - ax) + bias.
             let k = e.dx * (yc - e.ay) - e.dy * (one / 2 - e.ax) + e.bias;
-            let step = e.dy << (SUBPIXEL_BITS + self.fine);
+            let step = e.dy << self.grid.bits();
             match step.signum() {
                 0 if k < 0 => return None,
                 0 => {}
@@ -202,14 +177,19 @@ fn max3(a: [i32; 3]) -> i32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::point::{SubpixelPoint, SUBPIXEL_ONE};
 
     fn px(x: i32, y: i32) -> SubpixelPoint {
         SubpixelPoint::new(x * SUBPIXEL_ONE, y * SUBPIXEL_ONE)
     }
 
+    fn setup(v: [SubpixelPoint; 3], w: u32, h: u32, cull: Cull) -> Result<Setup, Reject> {
+        Setup::new(&GridTriangle::new(v), w, h, cull)
+    }
+
     fn pattern(v: [SubpixelPoint; 3], w: u32, h: u32) -> [[u8; 8]; 8] {
         let mut out = [[b'.'; 8]; 8];
-        if let Ok(s) = Setup::new(&v, w, h, Cull::None) {
+        if let Ok(s) = setup(v, w, h, Cull::None) {
             for y in 0..h as i32 {
                 if let Some((a, b)) = s.row_span(y) {
                     for x in a..=b {
@@ -242,19 +222,16 @@ mod tests {
         // As seen on screen (y down): right, then down-left, is clockwise.
         let cw = [px(0, 0), px(4, 0), px(0, 4)];
         let ccw = [px(0, 0), px(0, 4), px(4, 0)];
-        assert!(Setup::new(&ccw, 8, 8, Cull::Back).is_ok());
-        assert_eq!(
-            Setup::new(&cw, 8, 8, Cull::Back).err(),
-            Some(Reject::BackFacing)
-        );
+        assert!(setup(ccw, 8, 8, Cull::Back).is_ok());
+        assert_eq!(setup(cw, 8, 8, Cull::Back).err(), Some(Reject::BackFacing));
     }
 
     #[test]
     fn far_outside_and_degenerate_triangles_are_rejected() {
         let big = 30000;
         assert_eq!(
-            Setup::new(
-                &[px(big, big), px(big + 5, big), px(big, big + 5)],
+            setup(
+                [px(big, big), px(big + 5, big), px(big, big + 5)],
                 64,
                 64,
                 Cull::None
@@ -263,7 +240,7 @@ mod tests {
             Some(Reject::Outside)
         );
         assert_eq!(
-            Setup::new(&[px(1, 1), px(2, 2), px(3, 3)], 64, 64, Cull::None).err(),
+            setup([px(1, 1), px(2, 2), px(3, 3)], 64, 64, Cull::None).err(),
             Some(Reject::ZeroArea)
         );
     }

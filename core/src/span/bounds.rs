@@ -15,9 +15,9 @@
 //! 2. **The quantised coefficients against the real ones.** Each is
 //!    rounded half up, so off by at most half an ulp: at local `(u, v)`
 //!    the surface is off by at most `(u^2 + v^2 + |u v| + |u| + |v| + 1) / 2`
-//!    raw (METHOD.md section 5: 0.5 LSB at 256 px from the origin, 128 LSB
+//!    raw (docs/method.md section 5: 0.5 LSB at 256 px from the origin, 128 LSB
 //!    at 4096 px). Re-seeding cannot remove this part; only wider
-//!    coefficients can, and they are not built yet.
+//!    coefficients can ([`super::wide`]).
 //!
 //! `tests/span_bounds.rs` checks part 1 on random quadrics and spans to
 //! 4096 px; `tests/fit_reference.rs` checks part 2 against f64.

@@ -240,7 +240,7 @@ impl core::fmt::Display for SpanMethod {
 fn parabola_in_range(q: &Quadric, first: i32, last: i32, v: i32) -> bool {
     let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
     parabola_within(
-        |u| i128::from(q.value_wide(u, v)),
+        |u| i128::from(q.value_i64(u, v)),
         i128::from(q.a),
         slope,
         (first, last),
@@ -305,7 +305,7 @@ pub fn run_method<A: Alu>(
 /// The safe path: formula (2) in `i64`, saturated to Q16.16.
 fn fill_saturated(q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
     for (u, slot) in (u0..).zip(out.iter_mut()) {
-        *slot = Intensity::saturating_from_wide(q.value_wide(u, v));
+        *slot = Intensity::saturating_from_i64(q.value_i64(u, v));
     }
 }
 

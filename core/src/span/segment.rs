@@ -1,7 +1,7 @@
 //! Digital segments of length 2^k: end points by the jump formula, inside
 //! filled linearly (the paper's scheme) or by bisection.
 //!
-//! The jump formula (METHOD.md section 3),
+//! The jump formula (docs/method.md section 3),
 //!
 //! `I(x + 2^k) = I(x) + 2^(k+1) A x + 2^(2k) A + 2^k C y + 2^k D`,
 //!

@@ -2,10 +2,10 @@
 //!
 //! Q16.16 coefficients carry up to half a raw step (2^-17 LSB) of rounding
 //! each, and formula (2) multiplies that by `u^2`: the arithmetic error of
-//! every Q16.16 method grows to tens of LSB at 4096 px (METHOD.md section
+//! every Q16.16 method grows to tens of LSB at 4096 px (docs/method.md section
 //! 5; the report's "Stability"). [`SpanMethod::Wide`] keeps the surface
 //! in a [`WideQuadric`] (40 fraction bits, fitted by
-//! [`Quadric::fit_wide_fine`](crate::Quadric::fit_wide_fine)) and walks the
+//! [`Quadric::fit_wide`](crate::Quadric::fit_wide)) and walks the
 //! span in segments of `h = 2^k` pixels:
 //!
 //! - at the span start the value `I` and the first difference
@@ -138,7 +138,7 @@ pub fn fill_wide(
     } else {
         for (u, slot) in (u0..).zip(out.iter_mut()) {
             let raw = round(q.value(u, v)).clamp(i128::from(i64::MIN), i128::from(i64::MAX));
-            *slot = Intensity::saturating_from_wide(raw as i64);
+            *slot = Intensity::saturating_from_i64(raw as i64);
         }
         Ok(SpanPath::Guarded)
     }
@@ -174,7 +174,7 @@ mod tests {
         let mut out = [Intensity::ZERO; 700];
         assert_eq!(fill_wide(&w, 5, 9, &mut out), Ok(SpanPath::Fast));
         for (j, i) in out.iter().enumerate() {
-            assert_eq!(i64::from(i.to_bits()), q.value_wide(5 + j as i32, 9));
+            assert_eq!(i64::from(i.to_bits()), q.value_i64(5 + j as i32, 9));
         }
     }
 }

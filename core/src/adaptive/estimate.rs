@@ -1,16 +1,14 @@
-//! Adaptive shading: per triangle (or piece of one, see
-//! [`crate::subdivide`]), the cheapest surface that stays within an error
-//! budget of per-pixel Phong.
+//! The estimate: which surface a triangle (or a piece of one) needs to
+//! stay within the budget, from the true lighting sampled at 13 points.
 //!
-//! The estimate samples the true lighting (normal interpolated like Phong,
-//! normalised, formula (1)) at 13 points: the centroid, the three points
-//! with one barycentric weight 1/2, the three at (2/3, 1/6, 1/6), and the
-//! six edge points at 1/4 and 3/4. There the six-node quadric has closed
-//! forms in the nodes with small integer weights, e.g. at
-//! `w = (1/2, 1/4, 1/4)`: `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`;
-//! Gouraud's value is the weighted mean of the vertices.
+//! The 13 points are the centroid, the three points with one barycentric
+//! weight 1/2, the three at (2/3, 1/6, 1/6), and the six edge points at
+//! 1/4 and 3/4. There the six-node quadric has closed forms in the nodes
+//! with small integer weights, e.g. at `w = (1/2, 1/4, 1/4)`:
+//! `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`; Gouraud's value is the
+//! weighted mean of the vertices.
 //!
-//! The choice, with `e_g` and `e_q` the largest sampled errors of Gouraud
+//! The decision, with `e_g` and `e_q` the largest sampled errors of Gouraud
 //! and the quadric, `b` the budget and `a = (b - 1/2) / 2` the acceptance
 //! ([`acceptance`]: the output's rounding takes 1/2 LSB of the budget, and
 //! half of the rest is kept for what falls between the samples):
@@ -34,32 +32,29 @@
 //! is a heuristic, not a bound, and the report and the stress tests
 //! measure how well it holds.
 
+use super::Choice;
 use crate::intensity::Intensity;
-use crate::vector::Vec3q;
 
-/// What the estimate chose for a triangle or a piece of one.
+/// What the estimate decided for a triangle or a piece of one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Choice {
-    /// Linear interpolation suffices.
-    Gouraud,
-    /// The six-node quadric suffices.
-    Quadric,
-    /// Neither: per-pixel Phong.
-    Phong,
-    /// Neither, and the piece is large: split at the edge midpoints.
+pub enum Decision {
+    /// One surface suffices.
+    Surface(Choice),
+    /// None does, and the piece is large: split it at the edge midpoints.
     Split,
 }
 
 /// Pieces below this many pixels are not sampled: 13 sampled lightings
 /// and a six-node fit cost about what per-pixel Phong spends on this many
 /// pixels (on the host, about 100 instructions per Phong pixel; the
-/// sweep is in the README).
+/// sweep is in `docs/measurements.md`).
 pub const ESTIMATE_MIN_PX: i64 = 24;
 
 /// Pieces below this many pixels go to Phong rather than split: a split
 /// lights no new node (they are samples already) but samples four
 /// children once per frame (4 x 13 lightings) and sets up four surfaces
-/// in every strip it touches. Measured (README, "Adaptive shading"): 512
+/// in every strip it touches. Measured (`docs/measurements.md`,
+/// "Adaptive shading"): 512
 /// splits where it pays on the host's 16-row strips and leaves the M0's
 /// 2-row strips, where it does not, unsplit.
 pub const SPLIT_MIN_PX: i64 = 512;
@@ -107,26 +102,6 @@ fn linear_at(v: &[Intensity; 3], w: [i64; 3]) -> i64 {
         .div_euclid(12)
 }
 
-/// The normal interpolated like Phong, before normalising:
-/// `sum w_k n_k / 2^shift` for weights summing to at most `2^shift`.
-/// Linear in the weights, so pieces of a triangle interpolate exactly
-/// the whole's normal field. Shifts, no division.
-#[must_use]
-pub fn mix(n: &[Vec3q; 3], w: [i64; 3], shift: u32) -> Vec3q {
-    let c = |axis: usize| {
-        let sum: i64 = (0..3).map(|k| i64::from(n[k].0[axis]) * w[k]).sum();
-        (sum >> shift) as i32
-    };
-    Vec3q([c(0), c(1), c(2)])
-}
-
-/// The unit normal of [`mix`] (any positive weight sum: the length is
-/// normalised away).
-#[must_use]
-pub fn blend(n: &[Vec3q; 3], w: [i64; 3], shift: u32) -> Vec3q {
-    mix(n, w, shift).normalised().unwrap_or(Vec3q::ZERO)
-}
-
 /// What a piece offers the choice.
 #[derive(Clone, Copy, Debug)]
 pub struct Candidate {
@@ -166,11 +141,11 @@ pub const fn acceptance(budget: Intensity) -> i64 {
     }
 }
 
-/// The choice and the lightings it sampled.
+/// The decision and the lightings it sampled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Estimate {
     /// What the piece gets.
-    pub choice: Choice,
+    pub decision: Decision,
     /// The true lighting at each of the sample points (zero where a small
     /// piece was not sampled). The six edge points at 1/4 and 3/4 and the
     /// three points with one weight 1/2 are exactly the edge midpoints of
@@ -191,7 +166,10 @@ pub fn choose(c: &Candidate, budget: Intensity, truth: impl Fn([i64; 3]) -> Inte
         } else {
             Choice::Phong
         };
-        return Estimate { choice, samples };
+        return Estimate {
+            decision: Decision::Surface(choice),
+            samples,
+        };
     }
     let (mut e_g, mut e_q) = (0i64, 0i64);
     for (w, slot) in SAMPLES.into_iter().zip(&mut samples) {
@@ -200,23 +178,24 @@ pub fn choose(c: &Candidate, budget: Intensity, truth: impl Fn([i64; 3]) -> Inte
         e_g = e_g.max((t - linear_at(&c.vertex, w)).abs());
         e_q = e_q.max((t - quadric_at(&c.vertex, &c.midpoint, w)).abs());
     }
-    let choice = if e_g <= accept {
-        Choice::Gouraud
+    let decision = if e_g <= accept {
+        Decision::Surface(Choice::Gouraud)
     } else if e_q <= accept {
-        Choice::Quadric
+        Decision::Surface(Choice::Quadric)
     } else if c.may_split && c.area_px >= SPLIT_MIN_PX {
-        Choice::Split
+        Decision::Split
     } else {
-        Choice::Phong
+        Decision::Surface(Choice::Phong)
     };
-    Estimate { choice, samples }
+    Estimate { decision, samples }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::adaptive::split::blend;
     use crate::light::{Lighting, Material, ReflectionModel};
-    use crate::vector::VEC_ONE;
+    use crate::vector::{Vec3q, VEC_ONE};
 
     #[test]
     fn the_closed_forms_match_the_formula() {
@@ -278,16 +257,17 @@ mod tests {
         };
         let truth = |w| lit(w, 4);
         let budget = Intensity::from_lsb(1);
-        let chosen = |c: &Candidate, b| choose(c, b, truth).choice;
-        assert_eq!(chosen(&c, budget), Choice::Split);
+        let chosen = |c: &Candidate, b| choose(c, b, truth).decision;
+        assert_eq!(chosen(&c, budget), Decision::Split);
         let deep = Candidate {
             may_split: false,
             ..c
         };
-        assert_eq!(chosen(&deep, budget), Choice::Phong);
+        let phong = Decision::Surface(Choice::Phong);
+        assert_eq!(chosen(&deep, budget), phong);
         let small = Candidate { area_px: 20, ..c };
-        assert_eq!(chosen(&small, budget), Choice::Phong);
+        assert_eq!(chosen(&small, budget), phong);
         // A generous budget takes the quadric or the plane.
-        assert_ne!(chosen(&c, Intensity::from_lsb(1000)), Choice::Split);
+        assert_ne!(chosen(&c, Intensity::from_lsb(1000)), Decision::Split);
     }
 }

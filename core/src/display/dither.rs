@@ -7,8 +7,8 @@
 //! the exact channel value (`floor((16m + r + b) / 16)` averages to
 //! `m + r/16` over `b = 0..15`). Adds and shifts only, no multiply.
 
-use super::strip::ColourMap;
 use crate::intensity::Intensity;
+use crate::render::ColourMap;
 use embedded_graphics::pixelcolor::Rgb565;
 
 const BAYER: [[u16; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];

@@ -1,0 +1,14 @@
+//! Where strips go: the embedded-graphics adapter, the intensity-to-colour
+//! palette, ordered dithering, and a hashing target for bit-exact checks.
+
+#[cfg(feature = "embedded-graphics")]
+pub mod dither;
+#[cfg(feature = "embedded-graphics")]
+pub mod embedded_graphics;
+#[cfg(feature = "hash-target")]
+pub mod hash;
+mod palette;
+
+#[cfg(feature = "embedded-graphics")]
+pub use palette::palette;
+pub use palette::Palette;
