@@ -32,7 +32,7 @@
 //! is a heuristic, not a bound, and the report and the stress tests
 //! measure how well it holds.
 
-use super::Choice;
+use super::choice::Choice;
 use crate::intensity::Intensity;
 
 /// What the estimate decided for a triangle or a piece of one.

@@ -12,44 +12,22 @@
 //! up as a [`ShadedTriangle`], to the renderer. The surfaces themselves
 //! are [`crate::shade`]'s: this module only chooses among them.
 
+mod choice;
 pub mod estimate;
 pub mod plan;
 pub mod split;
 
+pub use choice::Choice;
+
 use crate::intensity::Intensity;
 use crate::light::Lighting;
-use crate::mode::Surface;
 use crate::raster::{Cull, Reject, Setup};
 use crate::scene::TriangleNodes;
 use crate::shade::{Corners, DepthPlane, ShadedTriangle};
-use crate::span::SpanMethod;
 use crate::vector::Vec3q;
 use estimate::{choose, Decision};
 use plan::Plan;
 use split::Piece;
-
-/// The surface adaptive shading gives a triangle or a piece of one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Choice {
-    /// Linear interpolation suffices.
-    Gouraud,
-    /// The six-node quadric suffices (filled by forward differences).
-    Quadric,
-    /// Neither: per-pixel Phong, always within budget.
-    Phong,
-}
-
-impl Choice {
-    /// The surface drawn for this choice.
-    #[must_use]
-    pub const fn surface(self) -> Surface {
-        match self {
-            Choice::Gouraud => Surface::Gouraud,
-            Choice::Quadric => Surface::Quadric(SpanMethod::ForwardDifference),
-            Choice::Phong => Surface::Phong,
-        }
-    }
-}
 
 /// Where a triangle is drawn: the target size, culling, and the rows the
 /// current strip covers.

@@ -1,7 +1,7 @@
 //! A whole triangle's plan, kept in one byte across strips: its surface,
 //! or a split and the surface of each of its four children.
 
-use super::Choice;
+use super::choice::Choice;
 
 /// A whole triangle's decision: one surface, or a split and the surface
 /// of each child.

@@ -7,7 +7,7 @@
 //! intermediates (`A u^2` may exceed `i32` where the sum does not) do not
 //! matter: the arithmetic is exact modulo 2^32.
 
-use super::Quadric;
+use super::surface::Quadric;
 use crate::alu::Alu;
 
 /// Formula (2): `A u^2 + B v^2 + C u v + D u + E v + F`.

@@ -3,7 +3,8 @@
 //! Lagrange element `P = sum_i P_i e_i / S` with the same edge functions as
 //! the six-node fit.
 
-use super::{edge_functions, rounded_quotient, FitError};
+use super::edge::{edge_functions, rounded_quotient};
+use super::surface::FitError;
 use crate::point::GridTriangle;
 
 /// `D u + E v + F` in local pixel coordinates; raw values in the unit and

@@ -1,6 +1,6 @@
 //! The depth test of one span: nearer (strictly) wins.
 
-use super::ColourMap;
+use super::colour::ColourMap;
 use crate::intensity::Intensity;
 
 /// Writes the pixels of one span that are nearer than what the strip

@@ -10,7 +10,10 @@
 //! bits do not depend on the strip height: every row is shaded from its
 //! own exact seed.
 
+mod colour;
 mod depth;
+
+pub use colour::ColourMap;
 
 use crate::adaptive::{self, Choice, Window};
 use crate::intensity::Intensity;
@@ -106,21 +109,6 @@ pub enum RenderError<E> {
     StorageTooSmall,
     /// The display refused a write.
     Display(E),
-}
-
-/// Turns a shaded pixel into what the strip stores.
-///
-/// [`crate::display::Palette`] is the one for displays; the host harness
-/// maps to raw intensities and triangle numbers to measure errors through
-/// this same render path.
-pub trait ColourMap {
-    /// What a strip pixel holds.
-    type Colour: Copy;
-    /// The stored value of pixel `(x, y)` of triangle `triangle` with
-    /// intensity `i`.
-    fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> Self::Colour;
-    /// The value where no triangle covers a pixel.
-    fn background(&self) -> Self::Colour;
 }
 
 /// How a frame is drawn: the shading mode, culling, and the colours.

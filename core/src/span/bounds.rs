@@ -22,7 +22,9 @@
 //! `tests/span_bounds.rs` checks part 1 on random quadrics and spans to
 //! 4096 px; `tests/fit_reference.rs` checks part 2 against f64.
 
-use super::SpanMethod;
+use super::method::{SpanMethod, AUTO_SEGMENT_BUDGET};
+use super::segment::MAX_K;
+use super::wide::WIDE_BOUND;
 
 /// Largest error of `method` against formula (2) on the same quantised
 /// coefficients, raw, for a surface with `u^2` coefficient `a` (raw).
@@ -33,12 +35,12 @@ pub fn method_bound(method: SpanMethod, a: i32) -> i64 {
             (i64::from(a).abs() << (2 * u32::from(k))).div_euclid(4) + 1
         }
         SpanMethod::SegmentsAuto => {
-            let k = segment_exponent_for(a, super::AUTO_SEGMENT_BUDGET);
+            let k = segment_exponent_for(a, AUTO_SEGMENT_BUDGET);
             method_bound(SpanMethod::Segments { k: k as u8 }, a)
         }
         // Against its own wide surface (see `wide`); on a Q16.16 surface
         // its seeds are exact and so are its bits.
-        SpanMethod::Wide => super::wide::WIDE_BOUND,
+        SpanMethod::Wide => WIDE_BOUND,
         _ => 0,
     }
 }
@@ -65,7 +67,7 @@ pub fn quantisation_bound(u: i32, v: i32) -> i64 {
 /// ```
 #[must_use]
 pub fn segment_exponent_for(a: i32, budget: i64) -> u32 {
-    (1..=super::MAX_K as u8)
+    (1..=MAX_K as u8)
         .rev()
         .find(|&k| method_bound(SpanMethod::Segments { k }, a) <= budget)
         .map_or(0, u32::from)

@@ -25,11 +25,10 @@
 //! +-16384 px). [`WIDE_K`] is the longest segment that keeps the sum
 //! within [`AUTO_SEGMENT_BUDGET`], 1/16 LSB: `k = 7`, 4065 + 25 raw.
 
+use super::guard::{check_domain, parabola_within, SpanError, SpanPath, COORD_LIMIT, SAFE_LIMIT};
+use super::method::{SpanMethod, AUTO_SEGMENT_BUDGET};
 use super::recurrence::forward_difference_pixels;
-use super::{
-    check_domain, parabola_within, SpanError, SpanMethod, SpanPath, AUTO_SEGMENT_BUDGET,
-    COORD_LIMIT, MAX_K, SAFE_LIMIT,
-};
+use super::segment::MAX_K;
 use crate::alu::{Alu, Wrapping};
 use crate::intensity::Intensity;
 use crate::quadric::{WideQuadric, WIDE_EXTRA};
