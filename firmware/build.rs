@@ -67,10 +67,30 @@ fn main() {
         max_e = max_e.max(m.edges);
         max_t = max_t.max(m.triangles.len());
         let join = |items: Vec<String>| items.join(", ");
-        let _ = writeln!(src, "static POSITIONS_{k}: [[f32; 3]; {}] = [{}];", m.positions.len(), join(m.positions.iter().map(|&p| v3(p)).collect()));
-        let _ = writeln!(src, "static NORMALS_{k}: [[f32; 3]; {}] = [{}];", m.normals.len(), join(m.normals.iter().map(|&p| v3(p)).collect()));
-        let _ = writeln!(src, "static TRIANGLES_{k}: [[u16; 3]; {}] = [{}];", m.triangles.len(), join(m.triangles.iter().map(|t| format!("{t:?}")).collect()));
-        let _ = writeln!(src, "static EDGE_MAP_{k}: [[u32; 3]; {}] = [{}];", m.edge_map.len(), join(m.edge_map.iter().map(|t| format!("{t:?}")).collect()));
+        let _ = writeln!(
+            src,
+            "static POSITIONS_{k}: [[f32; 3]; {}] = [{}];",
+            m.positions.len(),
+            join(m.positions.iter().map(|&p| v3(p)).collect())
+        );
+        let _ = writeln!(
+            src,
+            "static NORMALS_{k}: [[f32; 3]; {}] = [{}];",
+            m.normals.len(),
+            join(m.normals.iter().map(|&p| v3(p)).collect())
+        );
+        let _ = writeln!(
+            src,
+            "static TRIANGLES_{k}: [[u16; 3]; {}] = [{}];",
+            m.triangles.len(),
+            join(m.triangles.iter().map(|t| format!("{t:?}")).collect())
+        );
+        let _ = writeln!(
+            src,
+            "static EDGE_MAP_{k}: [[u32; 3]; {}] = [{}];",
+            m.edge_map.len(),
+            join(m.edge_map.iter().map(|t| format!("{t:?}")).collect())
+        );
         let c = s.camera_params();
         let [ka, kd, ks, n] = s.coefficients;
         let _ = writeln!(
@@ -82,8 +102,16 @@ fn main() {
             f(ka), f(kd), f(ks), f(n), s.colour, s.model == ReflectionModel::Blinn
         );
     }
-    let _ = writeln!(src, "pub static SCENES: [SceneData; {}] = [\n{list}];", b.scenes.len());
-    let _ = writeln!(src, "pub const WIDTH: u32 = {};\npub const HEIGHT: u32 = {};", b.size.0, b.size.1);
+    let _ = writeln!(
+        src,
+        "pub static SCENES: [SceneData; {}] = [\n{list}];",
+        b.scenes.len()
+    );
+    let _ = writeln!(
+        src,
+        "pub const WIDTH: u32 = {};\npub const HEIGHT: u32 = {};",
+        b.size.0, b.size.1
+    );
     let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {};", b.strip_rows);
     let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);
     let _ = writeln!(src, "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};");
