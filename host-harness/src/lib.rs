@@ -15,6 +15,7 @@ pub mod metrics;
 pub mod obj;
 pub mod ops;
 pub mod peer_euc;
+pub mod picture;
 pub mod reference;
 pub mod render;
 pub mod report;

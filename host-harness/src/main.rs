@@ -7,7 +7,9 @@ use quadshade::display::palette;
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
-use quadshade_harness::{firmware_check, images, methods, ops, render, tri_render, trifile};
+use quadshade_harness::{
+    firmware_check, images, methods, ops, picture, render, tri_render, trifile,
+};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -66,6 +68,22 @@ enum Command {
         /// Name of the machine, for the table.
         #[arg(long, default_value = "mcu")]
         machine: String,
+    },
+    /// The comparison picture: modes side by side over their error heat
+    /// maps (the README's picture is `assets/comparison.png`).
+    Picture {
+        /// A built-in scene.
+        #[arg(long, default_value = "icosphere-1")]
+        scene: String,
+        /// Modes, one column each.
+        #[arg(long, default_values_t = ["gouraud".to_string(), "forward-diff".to_string(), "adaptive".to_string(), "phong".to_string()])]
+        methods: Vec<String>,
+        /// Panel size, WxH.
+        #[arg(long, default_value = "200x200")]
+        size: String,
+        /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Every scene with every method: pictures, metrics.json, report.html.
     Report {
@@ -151,6 +169,23 @@ fn run(cli: Cli) -> Result<(), String> {
                 let rgb: Vec<[u8; 3]> = px.iter().map(|c| [c.r(), c.g(), c.b()]).collect();
                 images::rgb(w, h, &rgb).save(&out).map_err(write_err)?;
             }
+            println!("wrote {}", out.display());
+        }
+        Command::Picture {
+            scene,
+            methods: names,
+            size,
+            out,
+        } => {
+            let size = parse_size(&size)?;
+            let modes = names
+                .iter()
+                .map(|m| methods::parse(m))
+                .collect::<Result<Vec<_>, _>>()?;
+            let scene = scenes::built_in(&scene)?;
+            picture::comparison(&scene, size, &modes)?
+                .save(&out)
+                .map_err(|e| format!("{}: {e}", out.display()))?;
             println!("wrote {}", out.display());
         }
         Command::FirmwareCheck { log, machine } => {
