@@ -1,4 +1,4 @@
-//! The integer six-node fit against the f64 quadric (issue 2, item 3).
+//! The integer six-node fit against the f64 quadric.
 
 use proptest::prelude::*;
 use quadshade::{FitError, GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};

@@ -1,4 +1,4 @@
-//! Fixed-point lighting against the f64 formula (1) (issue 3, item 1): the
+//! Fixed-point lighting against the f64 formula (1): the
 //! accuracy bound the light module derives.
 
 use proptest::prelude::*;

@@ -1,5 +1,5 @@
 //! The rasteriser against the independent f64 coverage of the harness,
-//! dEQP-style watertightness, and clipping (issue 3, item 7).
+//! dEQP-style watertightness, and clipping.
 
 use proptest::prelude::*;
 use quadshade::point::SUBPIXEL_ONE;

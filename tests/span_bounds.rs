@@ -1,4 +1,4 @@
-//! The documented error bounds of the span methods hold (issue 6, item 1):
+//! The documented error bounds of the span methods hold:
 //! on random quadrics and spans up to 4096 px the measured error of every
 //! method against formula (2) on the same quantised coefficients never
 //! exceeds `span::bounds::method_bound`, and the exponent chosen for a

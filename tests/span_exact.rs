@@ -1,5 +1,5 @@
 //! Bit-exactness of every span filler against an exact `i128` model of the
-//! same quantised coefficients (issue 2, item 5).
+//! same quantised coefficients.
 
 use proptest::prelude::*;
 use quadshade::alu::Wrapping;

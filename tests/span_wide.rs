@@ -1,4 +1,4 @@
-//! Long spans within 1/16 LSB (issue 6, the 4096-px target): a triangle's
+//! Long spans within 1/16 LSB: a triangle's
 //! wide fit filled by `SpanMethod::Wide` stays within `WIDE_BOUND` raw of
 //! the f64 quadric through the same six node values, at every pixel of
 //! spans up to 4096 px; the Q16.16 fit filled by forward differences, the

@@ -1,4 +1,4 @@
-//! Stability where methods fail (issue 6, item 3): the stress cases of
+//! Stability where methods fail: the stress cases of
 //! `quadshade_harness::stress` (also a section of the report) keep their
 //! coverage exact, and Phong and adaptive stay within 1 LSB, whatever the
 //! quadric methods do there.

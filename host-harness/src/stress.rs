@@ -1,4 +1,4 @@
-//! Screen-space stress cases where methods fail (issue 6): a narrow
+//! Screen-space stress cases where methods fail: a narrow
 //! highlight inside a large triangle, the terminator's kink, slivers with
 //! edge-on normals, fits beyond Q16.16. Shared by `tests/stability.rs` and
 //! the report; each case is rendered through the `render --tris` path and
