@@ -41,6 +41,7 @@ pub mod display;
 pub mod intensity;
 pub mod light;
 pub mod mode;
+pub mod num;
 pub mod point;
 pub mod quadric;
 pub mod raster;

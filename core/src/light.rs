@@ -24,6 +24,7 @@
 //! from `f32` once), so this runs on FPU-less cores with the same bits.
 
 use crate::intensity::{Intensity, FRAC_BITS};
+use crate::num::mul_full;
 use crate::vector::{Vec3q, VEC_FRAC, VEC_ONE};
 
 /// The reflection model of the specular term.
@@ -109,20 +110,20 @@ impl Material {
 /// `c^n` for `c` in [0, 1] Q4.28, by repeated squaring.
 #[must_use]
 pub fn power(c: i32, n: u16) -> i32 {
-    let c = i64::from(c.clamp(0, VEC_ONE));
-    let mut base = c;
-    let mut acc = i64::from(VEC_ONE);
+    // Both factors stay in [0, 1] Q4.28: every product fits in 56 bits.
+    let mut base = c.clamp(0, VEC_ONE);
+    let mut acc = VEC_ONE;
     let mut e = n;
     while e > 0 {
         if e & 1 == 1 {
-            acc = (acc * base) >> VEC_FRAC;
+            acc = (mul_full(acc, base) >> VEC_FRAC) as i32;
         }
         e >>= 1;
         if e > 0 {
-            base = (base * base) >> VEC_FRAC;
+            base = (mul_full(base, base) >> VEC_FRAC) as i32;
         }
     }
-    acc as i32
+    acc
 }
 
 /// One frame's lighting: the light, the half vector, the material.
@@ -167,16 +168,17 @@ impl Lighting {
         let nl = n.dot(self.light);
         let mut i = i64::from(m.ka);
         if nl > 0 {
-            i += (i64::from(m.kd) * i64::from(nl)) >> VEC_FRAC;
+            i += mul_full(m.kd, nl) >> VEC_FRAC;
             let c = match self.model {
                 ReflectionModel::Blinn => n.dot(self.half),
                 ReflectionModel::Phong => {
-                    let two_nl_nz = (2 * i64::from(nl) * i64::from(n.0[2])) >> VEC_FRAC;
+                    // N.L <= 1 and |N_z| <= 1: 2 N.L fits `i32`.
+                    let two_nl_nz = mul_full(2 * nl, n.0[2]) >> VEC_FRAC;
                     (two_nl_nz - i64::from(self.light.0[2])) as i32
                 }
             };
             if c > 0 || m.shininess == 0 {
-                i += (i64::from(m.ks) * i64::from(power(c, m.shininess))) >> VEC_FRAC;
+                i += mul_full(m.ks, power(c, m.shininess)) >> VEC_FRAC;
             }
         }
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.

@@ -10,7 +10,9 @@
 //! then multiplies by a reciprocal square root from a table seed and three
 //! Newton steps ([`rsqrt_q30`]): no square root loop and no division, and
 //! a unit vector within 2^-27 of the f64 one per component. Products are
-//! widened to 64 bits.
+//! exact 32 x 32 -> 64-bit ([`crate::num::mul_full`]).
+
+use crate::num::{mul_full, mul_full_u};
 
 /// Fraction bits of [`Vec3q`] components.
 pub const VEC_FRAC: u32 = 28;
@@ -43,9 +45,7 @@ impl Vec3q {
     #[must_use]
     #[inline]
     pub fn dot(self, b: Vec3q) -> i32 {
-        let s: i64 = (0..3)
-            .map(|k| i64::from(self.0[k]) * i64::from(b.0[k]))
-            .sum();
+        let s: i64 = (0..3).map(|k| mul_full(self.0[k], b.0[k])).sum();
         (s >> VEC_FRAC).clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
     }
 
@@ -73,8 +73,8 @@ impl Vec3q {
         // Scale so the largest component is in [2^29, 2^30): the direction
         // is unchanged, 29+ bits are kept, nothing overflows below.
         let lz = max.leading_zeros();
+        // |c| < 2^30 after the shift: every component fits `i32`.
         let c = self.0.map(|c| {
-            let c = i64::from(c);
             if lz >= 2 {
                 c << (lz - 2)
             } else {
@@ -82,11 +82,13 @@ impl Vec3q {
             }
         });
         // |c|^2 in [2^58, 3 2^60); as Q30 of x = |c|^2 / 2^60: [2^28, 3 2^30).
-        let sq: u64 = c.iter().map(|&x| (x * x) as u64).sum();
-        let y = rsqrt_q30(sq >> 30) as i64;
+        let sq: u64 = c.iter().map(|&x| mul_full(x, x) as u64).sum();
+        let y = rsqrt_q30((sq >> 30) as u32);
         // n_k = c_k / |c| = c_k y / 2^60; in Q4.28: c_k y / 2^32, rounded.
         Some(Vec3q(c.map(|x| {
-            let v = (x * y + (1 << 31)) >> 32;
+            let m = mul_full_u(x.unsigned_abs(), y) as i64;
+            let v = if x < 0 { -m } else { m };
+            let v = (v + (1 << 31)) >> 32;
             v.clamp(-i64::from(VEC_ONE), i64::from(VEC_ONE)) as i32
         })))
     }
@@ -94,19 +96,26 @@ impl Vec3q {
 
 /// `1 / sqrt(x)` for `x` in Q30 in `[2^28, 3 2^30)` (0.25 to 3), as Q30:
 /// a table seed at the middle of `x`'s bucket of 2^24 (relative error
-/// under 1.6 %), then three Newton steps `y = y (3 - x y^2) / 2` in `u64`
-/// and `i64` (each squares the relative error: 1e-13 after three). No
+/// under 1.6 %), then three Newton steps `y = y (3 - x y^2) / 2` on 32-bit
+/// operands (each squares the relative error: 1e-13 after three). No
 /// division, no float: the same bits on every target.
 #[must_use]
-pub fn rsqrt_q30(x: u64) -> u64 {
+pub fn rsqrt_q30(x: u32) -> u32 {
     debug_assert!((1 << 28..3 << 30).contains(&x));
     let index = ((x >> 24) as usize).clamp(16, 16 + RSQRT_SEED.len() - 1) - 16;
-    let mut y = u64::from(RSQRT_SEED[index]);
+    // y stays in (0.57, 2] as Q30, so it fits `u32`, and y^2 >> 30 is at
+    // most 2^32, which is then exactly 2^32.
+    let mut y = RSQRT_SEED[index];
     for _ in 0..3 {
-        let y2 = (y * y) >> 30;
-        let xy2 = (x * y2) >> 30;
-        let t = (3i64 << 30) - xy2 as i64;
-        y = ((y as i64 * t) >> 31) as u64;
+        let y2 = mul_full_u(y, y) >> 30;
+        let xy2 = if y2 >> 32 == 0 {
+            mul_full_u(x, y2 as u32)
+        } else {
+            u64::from(x) << 32
+        } >> 30;
+        // t = 3 - x y^2 is positive: the seed is within 1.6 %.
+        let t = ((3u64 << 30) - xy2) as u32;
+        y = (mul_full_u(y, t) >> 31) as u32;
     }
     y
 }
@@ -144,10 +153,10 @@ mod tests {
 
     #[test]
     fn rsqrt_is_within_2_pow_minus_28_over_its_whole_domain() {
-        let mut x = 1u64 << 28;
+        let mut x = 1u32 << 28;
         while x < 3 << 30 {
-            let exact = (1u64 << 30) as f64 / ((x as f64) / (1u64 << 30) as f64).sqrt();
-            let got = rsqrt_q30(x) as f64;
+            let exact = f64::from(1u32 << 30) / (f64::from(x) / f64::from(1u32 << 30)).sqrt();
+            let got = f64::from(rsqrt_q30(x));
             assert!(
                 (got - exact).abs() / exact < 2f64.powi(-28),
                 "x {x}: {got} vs {exact}"

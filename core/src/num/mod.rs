@@ -1,0 +1,14 @@
+//! Integer arithmetic the per-frame path is written in: exact products of
+//! 32-bit operands, and reciprocals without a divide.
+//!
+//! Every function here is exact or has a stated error, and gives the same
+//! bits on every target: only integer operations, no target-specific
+//! rounding. Where a core has no 64-bit product (ARMv6-M: `muls` keeps the
+//! low 32 bits), the products are built from 16-bit halves instead of a
+//! library call; the result is the same integer.
+
+mod product;
+mod reciprocal;
+
+pub use product::{mul_full, mul_full_u};
+pub use reciprocal::{reciprocal, Reciprocal};

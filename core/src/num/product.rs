@@ -1,0 +1,88 @@
+//! `a * b` for 32-bit operands, exact in 64 bits.
+
+/// `a * b`, exact: the full 64-bit product of two `u32`.
+///
+/// ```
+/// use quadshade::num::mul_full_u;
+/// assert_eq!(mul_full_u(u32::MAX, u32::MAX), u64::from(u32::MAX) * u64::from(u32::MAX));
+/// ```
+#[must_use]
+#[inline(always)]
+pub fn mul_full_u(a: u32, b: u32) -> u64 {
+    #[cfg(thumb_v6m)]
+    {
+        halves_u(a, b)
+    }
+    #[cfg(not(thumb_v6m))]
+    {
+        u64::from(a) * u64::from(b)
+    }
+}
+
+/// `a * b`, exact: the full 64-bit product of two `i32`.
+///
+/// ```
+/// use quadshade::num::mul_full;
+/// assert_eq!(mul_full(i32::MIN, i32::MIN), 1 << 62);
+/// assert_eq!(mul_full(-3, 1 << 30), -3 << 30);
+/// ```
+#[must_use]
+#[inline(always)]
+pub fn mul_full(a: i32, b: i32) -> i64 {
+    #[cfg(thumb_v6m)]
+    {
+        let p = halves_u(a.unsigned_abs(), b.unsigned_abs()) as i64;
+        // |a b| <= 2^62, so the magnitude and its negation fit.
+        if (a ^ b) < 0 {
+            -p
+        } else {
+            p
+        }
+    }
+    #[cfg(not(thumb_v6m))]
+    {
+        i64::from(a) * i64::from(b)
+    }
+}
+
+/// The product from four 16 x 16 -> 32-bit multiplies (single `muls` each
+/// on ARMv6-M) and 64-bit adds.
+#[inline(always)]
+#[cfg_attr(not(any(thumb_v6m, test)), allow(dead_code))]
+fn halves_u(a: u32, b: u32) -> u64 {
+    let (al, ah) = (a & 0xffff, a >> 16);
+    let (bl, bh) = (b & 0xffff, b >> 16);
+    let low = u64::from(al * bl);
+    let high = u64::from(ah * bh) << 32;
+    // ah bl + al bh < 2^33: summed in 64 bits.
+    let middle = (u64::from(ah * bl) + u64::from(al * bh)) << 16;
+    low + middle + high
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_halves_give_the_full_product() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed as u32
+        };
+        let edges = [0, 1, 0xffff, 0x1_0000, 0x7fff_ffff, 0x8000_0000, u32::MAX];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(halves_u(a, b), u64::from(a) * u64::from(b));
+            }
+        }
+        for _ in 0..100_000 {
+            let (a, b) = (next(), next());
+            assert_eq!(halves_u(a, b), u64::from(a) * u64::from(b));
+            let (sa, sb) = (a as i32, b as i32);
+            assert_eq!(mul_full(sa, sb), i64::from(sa) * i64::from(sb));
+        }
+    }
+}
