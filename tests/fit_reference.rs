@@ -2,7 +2,27 @@
 
 use proptest::prelude::*;
 use quadshade::{FitError, GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
-use quadshade_harness::reference::quadric_value;
+use quadshade_harness::reference::{barycentric, quadric_value};
+
+/// Sum of the magnitudes of the P2 element's terms in corner 0's frame at
+/// `q` (docs: the fit's block-float error is relative to it), raw.
+fn term_sum(p: &[[f64; 2]; 3], n: &Nodes, q: [f64; 2]) -> f64 {
+    let w = barycentric(p, q).unwrap();
+    let (s, t) = (w[1], w[2]);
+    let i = |x: Intensity| f64::from(x.to_bits());
+    let ([i0, i1, i2], [i01, i12, i20]) = (n.vertex.map(i), n.midpoint.map(i));
+    let qs = 4.0 * i01 - 3.0 * i0 - i1;
+    let qt = 4.0 * i20 - 3.0 * i0 - i2;
+    let qss = 2.0 * i0 + 2.0 * i1 - 4.0 * i01;
+    let qtt = 2.0 * i0 + 2.0 * i2 - 4.0 * i20;
+    let qst = 4.0 * i0 + 4.0 * i12 - 4.0 * i01 - 4.0 * i20;
+    i0.abs()
+        + (qs * s).abs()
+        + (qt * t).abs()
+        + (qss * s * s).abs()
+        + (qtt * t * t).abs()
+        + (qst * s * t).abs()
+}
 
 fn to_px(p: SubpixelPoint) -> [f64; 2] {
     [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0]
@@ -16,8 +36,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
     /// At every pixel centre of the bounding box, the quantised surface is
-    /// within its quantisation bound of the f64 surface: each coefficient
-    /// is off by at most half an ulp, 2^-17 LSB, times its monomial.
+    /// within its bound of the f64 surface: each coefficient rounded to
+    /// half an ulp, 2^-17 LSB, times its monomial, plus the block-float
+    /// error, 2^-26 of the terms' magnitudes at the pixel and at the
+    /// origin (core/src/quadric/fit.rs).
     #[test]
     fn fit_matches_the_f64_quadric(
         xs in prop::array::uniform3(0i32..4096 * 256),
@@ -66,7 +88,11 @@ proptest! {
             ).unwrap();
             let got = q.value_i64(u, v) as f64 / 65536.0;
             let (uf, vf) = (f64::from(u), f64::from(v));
-            let bound = (uf * uf + vf * vf + uf * vf + uf + vf + 1.0) * 0.5 / 65536.0;
+            let origin_centre = [f64::from(origin.0) + 0.5, f64::from(origin.1) + 0.5];
+            let terms = term_sum(&p, &n, centre) + term_sum(&p, &n, origin_centre);
+            let bound = ((uf * uf + vf * vf + uf * vf + uf + vf + 1.0) * 0.5
+                + terms * 2f64.powi(-26))
+                / 65536.0;
             // f64's own rounding on values that may reach 2^40 before cancelling.
             let slack = 1e-9 * (1.0 + truth.abs()) * (1.0 + uf * uf + vf * vf);
             prop_assert!((got - truth).abs() <= bound + slack,

@@ -9,6 +9,8 @@
 
 mod product;
 mod reciprocal;
+mod scaled;
 
 pub use product::{mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
+pub use scaled::Scaled;

@@ -96,7 +96,10 @@ mod tests {
         for k in 0..32 {
             let r = reciprocal(1 << k).unwrap();
             let got = f64::from(r.mantissa) / 2f64.powi(r.shift as i32);
-            assert!((got * f64::from(1u32 << k) - 1.0).abs() < 2f64.powi(-30), "2^{k}");
+            assert!(
+                (got * f64::from(1u32 << k) - 1.0).abs() < 2f64.powi(-30),
+                "2^{k}"
+            );
         }
     }
 }

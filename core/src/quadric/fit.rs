@@ -1,196 +1,193 @@
-//! The six-node fit (docs/method.md section 2): exact `i128` numerators
-//! of `A..F` over `S^2`, one rounded division per coefficient.
+//! The six-node fit (docs/method.md section 2) in 32-bit operands.
+//!
+//! In corner 0's frame ([`FitFrame`]) the P2 element is
+//!
+//! `I = I0 + q_s s + q_t t + q_ss s^2 + q_tt t^2 + q_st s t`
+//!
+//! with `q_s = 4 I01 - 3 I0 - I1`, `q_t = 4 I20 - 3 I0 - I2`,
+//! `q_ss = 2 I0 + 2 I1 - 4 I01`, `q_tt = 2 I0 + 2 I2 - 4 I20` and
+//! `q_st = 4 I0 + 4 I12 - 4 I01 - 4 I20` (expand the Lagrange form with
+//! `w = (1 - s - t, s, t)`). `s` and `t` are affine in the pixel
+//! coordinates with rates `e2y / det`, `-e2x / det`, `-e1y / det`,
+//! `e1x / det` per grid unit, so in pixels around corner 0
+//!
+//! - `A = (q_ss e2y^2 + q_tt e1y^2 - q_st e1y e2y) 2^2g / det^2`,
+//! - `B = (q_ss e2x^2 + q_tt e1x^2 - q_st e1x e2x) 2^2g / det^2`,
+//! - `C = (q_st (e1x e2y + e2x e1y) - 2 q_ss e2x e2y - 2 q_tt e1x e1y) 2^2g / det^2`,
+//! - `D0 = (q_s e2y - q_t e1y) 2^g / det`, `E0 = (q_t e1x - q_s e2x) 2^g / det`,
+//!
+//! and `F0 = I0`. With node intensities under 2^26 raw (1024 LSB; lighting
+//! gives at most 765) every `q` is under 2^30, and for edges under 2^15
+//! grid units every numerator is an exact `i64` (under 2^62). Larger
+//! triangles compute them in 30-bit block floating point.
+//!
+//! The local origin `(u, v) = 0` is a corner pixel of the triangle's
+//! clipped bounding box, and corner 0 lies at `(up, vp) = p0 / 2^g` from
+//! its centre: `D = D0 - 2 A up - C vp`, `E = E0 - 2 B vp - C up` and
+//! `F = I0 + A up^2 + B vp^2 + C up vp - D0 up - E0 vp`.
+//!
+//! **Coefficient error.** Each of `A, B, C, D0, E0` is within `2^-28` of
+//! its own magnitude of the exact value (the numerator's normalisation,
+//! the reciprocal and the products, each within `2^-30`; exact numerators
+//! below 128 px, block-float ones above, whose error is relative to the
+//! sum of their terms), and the move to the origin adds `2^-28` of each
+//! term it sums. Rounded to Q16.16 that is half an ulp plus, for surfaces
+//! under a few hundred LSB, well under one raw step more: the Q16.16
+//! quantisation bound of `span::bounds` holds with one ulp per
+//! coefficient where it assumed half, and the wide coefficients of
+//! [`super::WideQuadric`] keep `2^-28` relative where they were exact to
+//! `2^-41` LSB. `tests/fit_reference.rs` checks the surface against f64.
 
-use super::edge::{edge_functions, rounded_quotient, Affine};
+use super::frame::{FitFrame, EXACT_EXTENT};
 use super::plane::Plane;
 use super::surface::{FitError, Nodes, Quadric, WideQuadric, WIDE_EXTRA};
 use crate::intensity::Intensity;
+use crate::num::{mul_full, Scaled};
 use crate::point::GridTriangle;
 
-/// The six coefficients [uu, vv, uv, u, v, 1] of a polynomial of degree 2.
-type Poly = [i128; 6];
+/// Largest node intensity a fit accepts, raw (exclusive): 1024 LSB.
+pub const NODE_LIMIT: i32 = 1 << 26;
 
-/// `i128` multiply-add, checked or not: the unchecked form is used only
-/// when a magnitude bound has proved that nothing can overflow.
-trait Arith128: Copy {
-    fn mul(a: i128, b: i128) -> Option<i128>;
-    fn add(a: i128, b: i128) -> Option<i128>;
+/// The arithmetic of the numerators: exact `i64`, or block floating point.
+trait Numerator: Copy {
+    /// `a b c`; in the exact arithmetic `|b|, |c| <` [`EXACT_EXTENT`].
+    fn prod3(a: i32, b: i32, c: i32) -> Self;
+    /// `a b`.
+    fn prod(a: i32, b: i32) -> Self;
+    /// `self + o`.
+    fn plus(self, o: Self) -> Self;
+    /// `self - o`.
+    fn minus(self, o: Self) -> Self;
+    /// As block floating point.
+    fn scaled(self) -> Scaled;
 }
 
+impl Numerator for i64 {
+    #[inline(always)]
+    fn prod3(a: i32, b: i32, c: i32) -> i64 {
+        debug_assert!(b.abs() < EXACT_EXTENT && c.abs() < EXACT_EXTENT);
+        // |b c| < 2^30: one 32-bit product, then the exact wide one.
+        mul_full(a, b * c)
+    }
+    #[inline(always)]
+    fn prod(a: i32, b: i32) -> i64 {
+        mul_full(a, b)
+    }
+    #[inline(always)]
+    fn plus(self, o: i64) -> i64 {
+        self + o
+    }
+    #[inline(always)]
+    fn minus(self, o: i64) -> i64 {
+        self - o
+    }
+    #[inline(always)]
+    fn scaled(self) -> Scaled {
+        Scaled::from_i64(self)
+    }
+}
+
+impl Numerator for Scaled {
+    fn prod3(a: i32, b: i32, c: i32) -> Scaled {
+        Scaled::from_i32(a)
+            .mul(Scaled::from_i32(b))
+            .mul(Scaled::from_i32(c))
+    }
+    fn prod(a: i32, b: i32) -> Scaled {
+        Scaled::from_i64(mul_full(a, b))
+    }
+    fn plus(self, o: Scaled) -> Scaled {
+        self.add(o)
+    }
+    fn minus(self, o: Scaled) -> Scaled {
+        self.sub(o)
+    }
+    fn scaled(self) -> Scaled {
+        self
+    }
+}
+
+/// The P2 element's coefficients in `(s, t)`.
 #[derive(Clone, Copy)]
-struct Checked;
-#[derive(Clone, Copy)]
-struct Proven;
+struct Local {
+    i0: i32,
+    s: i32,
+    t: i32,
+    ss: i32,
+    tt: i32,
+    st: i32,
+}
 
-impl Arith128 for Checked {
-    #[inline(always)]
-    fn mul(a: i128, b: i128) -> Option<i128> {
-        a.checked_mul(b)
+impl Local {
+    fn of(nodes: &Nodes) -> Result<Local, FitError> {
+        let [i0, i1, i2] = nodes.vertex.map(Intensity::to_bits);
+        let [i01, i12, i20] = nodes.midpoint.map(Intensity::to_bits);
+        if [i0, i1, i2, i01, i12, i20]
+            .iter()
+            .any(|i| i.unsigned_abs() >= NODE_LIMIT as u32)
+        {
+            return Err(FitError::OutOfRange);
+        }
+        // Each a sum of at most 16 node magnitudes: under 2^30.
+        Ok(Local {
+            i0,
+            s: 4 * i01 - 3 * i0 - i1,
+            t: 4 * i20 - 3 * i0 - i2,
+            ss: 2 * i0 + 2 * i1 - 4 * i01,
+            tt: 2 * i0 + 2 * i2 - 4 * i20,
+            st: 4 * i0 + 4 * i12 - 4 * i01 - 4 * i20,
+        })
     }
-    #[inline(always)]
-    fn add(a: i128, b: i128) -> Option<i128> {
-        a.checked_add(b)
-    }
 }
 
-impl Arith128 for Proven {
-    #[inline(always)]
-    fn mul(a: i128, b: i128) -> Option<i128> {
-        Some(a.wrapping_mul(b))
-    }
-    #[inline(always)]
-    fn add(a: i128, b: i128) -> Option<i128> {
-        Some(a.wrapping_add(b))
-    }
+/// `A, B, C, D0, E0` in corner 0's frame, raw units per pixel power.
+fn corner_coefficients<N: Numerator>(f: &FitFrame, q: &Local) -> [Scaled; 5] {
+    let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
+    let n_a = N::prod3(q.ss, e2y, e2y)
+        .plus(N::prod3(q.tt, e1y, e1y))
+        .minus(N::prod3(q.st, e1y, e2y));
+    let n_b = N::prod3(q.ss, e2x, e2x)
+        .plus(N::prod3(q.tt, e1x, e1x))
+        .minus(N::prod3(q.st, e1x, e2x));
+    let n_c = N::prod3(q.st, e1x, e2y)
+        .plus(N::prod3(q.st, e2x, e1y))
+        .minus(N::prod3(2 * q.ss, e2x, e2y))
+        .minus(N::prod3(2 * q.tt, e1x, e1y));
+    let n_d = N::prod(q.s, e2y).minus(N::prod(q.t, e1y));
+    let n_e = N::prod(q.t, e1x).minus(N::prod(q.s, e2x));
+    let g = f.bits as i32;
+    [
+        f.over_det(n_a.scaled(), 2 * g, 2),
+        f.over_det(n_b.scaled(), 2 * g, 2),
+        f.over_det(n_c.scaled(), 2 * g, 2),
+        f.over_det(n_d.scaled(), g, 1),
+        f.over_det(n_e.scaled(), g, 1),
+    ]
 }
 
-/// `p += k * e_i * e_j`.
-#[inline(always)]
-fn add_product<W: Arith128>(p: &mut Poly, k: i128, x: Affine, y: Affine) -> Option<()> {
-    let terms = [
-        W::mul(x.a, y.a)?,
-        W::mul(x.b, y.b)?,
-        W::add(W::mul(x.a, y.b)?, W::mul(x.b, y.a)?)?,
-        W::add(W::mul(x.a, y.c)?, W::mul(x.c, y.a)?)?,
-        W::add(W::mul(x.b, y.c)?, W::mul(x.c, y.b)?)?,
-        W::mul(x.c, y.c)?,
-    ];
-    for (acc, t) in p.iter_mut().zip(terms) {
-        *acc = W::add(*acc, W::mul(t, k)?)?;
-    }
-    Some(())
-}
-
-/// `p += k * e` (the linear part of a polynomial).
-#[inline(always)]
-fn add_affine<W: Arith128>(p: &mut Poly, k: i128, x: Affine) -> Option<()> {
-    p[3] = W::add(p[3], W::mul(x.a, k)?)?;
-    p[4] = W::add(p[4], W::mul(x.b, k)?)?;
-    p[5] = W::add(p[5], W::mul(x.c, k)?)?;
-    Some(())
-}
-
-/// Bits of `|x|` (0 for 0).
-fn bits(x: i128) -> u32 {
-    128 - x.unsigned_abs().leading_zeros()
-}
-
-/// The doubled midpoint deviations `M_ij = 2 I_ij - I_i - I_j` (edges 01,
-/// 12, 20), exact: how far each midpoint is from the straight line.
-fn deviations(nodes: &Nodes) -> [i128; 3] {
-    [0, 1, 2].map(|i| {
-        let (a, b) = (
-            nodes.vertex[i].to_bits(),
-            nodes.vertex[(i + 1) % 3].to_bits(),
-        );
-        2 * i128::from(nodes.midpoint[i].to_bits()) - i128::from(a) - i128::from(b)
-    })
-}
-
-/// True when [`six_node_numerators`] cannot overflow `i128`: a quadratic
-/// term is at most `2 |M| |e|^2 * 2` (3 per coefficient), a linear one
-/// `|S| |I| |e|` (3 per coefficient).
-fn numerators_fit(e: &[Affine; 3], s: i128, nodes: &Nodes) -> bool {
-    let edge = e
-        .iter()
-        .map(|x| bits(x.a).max(bits(x.b)).max(bits(x.c)))
-        .max()
-        .unwrap_or(0);
-    let value = nodes
-        .vertex
-        .iter()
-        .map(|i| bits(i128::from(i.to_bits())))
-        .chain(deviations(nodes).iter().map(|&m| bits(m)))
-        .max()
-        .unwrap_or(0);
-    2 * edge.max(bits(s)) + value + 5 < 127
-}
-
-/// The numerators of A..F: `sum_i I_i (2 e_i^2 - S e_i) + 4 sum I_ij e_i e_j`,
-/// computed as the equal `S sum_i I_i e_i + 2 sum_{i<j} M_ij e_i e_j` with
-/// the midpoint deviations `M_ij = 2 I_ij - I_i - I_j` (expand
-/// `sum_{j != i} e_j = S - e_i` to see it): the same integers with three
-/// products of edge functions instead of six.
-fn six_node_numerators<W: Arith128>(e: &[Affine; 3], s: i128, nodes: &Nodes) -> Option<Poly> {
-    let mut p: Poly = [0; 6];
-    let m = deviations(nodes);
-    for i in 0..3 {
-        let ii = i128::from(nodes.vertex[i].to_bits());
-        add_affine::<W>(&mut p, W::mul(s, ii)?, e[i])?;
-        add_product::<W>(&mut p, 2 * m[i], e[i], e[(i + 1) % 3])?;
-    }
-    Some(p)
-}
-
-/// `round(num 2^shift / den)` half up, `den > 0`, if it fits `i64`.
-fn rounded_quotient_wide(num: i128, den: i128, shift: u32) -> Option<i64> {
-    let num = num.checked_mul(1 << shift)?;
-    let q = num.div_euclid(den);
-    let r = num - q * den;
-    let q = if r >= den - r { q + 1 } else { q };
-    i64::try_from(q).ok()
-}
-
-/// The exact numerators of A..F and their common denominator `S^2`.
-fn numerators(
-    tri: &GridTriangle,
-    origin: (i32, i32),
-    nodes: &Nodes,
-) -> Result<(Poly, i128), FitError> {
-    let (e, s) = edge_functions(tri, origin);
-    if s == 0 {
-        return Err(FitError::ZeroArea);
-    }
-    let p = if numerators_fit(&e, s, nodes) {
-        six_node_numerators::<Proven>(&e, s, nodes)
+/// The six coefficients local to the origin, block floating point.
+fn origin_coefficients(f: &FitFrame, nodes: &Nodes) -> Result<[Scaled; 6], FitError> {
+    let q = Local::of(nodes)?;
+    let [a, b, c, d0, e0] = if f.exact {
+        corner_coefficients::<i64>(f, &q)
     } else {
-        six_node_numerators::<Checked>(&e, s, nodes)
-    }
-    .ok_or(FitError::OutOfRange)?;
-    let den = s.checked_mul(s).ok_or(FitError::OutOfRange)?;
-    Ok((p, den))
-}
-
-fn coefficients(p: &Poly, den: i128) -> Result<Quadric, FitError> {
-    let mut c = [0i32; 6];
-    for (out, &num) in c.iter_mut().zip(p) {
-        *out = rounded_quotient(num, den).ok_or(FitError::OutOfRange)?;
-    }
-    Ok(Quadric {
-        a: c[0],
-        b: c[1],
-        c: c[2],
-        d: c[3],
-        e: c[4],
-        f: c[5],
-    })
+        corner_coefficients::<Scaled>(f, &q)
+    };
+    let g = f.bits as i32;
+    let up = Scaled::from_i32(f.p0[0]).shl(-g);
+    let vp = Scaled::from_i32(f.p0[1]).shl(-g);
+    let d = d0.sub(a.mul(up).shl(1)).sub(c.mul(vp));
+    let e = e0.sub(b.mul(vp).shl(1)).sub(c.mul(up));
+    let fc = Scaled::from_i32(q.i0)
+        .add(a.mul(up).mul(up))
+        .add(b.mul(vp).mul(vp))
+        .add(c.mul(up).mul(vp))
+        .sub(d0.mul(up))
+        .sub(e0.mul(vp));
+    Ok([a, b, c, d, e, fc])
 }
 
 impl Quadric {
-    /// Fits the six-node surface like [`Quadric::fit`], with [`WIDE_FRAC`](super::WIDE_FRAC)
-    /// fraction bits per coefficient (the same exact numerators, divided
-    /// once each).
-    ///
-    /// # Errors
-    /// As [`Quadric::fit`]; [`FitError::OutOfRange`] when a coefficient
-    /// leaves `i64`.
-    pub fn fit_wide(
-        tri: &GridTriangle,
-        origin: (i32, i32),
-        nodes: &Nodes,
-    ) -> Result<WideQuadric, FitError> {
-        let (p, den) = numerators(tri, origin, nodes)?;
-        let c = |k: usize| rounded_quotient_wide(p[k], den, WIDE_EXTRA).ok_or(FitError::OutOfRange);
-        Ok(WideQuadric {
-            a: c(0)?,
-            b: c(1)?,
-            c: c(2)?,
-            d: c(3)?,
-            e: c(4)?,
-            f: c(5)?,
-        })
-    }
-
     /// Fits the surface through the six nodes of a triangle (docs/method.md
     /// section 2), in pixel coordinates local to `origin`.
     ///
@@ -199,7 +196,8 @@ impl Quadric {
     ///
     /// # Errors
     /// [`FitError::ZeroArea`] for collinear vertices,
-    /// [`FitError::OutOfRange`] when a coefficient leaves Q16.16.
+    /// [`FitError::OutOfRange`] when a node reaches [`NODE_LIMIT`] or a
+    /// coefficient leaves Q16.16.
     ///
     /// ```
     /// use quadshade::{GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
@@ -209,12 +207,64 @@ impl Quadric {
     /// assert_eq!((q.a, q.b, q.c, q.d, q.e, q.f), (0, 0, 0, 0, 0, 100 << 16));
     /// ```
     pub fn fit(tri: &GridTriangle, origin: (i32, i32), nodes: &Nodes) -> Result<Quadric, FitError> {
-        let (p, den) = numerators(tri, origin, nodes)?;
-        coefficients(&p, den)
+        Quadric::fit_in(&FitFrame::new(tri, origin)?, nodes)
+    }
+
+    /// [`Quadric::fit`] in a frame already made (shared with the
+    /// triangle's other surfaces).
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`].
+    pub fn fit_in(frame: &FitFrame, nodes: &Nodes) -> Result<Quadric, FitError> {
+        let c = origin_coefficients(frame, nodes)?;
+        let q16 = |x: Scaled| {
+            x.to_i64(0)
+                .and_then(|v| i32::try_from(v).ok())
+                .ok_or(FitError::OutOfRange)
+        };
+        Ok(Quadric {
+            a: q16(c[0])?,
+            b: q16(c[1])?,
+            c: q16(c[2])?,
+            d: q16(c[3])?,
+            e: q16(c[4])?,
+            f: q16(c[5])?,
+        })
+    }
+
+    /// Fits the six-node surface like [`Quadric::fit`], with
+    /// [`WIDE_FRAC`](super::WIDE_FRAC) fraction bits per coefficient.
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`]; [`FitError::OutOfRange`] when a coefficient
+    /// leaves `i64`.
+    pub fn fit_wide(
+        tri: &GridTriangle,
+        origin: (i32, i32),
+        nodes: &Nodes,
+    ) -> Result<WideQuadric, FitError> {
+        Quadric::fit_wide_in(&FitFrame::new(tri, origin)?, nodes)
+    }
+
+    /// [`Quadric::fit_wide`] in a frame already made.
+    ///
+    /// # Errors
+    /// As [`Quadric::fit_wide`].
+    pub fn fit_wide_in(frame: &FitFrame, nodes: &Nodes) -> Result<WideQuadric, FitError> {
+        let c = origin_coefficients(frame, nodes)?;
+        let wide = |x: Scaled| x.to_i64(WIDE_EXTRA as i32).ok_or(FitError::OutOfRange);
+        Ok(WideQuadric {
+            a: wide(c[0])?,
+            b: wide(c[1])?,
+            c: wide(c[2])?,
+            d: wide(c[3])?,
+            e: wide(c[4])?,
+            f: wide(c[5])?,
+        })
     }
 
     /// Fits the plane through the three vertex intensities (Gouraud's linear
-    /// interpolation), `I = sum_i I_i e_i / S`; `a = b = c = 0`.
+    /// interpolation); `a = b = c = 0`.
     ///
     /// # Errors
     /// As [`Quadric::fit`].
@@ -223,7 +273,15 @@ impl Quadric {
         origin: (i32, i32),
         vertex: &[Intensity; 3],
     ) -> Result<Quadric, FitError> {
-        let p = Plane::fit(tri, origin, vertex.map(Intensity::to_bits))?;
+        Quadric::fit_linear_in(&FitFrame::new(tri, origin)?, vertex)
+    }
+
+    /// [`Quadric::fit_linear`] in a frame already made.
+    ///
+    /// # Errors
+    /// As [`Quadric::fit`].
+    pub fn fit_linear_in(frame: &FitFrame, vertex: &[Intensity; 3]) -> Result<Quadric, FitError> {
+        let p = Plane::fit_in(frame, vertex.map(Intensity::to_bits))?;
         Ok(Quadric {
             d: p.d,
             e: p.e,
@@ -236,10 +294,11 @@ impl Quadric {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::point::SubpixelPoint;
 
+    /// The exact and the block-float numerators agree where both apply.
     #[test]
-    fn the_proven_path_equals_the_checked_path() {
-        use crate::point::SubpixelPoint;
+    fn both_arithmetics_give_the_same_coefficients() {
         let p = |x, y| SubpixelPoint::new(x, y);
         let i = |x: i16| Intensity::from_lsb(x);
         let nodes = Nodes {
@@ -248,29 +307,25 @@ mod tests {
         };
         for t in [
             [p(100, 40), p(9000, 700), p(3000, 8000)],
-            [p(-800_000, 5), p(1_000_000, 700_000), p(3, -900_000)],
             [p(0, 0), p(256, 1), p(3, 255)],
+            [p(5000, 5000), p(5100, 30000), p(31000, 5200)],
         ] {
-            let (e, s) = edge_functions(&GridTriangle::new(t), (7, 3));
-            assert!(numerators_fit(&e, s, &nodes));
-            assert_eq!(
-                six_node_numerators::<Proven>(&e, s, &nodes),
-                six_node_numerators::<Checked>(&e, s, &nodes)
-            );
+            let f = FitFrame::new(&GridTriangle::new(t), (0, 0)).unwrap();
+            assert!(f.exact);
+            let q = Local::of(&nodes).unwrap();
+            let exact = corner_coefficients::<i64>(&f, &q);
+            let float = corner_coefficients::<Scaled>(&f, &q);
+            for (x, y) in exact.iter().zip(&float) {
+                let (x, y) = (x.to_i64(16).unwrap(), y.to_i64(16).unwrap());
+                assert!((x - y).abs() <= 1 + x.abs() / (1 << 26), "{x} vs {y}");
+            }
         }
-        // Coordinates at the guard band with node values at the ends of
-        // Q16.16 make the bound fail: the checked path, and a clear error.
-        let big = 32767 * 256;
-        let t = GridTriangle::new([p(-big, -big), p(big, -big), p(0, big)]);
-        let (e, s) = edge_functions(&t, (0, 0));
-        let extreme = Nodes {
-            vertex: [Intensity::from_bits(i32::MIN); 3],
-            midpoint: [Intensity::from_bits(i32::MAX); 3],
+        // Nodes at the limit are refused, never wrapped.
+        let big = Nodes {
+            vertex: [Intensity::from_bits(NODE_LIMIT); 3],
+            midpoint: [Intensity::ZERO; 3],
         };
-        assert!(!numerators_fit(&e, s, &extreme));
-        assert_eq!(
-            Quadric::fit(&t, (0, 0), &extreme),
-            Err(FitError::OutOfRange)
-        );
+        let t = GridTriangle::new([p(0, 0), p(4096, 0), p(0, 4096)]);
+        assert_eq!(Quadric::fit(&t, (0, 0), &big), Err(FitError::OutOfRange));
     }
 }

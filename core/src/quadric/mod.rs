@@ -16,17 +16,20 @@
 //!
 //! `S^2 I = sum_i I_i (2 e_i^2 - S e_i) + 4 sum_{i<j} I_ij e_i e_j`.
 //!
-//! Each `e_i` is affine in `(u, v)`, so the right side is a polynomial whose
-//! six coefficients are exact `i128` integers; one rounded division by `S^2`
-//! per coefficient gives A..F in Q16.16. Coefficients are rounded half up,
-//! so each carries at most half an ulp (2^-17 LSB) of quantisation error.
+//! In integers the fit works in the frame of the triangle's corner 0
+//! ([`FitFrame`]): every coefficient is an exact numerator over twice the
+//! area (or its square), and one reciprocal per triangle turns each into a
+//! multiply and a shift ([`fit`](Quadric::fit) derives it). No `i128`, no
+//! division per coefficient.
 
-mod edge;
 mod eval;
 mod fit;
+mod frame;
 mod plane;
 mod surface;
 
 pub use eval::{direct, horner};
-pub use plane::Plane;
+pub use fit::NODE_LIMIT;
+pub use frame::{FitFrame, EXACT_EXTENT};
+pub use plane::{Plane, VALUE_LIMIT};
 pub use surface::{FitError, Nodes, Quadric, WideQuadric, WIDE_EXTRA, WIDE_FRAC};

@@ -1,11 +1,21 @@
 //! The affine interpolant through three vertex values (Gouraud, depth,
 //! per-pixel normal components): `P(u, v) = D u + E v + F`, the linear
-//! Lagrange element `P = sum_i P_i e_i / S` with the same edge functions as
-//! the six-node fit.
+//! element of the six-node fit's frame ([`FitFrame`]).
+//!
+//! With `dV1 = V1 - V0`, `dV2 = V2 - V0` the rates around corner 0 are
+//! `D = (dV1 e2y - dV2 e1y) 2^g / det` and `E = (dV2 e1x - dV1 e2x) 2^g / det`,
+//! numerators exact in `i64` for every triangle of the guard band (values
+//! under 2^30, edges under 2^28: products under 2^59). `F` puts the plane
+//! through `V0` at corner 0: `F = V0 - (D p0x + E p0y) / 2^g`, exact from
+//! the rounded `D` and `E`, then rounded.
 
-use super::edge::{edge_functions, rounded_quotient};
+use super::frame::FitFrame;
 use super::surface::FitError;
+use crate::num::{mul_full, Scaled};
 use crate::point::GridTriangle;
+
+/// Largest value magnitude a plane fit accepts (exclusive).
+pub const VALUE_LIMIT: i32 = 1 << 30;
 
 /// `D u + E v + F` in local pixel coordinates; raw values in the unit and
 /// fraction bits of the values it was fitted to.
@@ -20,34 +30,50 @@ pub struct Plane {
 }
 
 impl Plane {
-    /// Fits the plane through `values` at the three corners of `tri`,
-    /// rounding each coefficient half up.
+    /// Fits the plane through `values` at the three corners of `tri`.
     ///
     /// # Errors
-    /// [`FitError::ZeroArea`], or [`FitError::OutOfRange`] when a coefficient
-    /// leaves `i32`.
+    /// [`FitError::ZeroArea`], or [`FitError::OutOfRange`] when a value
+    /// reaches [`VALUE_LIMIT`] or a coefficient leaves `i32`.
     pub fn fit(
         tri: &GridTriangle,
         origin: (i32, i32),
         values: [i32; 3],
     ) -> Result<Plane, FitError> {
-        let (e, s) = edge_functions(tri, origin);
-        if s == 0 {
-            return Err(FitError::ZeroArea);
+        Plane::fit_in(&FitFrame::new(tri, origin)?, values)
+    }
+
+    /// [`Plane::fit`] in a frame already made (shared with the triangle's
+    /// other surfaces).
+    ///
+    /// # Errors
+    /// As [`Plane::fit`].
+    pub fn fit_in(f: &FitFrame, values: [i32; 3]) -> Result<Plane, FitError> {
+        if values
+            .iter()
+            .any(|v| v.unsigned_abs() >= VALUE_LIMIT as u32)
+        {
+            return Err(FitError::OutOfRange);
         }
-        let sign = s.signum();
-        let mut num = [0i128; 3];
-        for (k, ek) in e.iter().enumerate() {
-            let p = i128::from(values[k]) * sign;
-            num[0] += ek.a * p;
-            num[1] += ek.b * p;
-            num[2] += ek.c * p;
-        }
-        let coef = |n: i128| rounded_quotient(n, s.abs()).ok_or(FitError::OutOfRange);
+        let (dv1, dv2) = (values[1] - values[0], values[2] - values[0]);
+        let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
+        let g = f.bits as i32;
+        let rate = |n: i64| {
+            f.over_det(Scaled::from_i64(n), g, 1)
+                .to_i64(0)
+                .and_then(|v| i32::try_from(v).ok())
+                .ok_or(FitError::OutOfRange)
+        };
+        let d = rate(mul_full(dv1, e2y) - mul_full(dv2, e1y))?;
+        let e = rate(mul_full(dv2, e1x) - mul_full(dv1, e2x))?;
+        // (D p0x + E p0y) / 2^g, rounded half up: under 2^60 before the shift.
+        let shift = mul_full(d, f.p0[0]) + mul_full(e, f.p0[1]);
+        let moved = (shift + (1 << (g - 1))) >> g;
+        let f = i64::from(values[0]) - moved;
         Ok(Plane {
-            d: coef(num[0])?,
-            e: coef(num[1])?,
-            f: coef(num[2])?,
+            d,
+            e,
+            f: i32::try_from(f).map_err(|_| FitError::OutOfRange)?,
         })
     }
 

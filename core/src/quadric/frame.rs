@@ -1,0 +1,105 @@
+//! A triangle's geometry for fitting surfaces over it, and the one
+//! reciprocal every surface of the triangle divides by
+//! (docs/method.md section 7).
+//!
+//! A surface is fitted in the frame of corner 0: with `e1`, `e2` the edges
+//! from corner 0 to corners 1 and 2 and `det = e1 x e2` twice the signed
+//! area (grid units), a point `p0 + s e1 + t e2` has
+//! `s = (dx e2y - dy e2x) / det` and `t = (dy e1x - dx e1y) / det`. Every
+//! coefficient of a plane or a quadric is then an integer numerator over
+//! `det` or `det^2`, times a power of two. The numerators are exact (in
+//! `i64` for a triangle under 128 px, in 30-bit block floating point
+//! above), and `1 / |det|` is computed once, by [`crate::num::reciprocal`],
+//! so a coefficient costs a multiply and a shift, not a division.
+//!
+//! Each coefficient in corner 0's frame is then within `2^-28` of its own
+//! magnitude plus half an ulp of the exact one (normalising the numerator,
+//! the reciprocal and one or two products, each within `2^-30`). Moving the
+//! surface to the local origin pixel is exact rational arithmetic on those
+//! coefficients, rounded once more; see [`super::fit`].
+
+use super::surface::FitError;
+use crate::num::{mul_full, reciprocal, Scaled};
+use crate::point::GridTriangle;
+
+/// Largest edge or corner offset, in grid units, for which every fit
+/// numerator is exact in `i64` (products of three factors under 2^31,
+/// 2^15 and 2^15).
+pub const EXACT_EXTENT: i32 = 1 << 15;
+
+/// A triangle's geometry relative to its corner 0, and `1 / det`.
+#[derive(Clone, Copy, Debug)]
+pub struct FitFrame {
+    /// Corner 1 minus corner 0, grid units.
+    pub(super) e1: [i32; 2],
+    /// Corner 2 minus corner 0, grid units.
+    pub(super) e2: [i32; 2],
+    /// Corner 0 minus the centre of the origin pixel, grid units.
+    pub(super) p0: [i32; 2],
+    /// Grid units per pixel, as a power of two.
+    pub(super) bits: u32,
+    /// `1 / det`, signed.
+    pub(super) inverse: Scaled,
+    /// Every edge and corner offset under [`EXACT_EXTENT`].
+    pub(super) exact: bool,
+}
+
+impl FitFrame {
+    /// The frame of `tri` with coefficients local to pixel `origin`.
+    ///
+    /// # Errors
+    /// [`FitError::ZeroArea`] for collinear corners; [`FitError::OutOfRange`]
+    /// for corners whose offsets leave `i32`.
+    pub fn new(tri: &GridTriangle, origin: (i32, i32)) -> Result<FitFrame, FitError> {
+        let bits = tri.grid.bits();
+        let c = &tri.corners;
+        let edge = |a: i32, b: i32| b.checked_sub(a).ok_or(FitError::OutOfRange);
+        let e1 = [edge(c[0].x, c[1].x)?, edge(c[0].y, c[1].y)?];
+        let e2 = [edge(c[0].x, c[2].x)?, edge(c[0].y, c[2].y)?];
+        let centre = |o: i32| {
+            o.checked_mul(1 << bits)
+                .and_then(|x| x.checked_add(1 << (bits - 1)))
+                .ok_or(FitError::OutOfRange)
+        };
+        let p0 = [
+            edge(centre(origin.0)?, c[0].x)?,
+            edge(centre(origin.1)?, c[0].y)?,
+        ];
+        let det = mul_full(e1[0], e2[1]) - mul_full(e1[1], e2[0]);
+        if det == 0 {
+            return Err(FitError::ZeroArea);
+        }
+        // |det| < 2^63: its top 32 bits, truncated, then their reciprocal.
+        let magnitude = det.unsigned_abs();
+        let lz = magnitude.leading_zeros();
+        let top = ((magnitude << lz) >> 32) as u32;
+        let r = reciprocal(top).ok_or(FitError::ZeroArea)?;
+        // 1/|det| = 1 / (top 2^(32 - lz)) = mantissa 2^-(shift + 32 - lz).
+        let m = (r.mantissa >> 1) as i32;
+        let inverse = Scaled {
+            mantissa: if det < 0 { -m } else { m },
+            exponent: 1 - (r.shift as i32 + 32 - lz as i32),
+        };
+        let exact = [e1[0], e1[1], e2[0], e2[1], p0[0], p0[1]]
+            .iter()
+            .all(|v| v.unsigned_abs() < EXACT_EXTENT as u32);
+        Ok(FitFrame {
+            e1,
+            e2,
+            p0,
+            bits,
+            inverse,
+            exact,
+        })
+    }
+
+    /// `n 2^k / det^power`, `power` 1 or 2, in block floating point.
+    pub(super) fn over_det(&self, n: Scaled, k: i32, power: u32) -> Scaled {
+        let once = n.mul(self.inverse).shl(k);
+        if power == 2 {
+            once.mul(self.inverse)
+        } else {
+            once
+        }
+    }
+}
