@@ -4,6 +4,7 @@
 //! integer operations only, so its bits are the same on every target.
 
 use super::product::mul_full;
+use core::ops::{Add, Mul, Neg, Sub};
 
 /// `mantissa * 2^exponent`; the mantissa is 0 or has its magnitude in
 /// `[2^30, 2^31)`.
@@ -50,37 +51,64 @@ impl Scaled {
         Scaled::from_i64(i64::from(x))
     }
 
-    /// `self * b`, relative error under `2^-30`.
-    #[must_use]
-    pub fn mul(self, b: Scaled) -> Scaled {
-        let p = Scaled::from_i64(mul_full(self.mantissa, b.mantissa));
-        Scaled {
-            mantissa: p.mantissa,
-            exponent: p.exponent + self.exponent + b.exponent,
-        }
-    }
-
     /// `self * 2^k`, exact.
     #[must_use]
-    pub const fn shl(self, k: i32) -> Scaled {
+    pub const fn times_pow2(self, k: i32) -> Scaled {
         Scaled {
             mantissa: self.mantissa,
             exponent: self.exponent + k,
         }
     }
 
-    /// `-self`, exact (the mantissa never is `i32::MIN`).
+    /// `round(self * 2^k)` (half away from zero) as `i64`, or `None` when
+    /// it does not fit.
     #[must_use]
-    pub const fn neg(self) -> Scaled {
+    pub fn to_i64(self, k: i32) -> Option<i64> {
+        let e = self.exponent + k;
+        let m = i64::from(self.mantissa);
+        if m == 0 {
+            return Some(0);
+        }
+        if e >= 0 {
+            // |m| < 2^31: fits while e <= 32.
+            return (e <= 32).then(|| m << e);
+        }
+        let s = -e;
+        if s > 40 {
+            return Some(0);
+        }
+        let mag = (m.abs() + (1 << (s - 1))) >> s;
+        Some(if m < 0 { -mag } else { mag })
+    }
+}
+
+/// `a * b`, relative error under `2^-30`.
+impl Mul for Scaled {
+    type Output = Scaled;
+    fn mul(self, b: Scaled) -> Scaled {
+        let p = Scaled::from_i64(mul_full(self.mantissa, b.mantissa));
+        Scaled {
+            mantissa: p.mantissa,
+            exponent: p.exponent + self.exponent + b.exponent,
+        }
+    }
+}
+
+/// `-a`, exact (the mantissa never is `i32::MIN`).
+impl Neg for Scaled {
+    type Output = Scaled;
+    fn neg(self) -> Scaled {
         Scaled {
             mantissa: -self.mantissa,
             exponent: self.exponent,
         }
     }
+}
 
-    /// `self + b`: error under `2^-30 (|self| + |b|)`.
-    #[must_use]
-    pub fn add(self, b: Scaled) -> Scaled {
+/// `a + b`: error under `2^-30 (|a| + |b|)`.
+impl Add for Scaled {
+    type Output = Scaled;
+    fn add(self, b: Scaled) -> Scaled {
         if self.mantissa == 0 {
             return b;
         }
@@ -106,32 +134,13 @@ impl Scaled {
             exponent: sum.exponent + hi.exponent - 31,
         }
     }
+}
 
-    /// `self - b`.
-    #[must_use]
-    pub fn sub(self, b: Scaled) -> Scaled {
-        self.add(b.neg())
-    }
-
-    /// `round(self * 2^k)` (half away from zero) as `i64`, or `None` when
-    /// it does not fit.
-    #[must_use]
-    pub fn to_i64(self, k: i32) -> Option<i64> {
-        let e = self.exponent + k;
-        let m = i64::from(self.mantissa);
-        if m == 0 {
-            return Some(0);
-        }
-        if e >= 0 {
-            // |m| < 2^31: fits while e <= 32.
-            return (e <= 32).then(|| m << e);
-        }
-        let s = -e;
-        if s > 40 {
-            return Some(0);
-        }
-        let mag = (m.abs() + (1 << (s - 1))) >> s;
-        Some(if m < 0 { -mag } else { mag })
+/// `a - b`.
+impl Sub for Scaled {
+    type Output = Scaled;
+    fn sub(self, b: Scaled) -> Scaled {
+        self + -b
     }
 }
 
@@ -160,14 +169,14 @@ mod tests {
                 |got: f64, exact: f64, scale: f64| (got - exact).abs() <= scale * 2f64.powi(-28);
             assert!(rel(f(sa), a as f64, (a as f64).abs()));
             assert!(rel(
-                f(sa.mul(sb)),
+                f(sa * sb),
                 a as f64 * b as f64,
                 (a as f64 * b as f64).abs()
             ));
             // Each operand was rounded once already: 2^-29 of their sum.
             let big = (a as f64).abs() + (b as f64).abs();
-            assert!(rel(f(sa.add(sb)), a as f64 + b as f64, big));
-            assert!(rel(f(sa.sub(sb)), a as f64 - b as f64, big));
+            assert!(rel(f(sa + sb), a as f64 + b as f64, big));
+            assert!(rel(f(sa - sb), a as f64 - b as f64, big));
             if let Some(x) = sa.to_i64(-3) {
                 assert!((x as f64 - f(sa) / 8.0).abs() <= 0.5);
             }

@@ -89,18 +89,16 @@ impl Numerator for i64 {
 
 impl Numerator for Scaled {
     fn prod3(a: i32, b: i32, c: i32) -> Scaled {
-        Scaled::from_i32(a)
-            .mul(Scaled::from_i32(b))
-            .mul(Scaled::from_i32(c))
+        Scaled::from_i32(a) * Scaled::from_i32(b) * Scaled::from_i32(c)
     }
     fn prod(a: i32, b: i32) -> Scaled {
         Scaled::from_i64(mul_full(a, b))
     }
     fn plus(self, o: Scaled) -> Scaled {
-        self.add(o)
+        self + o
     }
     fn minus(self, o: Scaled) -> Scaled {
-        self.sub(o)
+        self - o
     }
     fn scaled(self) -> Scaled {
         self
@@ -174,16 +172,11 @@ fn origin_coefficients(f: &FitFrame, nodes: &Nodes) -> Result<[Scaled; 6], FitEr
         corner_coefficients::<Scaled>(f, &q)
     };
     let g = f.bits as i32;
-    let up = Scaled::from_i32(f.p0[0]).shl(-g);
-    let vp = Scaled::from_i32(f.p0[1]).shl(-g);
-    let d = d0.sub(a.mul(up).shl(1)).sub(c.mul(vp));
-    let e = e0.sub(b.mul(vp).shl(1)).sub(c.mul(up));
-    let fc = Scaled::from_i32(q.i0)
-        .add(a.mul(up).mul(up))
-        .add(b.mul(vp).mul(vp))
-        .add(c.mul(up).mul(vp))
-        .sub(d0.mul(up))
-        .sub(e0.mul(vp));
+    let up = Scaled::from_i32(f.p0[0]).times_pow2(-g);
+    let vp = Scaled::from_i32(f.p0[1]).times_pow2(-g);
+    let d = d0 - (a * up).times_pow2(1) - c * vp;
+    let e = e0 - (b * vp).times_pow2(1) - c * up;
+    let fc = Scaled::from_i32(q.i0) + a * up * up + b * vp * vp + c * up * vp - d0 * up - e0 * vp;
     Ok([a, b, c, d, e, fc])
 }
 

@@ -95,9 +95,9 @@ impl FitFrame {
 
     /// `n 2^k / det^power`, `power` 1 or 2, in block floating point.
     pub(super) fn over_det(&self, n: Scaled, k: i32, power: u32) -> Scaled {
-        let once = n.mul(self.inverse).shl(k);
+        let once = (n * self.inverse).times_pow2(k);
         if power == 2 {
-            once.mul(self.inverse)
+            once * self.inverse
         } else {
             once
         }
