@@ -10,7 +10,7 @@ pub enum FitError {
     /// The three vertices are collinear (or repeated): no surface exists.
     ZeroArea,
     /// A coefficient does not fit Q16.16 (a sliver or sub-pixel triangle
-    /// with steep lighting) or an intermediate left `i128`.
+    /// with steep lighting) or a node value at the fit's limit.
     OutOfRange,
 }
 
@@ -86,17 +86,38 @@ impl WideQuadric {
         }
     }
 
-    /// Exact value of formula (2) at `(u, v)`, [`WIDE_FRAC`] fraction bits
-    /// (exact for `|u|, |v| <= 2^14`: 63 + 28 + 2 bits at most).
+    /// Formula (2) at `(u, v)`, [`WIDE_FRAC`] fraction bits, in wrapping
+    /// `i64`: exact whenever the true value fits `i64` (the arithmetic is
+    /// exact modulo 2^64), which the wide span guard proves before using it.
     #[must_use]
-    pub fn value(&self, u: i32, v: i32) -> i128 {
-        let (u, v) = (i128::from(u), i128::from(v));
-        i128::from(self.a) * u * u
-            + i128::from(self.b) * v * v
-            + i128::from(self.c) * u * v
-            + i128::from(self.d) * u
-            + i128::from(self.e) * v
-            + i128::from(self.f)
+    pub fn value_wrapping(&self, u: i32, v: i32) -> i64 {
+        let (u, v) = (i64::from(u), i64::from(v));
+        self.a
+            .wrapping_mul(u * u)
+            .wrapping_add(self.b.wrapping_mul(v * v))
+            .wrapping_add(self.c.wrapping_mul(u * v))
+            .wrapping_add(self.d.wrapping_mul(u))
+            .wrapping_add(self.e.wrapping_mul(v))
+            .wrapping_add(self.f)
+    }
+
+    /// Formula (2) at `(u, v)` rounded half up to Q16.16 raw bits, exact
+    /// for `|u|, |v| <= 2^14`: each coefficient is split into its Q16.16
+    /// part and its [`WIDE_EXTRA`] lower bits, and the two sums (the lower
+    /// one under 2^55) are combined without leaving `i64`. `None` when the
+    /// value leaves `i64` (checked, never wrapped).
+    #[must_use]
+    pub fn value_rounded(&self, u: i32, v: i32) -> Option<i64> {
+        let (u, v) = (i64::from(u), i64::from(v));
+        let mono = [u * u, v * v, u * v, u, v, 1];
+        let coef = [self.a, self.b, self.c, self.d, self.e, self.f];
+        let low_mask = (1i64 << WIDE_EXTRA) - 1;
+        let (mut high, mut low) = (0i64, 0i64);
+        for (c, m) in coef.iter().zip(mono) {
+            high = high.checked_add((c >> WIDE_EXTRA).checked_mul(m)?)?;
+            low += (c & low_mask) * m;
+        }
+        high.checked_add((low + (1 << (WIDE_EXTRA - 1))) >> WIDE_EXTRA)
     }
 }
 

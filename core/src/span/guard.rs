@@ -29,41 +29,36 @@ pub enum SpanError {
 }
 
 /// True when `|I(u, v)| < SAFE_LIMIT` for every integer `u` in
-/// `first..=last`.
+/// `first..=last`. Every value is exact in `i64` (coefficients in `i32`,
+/// coordinates within [`COORD_LIMIT`]: each term under 2^60).
 pub(super) fn parabola_in_range(q: &Quadric, first: i32, last: i32, v: i32) -> bool {
-    let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
-    parabola_within(
-        |u| i128::from(q.value_i64(u, v)),
-        i128::from(q.a),
-        slope,
-        (first, last),
-        i128::from(SAFE_LIMIT),
-    )
+    let vertex = (q.a != 0).then(|| {
+        let slope = i64::from(q.c) * i64::from(v) + i64::from(q.d);
+        let u = (-slope).div_euclid(2 * i64::from(q.a));
+        (u, u + 1)
+    });
+    parabola_within(|u| q.value_i64(u, v), vertex, (first, last), SAFE_LIMIT)
 }
 
 /// True when `|value(u)| < limit` for every integer `u` in `first..=last`,
-/// `value` being the parabola `a u^2 + slope u + ...` along a row: its
-/// ends and the columns beside its vertex `u* = -slope / (2 a)`, where
-/// its extreme lies, are all that need checking.
+/// `value` being a parabola along a row: its ends and the columns
+/// `vertex.0 ..= vertex.1` around its vertex, where its extreme lies
+/// (`None` for a line), are all that need checking.
 pub(crate) fn parabola_within(
-    value: impl Fn(i32) -> i128,
-    a: i128,
-    slope: i128,
+    value: impl Fn(i32) -> i64,
+    vertex: Option<(i64, i64)>,
     (first, last): (i32, i32),
-    limit: i128,
+    limit: i64,
 ) -> bool {
     let ok = |u: i32| value(u).abs() < limit;
     if !ok(first) || !ok(last) {
         return false;
     }
-    if a == 0 {
+    let Some((lo, hi)) = vertex else {
         return true;
-    }
-    let vertex = (-slope).div_euclid(2 * a);
-    let (lo, hi) = (i128::from(first), i128::from(last));
-    [vertex, vertex + 1]
-        .iter()
-        .all(|&u| ok(u.clamp(lo, hi) as i32))
+    };
+    let (first, last) = (i64::from(first), i64::from(last));
+    (lo.clamp(first, last)..=hi.clamp(first, last)).all(|u| ok(u as i32))
 }
 
 /// The safe path: formula (2) in `i64`, saturated to Q16.16.

@@ -37,7 +37,7 @@ pub enum SpanMethod {
         k: u8,
     },
     /// Wide segment end points ([`wide`](super::wide)): the surface in 40 fraction
-    /// bits, segment starts stepped exactly in `i128`, the forward
+    /// bits, segment starts stepped exactly in `i64`, the forward
     /// difference in Q16.16 inside; within 1/16 LSB of the exact surface
     /// on spans of any length. A renderer fits its surface wide; given a
     /// Q16.16 [`Quadric`](crate::Quadric) it gives formula (2)'s bits.

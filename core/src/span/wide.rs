@@ -9,11 +9,12 @@
 //! span in segments of `h = 2^k` pixels:
 //!
 //! - at the span start the value `I` and the first difference
-//!   `d = A (2u + 1) + C v + D` are evaluated exactly in `i128` (once per
-//!   span, with multiplies, like every method's seed);
+//!   `d = A (2u + 1) + C v + D` are evaluated exactly in wrapping `i64`
+//!   (once per span, with multiplies, like every method's seed; exact
+//!   because the guard has proved the true values fit);
 //! - from one segment start to the next both are stepped exactly by the
 //!   jump `I(u + h) = I(u) + h d(u) + A h (h - 1)`, `d(u + h) = d(u) + 2 A h`:
-//!   shifts and `i128` adds, no multiply;
+//!   shifts and wrapping `i64` adds, no multiply;
 //! - inside a segment the forward difference `I += d; d += 2A` runs in
 //!   Q16.16 (the audited per-pixel loop) from seeds rounded to the nearest
 //!   raw step.
@@ -31,6 +32,7 @@ use super::recurrence::forward_difference_pixels;
 use super::segment::MAX_K;
 use crate::alu::{Alu, Wrapping};
 use crate::intensity::Intensity;
+use crate::num::{reciprocal, Scaled};
 use crate::quadric::{WideQuadric, WIDE_EXTRA};
 
 /// Largest error of the rounded seeds inside a segment of `2^k` pixels,
@@ -65,7 +67,7 @@ pub const WIDE_BOUND: i64 = inner_bound(WIDE_K) + wide_quantisation_bound();
 const _: () = assert!(WIDE_BOUND <= AUTO_SEGMENT_BUDGET);
 
 /// A wide value rounded to the nearest raw step (half up).
-fn round(x: i128) -> i128 {
+fn round(x: i64) -> i64 {
     (x + (1 << (WIDE_EXTRA - 1))) >> WIDE_EXTRA
 }
 
@@ -73,38 +75,64 @@ fn round(x: i128) -> i128 {
 /// stay in Q16.16 over the span (see [`fill_wide`]).
 #[inline(always)]
 pub fn run_wide<A: Alu>(alu: &mut A, q: &WideQuadric, u0: i32, v: i32, out: &mut [Intensity]) {
-    let a = i128::from(q.a);
-    let mut i = q.value(u0, v);
-    let mut d = a * i128::from(2 * u0 + 1) + i128::from(q.c) * i128::from(v) + i128::from(q.d);
+    // The guard has proved |I| < 2^54 over the span and one column past
+    // it, so I and d = I(u + 1) - I(u) fit: wrapping arithmetic is exact.
+    let a = q.a;
+    let mut i = q.value_wrapping(u0, v);
+    let mut d = a
+        .wrapping_mul(i64::from(2 * u0 + 1))
+        .wrapping_add(q.c.wrapping_mul(i64::from(v)))
+        .wrapping_add(q.d);
     let two_a = round(2 * a) as i32;
-    let jump_i = (a << (2 * WIDE_K)) - (a << WIDE_K);
-    let jump_d = a << (WIDE_K + 1);
+    let jump_i = a
+        .wrapping_shl(2 * WIDE_K)
+        .wrapping_sub(a.wrapping_shl(WIDE_K));
+    let jump_d = a.wrapping_shl(WIDE_K + 1);
     for segment in out.chunks_mut(1 << WIDE_K) {
         if let Some((first, rest)) = segment.split_first_mut() {
             let iq = round(i) as i32;
             *first = Intensity::from_bits(iq);
             forward_difference_pixels(alu, iq, round(d) as i32, two_a, rest);
         }
-        i += (d << WIDE_K) + jump_i;
-        d += jump_d;
+        i = i.wrapping_add(d.wrapping_shl(WIDE_K)).wrapping_add(jump_i);
+        d = d.wrapping_add(jump_d);
     }
 }
 
 /// True when the exact surface stays within `SAFE_LIMIT` less the bound
-/// at every integer `u` in `first..=last` of row `v`.
+/// (less one more raw step for the rounding of [`WideQuadric::value_rounded`])
+/// at every integer `u` in `first..=last` of row `v`. The vertex of the
+/// parabola, `-(C v + D) / (2 A)`, is found in block floating point; its
+/// neighbours two columns either side are checked exactly.
 fn in_range(q: &WideQuadric, first: i32, last: i32, v: i32) -> bool {
-    let slope = i128::from(q.c) * i128::from(v) + i128::from(q.d);
+    let vertex = (q.a != 0).then(|| {
+        let slope = Scaled::from_i64(q.c) * Scaled::from_i32(v) + Scaled::from_i64(q.d);
+        let twice_a = Scaled::from_i64(q.a).times_pow2(1);
+        let u = reciprocal(twice_a.mantissa.unsigned_abs())
+            .and_then(|r| {
+                let inverse = Scaled::from_i64(i64::from(r.mantissa >> 1))
+                    .times_pow2(1 - r.shift as i32 - twice_a.exponent);
+                let inverse = if twice_a.mantissa < 0 {
+                    -inverse
+                } else {
+                    inverse
+                };
+                (-slope * inverse).to_i64(0)
+            })
+            .unwrap_or(i64::from(first));
+        (u.saturating_sub(2), u.saturating_add(2))
+    });
     parabola_within(
-        |u| q.value(u, v),
-        i128::from(q.a),
-        slope,
+        |u| q.value_rounded(u, v).unwrap_or(i64::MAX),
+        vertex,
         (first, last),
-        i128::from(SAFE_LIMIT - WIDE_BOUND) << WIDE_EXTRA,
+        SAFE_LIMIT - WIDE_BOUND - 1,
     )
 }
 
 /// Fills one span of a wide surface, guarded: a span whose values could
-/// leave Q16.16 takes formula (2) in `i128`, rounded and saturated.
+/// leave Q16.16 takes formula (2) exactly ([`WideQuadric::value_rounded`]),
+/// rounded and saturated.
 ///
 /// # Errors
 /// [`SpanError::OutOfDomain`] when a column or the row is outside
@@ -136,11 +164,27 @@ pub fn fill_wide(
         Ok(SpanPath::Fast)
     } else {
         for (u, slot) in (u0..).zip(out.iter_mut()) {
-            let raw = round(q.value(u, v)).clamp(i128::from(i64::MIN), i128::from(i64::MAX));
-            *slot = Intensity::saturating_from_i64(raw as i64);
+            *slot = Intensity::saturating_from_i64(q.value_rounded(u, v).unwrap_or_else(|| {
+                // Beyond i64: only the sign matters once saturated.
+                if surface_sign(q, u, v) < 0 {
+                    i64::MIN
+                } else {
+                    i64::MAX
+                }
+            }));
         }
         Ok(SpanPath::Guarded)
     }
+}
+
+/// The sign of formula (2) at `(u, v)`, in block floating point: used
+/// only where the value is too large for `i64` and is saturated.
+fn surface_sign(q: &WideQuadric, u: i32, v: i32) -> i32 {
+    let (su, sv) = (Scaled::from_i32(u), Scaled::from_i32(v));
+    let s = |c: i64| Scaled::from_i64(c);
+    let value =
+        s(q.a) * su * su + s(q.b) * sv * sv + s(q.c) * su * sv + s(q.d) * su + s(q.e) * sv + s(q.f);
+    value.mantissa.signum()
 }
 
 #[cfg(test)]
