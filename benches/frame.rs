@@ -44,8 +44,8 @@ fn frames(c: &mut Criterion) {
             let camera = scene.camera(w, h);
             let mut storage = HostStorage::for_scene(&scene);
             let covered = {
-                let frame = prepare(&scene, &camera, &mut storage).unwrap();
-                let (probe, _) = render_frame(&frame, ShadingMode::Flat, &ProbeMap, 16);
+                let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
+                let (probe, _) = render_frame(&mut frame, ShadingMode::Flat, &ProbeMap, 16);
                 probe.iter().filter(|p| p.is_some()).count() as u64
             };
             let mut group = c.benchmark_group(format!("frame/{name}/{w}x{h}"));
@@ -53,10 +53,10 @@ fn frames(c: &mut Criterion) {
             for (mode_name, mode) in modes {
                 group.bench_function(BenchmarkId::from_parameter(mode_name), |b| {
                     b.iter(|| {
-                        let frame = prepare(&scene, &camera, &mut storage).unwrap();
+                        let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
                         let map = palette(frame.lighting().material().colour, Rgb565::BLACK);
                         let mut sum = 0u32;
-                        render_strips(&frame, black_box(mode), &map, 16, |s| {
+                        render_strips(&mut frame, black_box(mode), &map, 16, |s| {
                             sum = sum.wrapping_add(u32::from(s[s.len() / 2].g()))
                         });
                         sum

@@ -9,7 +9,27 @@ use quadshade::display::hash::HashTarget;
 use quadshade::light::MaterialError;
 use quadshade::prelude::*;
 use quadshade::scene::SceneError;
+use quadshade_harness::render::RenderBuffers;
 use quadshade_harness::{obj, trifile};
+
+/// Positions and normals packed as a firmware stores them.
+struct Packed {
+    positions: Vec<[i16; 3]>,
+    normals: Vec<[i16; 3]>,
+    bounds: Bounds,
+}
+
+fn pack(positions: &[[f32; 3]], normals: &[[f32; 3]]) -> Packed {
+    let mut p = vec![[0i16; 3]; positions.len()];
+    let mut n = vec![[0i16; 3]; normals.len()];
+    let bounds = pack_positions(positions, &mut p).unwrap();
+    pack_normals(normals, &mut n).unwrap();
+    Packed {
+        positions: p,
+        normals: n,
+        bounds,
+    }
+}
 
 fn material() -> Material {
     Material::new(0.1, 0.6, 0.3, 20.0, [255, 255, 255]).unwrap()
@@ -57,13 +77,14 @@ fn render(
     w: u32,
     h: u32,
 ) -> Result<[Drawn; MODES.len()], SceneError> {
-    let mesh = Mesh::new(positions, normals, tris)?;
+    let packed = pack(positions, normals);
+    let mesh = Mesh::new(&packed.positions, &packed.normals, tris, packed.bounds)?;
     let mut vertices = vec![VertexNode::default(); positions.len()];
     let storage = FrameStorage {
         vertices: &mut vertices,
         edges: None,
     };
-    let frame = Frame::prepare(
+    let mut frame = Frame::prepare(
         mesh,
         &camera(w, h),
         [0.3, 0.5, 1.0],
@@ -74,10 +95,11 @@ fn render(
     let rows = 4;
     let (mut colour, mut depth) = (
         vec![Rgb565::BLACK; (w * rows) as usize],
-        vec![0u16; (w * rows) as usize],
+        vec![0u32; (w * rows) as usize],
     );
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut plans = vec![0u8; tris.len()];
+    // A short active list: overflow and re-setup are part of the path.
+    let mut render = RenderBuffers::new(tris.len(), h, 3);
     Ok(MODES.map(|mode| {
         let mut target = HashTarget::new(w, h);
         let buffers = StripBuffers {
@@ -85,12 +107,10 @@ fn render(
             depth: &mut depth,
             row: &mut row,
         };
-        let storage = RenderStorage {
-            plans: Some(&mut plans),
-        };
+        let storage = render.storage();
         let stats = draw_frame(
             &mut target,
-            &frame,
+            &mut frame,
             mode,
             Cull::None,
             buffers,
@@ -128,7 +148,7 @@ fn nan_and_infinite_positions_drop_their_triangles() {
             .zip(render(&p, &UP, &[[0, 1, 2]], 32, 32).unwrap())
         {
             assert_eq!(d.stats.pixels, 0, "{bad} {mode}");
-            assert_eq!(d.stats.rejected, 8, "{bad} {mode}: one rejection per strip");
+            assert_eq!(d.stats.rejected, 1, "{bad} {mode}: one rejection per frame");
             assert_eq!(d.hash, background_hash(32, 32), "{bad} {mode}");
         }
     }
@@ -182,7 +202,14 @@ fn bad_meshes_and_lights_are_errors() {
         render(&TRI, &UP[..2], &[[0, 1, 2]], 32, 32),
         Err(SceneError::NormalCount)
     );
-    let mesh = Mesh::new(&TRI, &UP, &[[0, 1, 2]]).unwrap();
+    let packed = pack(&TRI, &UP);
+    let mesh = Mesh::new(
+        &packed.positions,
+        &packed.normals,
+        &[[0, 1, 2]],
+        packed.bounds,
+    )
+    .unwrap();
     let mut v = [VertexNode::default(); 3];
     for light in [[0.0; 3], [f32::NAN, 0.0, 1.0]] {
         let storage = FrameStorage {
@@ -240,13 +267,20 @@ fn shininess_limits() {
 
 #[test]
 fn buffers_too_small_are_an_error() {
-    let mesh = Mesh::new(&TRI, &UP, &[[0, 1, 2]]).unwrap();
+    let packed = pack(&TRI, &UP);
+    let mesh = Mesh::new(
+        &packed.positions,
+        &packed.normals,
+        &[[0, 1, 2]],
+        packed.bounds,
+    )
+    .unwrap();
     let mut v = [VertexNode::default(); 3];
     let storage = FrameStorage {
         vertices: &mut v,
         edges: None,
     };
-    let frame = Frame::prepare(
+    let mut frame = Frame::prepare(
         mesh,
         &camera(32, 32),
         [0.0, 0.0, 1.0],
@@ -255,7 +289,8 @@ fn buffers_too_small_are_an_error() {
         storage,
     )
     .unwrap();
-    let (mut c, mut d, mut r) = ([Rgb565::BLACK; 16], [0u16; 16], [Intensity::ZERO; 16]);
+    let mut render = RenderBuffers::new(1, 32, 4);
+    let (mut c, mut d, mut r) = ([Rgb565::BLACK; 16], [0u32; 16], [Intensity::ZERO; 16]);
     let buffers = StripBuffers {
         colour: &mut c,
         depth: &mut d,
@@ -265,38 +300,55 @@ fn buffers_too_small_are_an_error() {
     assert_eq!(
         draw_frame(
             &mut target,
-            &frame,
+            &mut frame,
             ShadingMode::Flat,
             Cull::None,
             buffers,
-            RenderStorage::default(),
+            render.storage(),
             Rgb565::BLACK
         )
         .err(),
         Some(RenderError::BuffersTooSmall)
     );
-    let (mut c, mut d, mut r) = ([Rgb565::BLACK; 64], [0u16; 64], [Intensity::ZERO; 32]);
-    let buffers = StripBuffers {
-        colour: &mut c,
-        depth: &mut d,
-        row: &mut r,
-    };
-    let storage = RenderStorage {
-        plans: Some(&mut []),
-    };
-    assert_eq!(
-        draw_frame(
-            &mut target,
-            &frame,
-            ShadingMode::ADAPTIVE,
-            Cull::None,
-            buffers,
-            storage,
-            Rgb565::BLACK
-        )
-        .err(),
-        Some(RenderError::StorageTooSmall)
-    );
+    // Bins, row heads or plans shorter than the mesh and the target.
+    let (mut bins, mut short_heads, mut heads) = ([0u16; 1], [0u16; 31], [0u16; 32]);
+    let (mut no_bins, mut short_plans) = ([0u16; 0], [0u8; 0]);
+    let (mut more_bins, mut more_heads) = ([0u16; 1], [0u16; 32]);
+    for (bins, heads, plans) in [
+        (&mut bins[..], &mut short_heads[..], None),
+        (&mut no_bins[..], &mut heads[..], None),
+        (
+            &mut more_bins[..],
+            &mut more_heads[..],
+            Some(&mut short_plans[..]),
+        ),
+    ] {
+        let (mut c, mut d, mut r) = ([Rgb565::BLACK; 64], [0u32; 64], [Intensity::ZERO; 32]);
+        let buffers = StripBuffers {
+            colour: &mut c,
+            depth: &mut d,
+            row: &mut r,
+        };
+        let storage = RenderStorage {
+            bins,
+            heads,
+            active: &mut [],
+            plans,
+        };
+        assert_eq!(
+            draw_frame(
+                &mut target,
+                &mut frame,
+                ShadingMode::ADAPTIVE,
+                Cull::None,
+                buffers,
+                storage,
+                Rgb565::BLACK
+            )
+            .err(),
+            Some(RenderError::StorageTooSmall)
+        );
+    }
     assert_eq!(
         target.pixels, 0,
         "nothing is drawn before the storage is checked"

@@ -12,7 +12,7 @@ use quadshade::raster::Setup;
 use quadshade::span::MAX_K;
 use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::framebuffer::FrameBuffer;
-use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap};
+use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
 
 fn all_modes() -> Vec<ShadingMode> {
@@ -36,11 +36,11 @@ where
 {
     let camera = scene.camera(size, size);
     let mut storage = HostStorage::for_scene(scene);
-    let frame = prepare(scene, &camera, &mut storage).unwrap();
+    let mut frame = prepare(scene, &camera, &mut storage).unwrap();
     let mut fb = FrameBuffer::new(size, size, C::default());
     let (mut colour, mut depth) = (
         vec![bg; (size * rows) as usize],
-        vec![0u16; (size * rows) as usize],
+        vec![0u32; (size * rows) as usize],
     );
     let mut row = vec![Intensity::ZERO; size as usize];
     let buffers = StripBuffers {
@@ -48,11 +48,17 @@ where
         depth: &mut depth,
         row: &mut row,
     };
-    let mut plans = vec![0u8; scene.mesh.triangles.len()];
-    let storage = RenderStorage {
-        plans: Some(&mut plans),
-    };
-    let stats = draw_frame(&mut fb, &frame, mode, Cull::Back, buffers, storage, bg).unwrap();
+    let mut render = RenderBuffers::for_frame(&frame);
+    let stats = draw_frame(
+        &mut fb,
+        &mut frame,
+        mode,
+        Cull::Back,
+        buffers,
+        render.storage(),
+        bg,
+    )
+    .unwrap();
     (fb, stats)
 }
 
@@ -101,10 +107,10 @@ fn strips_equal_a_single_pass_bit_for_bit() {
         let scene = built_in(name).unwrap();
         let camera = scene.camera(160, 120);
         let mut storage = HostStorage::for_scene(&scene);
-        let frame = prepare(&scene, &camera, &mut storage).unwrap();
+        let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
         for mode in all_modes() {
-            let (one, _) = render_frame(&frame, mode, &ProbeMap, 120);
-            let (strips, _) = render_frame(&frame, mode, &ProbeMap, 7);
+            let (one, _) = render_frame(&mut frame, mode, &ProbeMap, 120);
+            let (strips, _) = render_frame(&mut frame, mode, &ProbeMap, 7);
             assert!(one == strips, "{name} {mode:?}");
             assert!(one.iter().any(Option::is_some));
         }
@@ -116,9 +122,9 @@ fn exact_quadric_methods_agree_pixel_for_pixel() {
     let scene = built_in("torus").unwrap();
     let camera = scene.camera(200, 150);
     let mut storage = HostStorage::for_scene(&scene);
-    let frame = prepare(&scene, &camera, &mut storage).unwrap();
+    let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
     let (reference, _) = render_frame(
-        &frame,
+        &mut frame,
         ShadingMode::Quadric(SpanMethod::Direct),
         &ProbeMap,
         32,
@@ -128,7 +134,7 @@ fn exact_quadric_methods_agree_pixel_for_pixel() {
         .filter(|m| m.is_exact())
         .chain([SpanMethod::Bisection { k: 4 }])
     {
-        let (img, _) = render_frame(&frame, ShadingMode::Quadric(method), &ProbeMap, 32);
+        let (img, _) = render_frame(&mut frame, ShadingMode::Quadric(method), &ProbeMap, 32);
         assert!(img == reference, "{method} differs from direct evaluation");
     }
 }

@@ -61,14 +61,19 @@ const TRIANGLES: [[u16; 3]; 8] = [
 ];
 
 fn main() {
-    // Smooth normals: on a unit octahedron the vertex normal is the position.
-    let mesh = Mesh::new(&POSITIONS, &POSITIONS, &TRIANGLES).expect("valid mesh");
-    // Per mesh, once (or at build time, into flash): the edge map.
+    // Once per mesh (on the host, or at start-up): packed positions and
+    // normals (on a unit octahedron the vertex normal is the position),
+    // and the edge map.
+    let mut positions = [[0i16; 3]; POSITIONS.len()];
+    let mut normals = [[0i16; 3]; POSITIONS.len()];
+    let bounds = pack_positions(&POSITIONS, &mut positions).expect("storage fits");
+    pack_normals(&POSITIONS, &mut normals).expect("storage fits");
+    let mesh = Mesh::new(&positions, &normals, &TRIANGLES, bounds).expect("valid mesh");
     let mut scratch = [(0u16, 0u16, 0u32); 3 * TRIANGLES.len()];
     let mut edge_map = [[0u32; 3]; TRIANGLES.len()];
     let edges = build_edge_map(&TRIANGLES, &mut scratch, &mut edge_map).expect("storage fits");
 
-    // Per frame: light every vertex and edge midpoint once.
+    // Per frame: project every vertex.
     let camera = Camera::look_at(
         [1.2, 1.5, 3.0],
         [0.0; 3],
@@ -89,7 +94,7 @@ fn main() {
             midpoints: &mut midpoints[..edges],
         }),
     };
-    let frame = Frame::prepare(
+    let mut frame = Frame::prepare(
         mesh,
         &camera,
         [0.5, 0.6, 1.0],
@@ -101,27 +106,32 @@ fn main() {
 
     // The strip: 240 x 16 colours and depths, one row of intensities.
     let mut colour = [Rgb565::BLACK; 240 * 16];
-    let mut depth = [0u16; 240 * 16];
+    let mut depth = [0u32; 240 * 16];
     let mut row = [Intensity::ZERO; 240];
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
     };
+    // The render: triangles binned by first row, an active list, plans.
+    let (mut bins, mut heads) = ([0u16; TRIANGLES.len()], [0u16; 240]);
+    let mut active = [ActiveSlot::EMPTY; 8];
+    let mut plans = [0u8; TRIANGLES.len()];
+    let storage = RenderStorage {
+        bins: &mut bins,
+        heads: &mut heads,
+        active: &mut active,
+        plans: Some(&mut plans),
+    };
 
     let mut display = Display {
         pixels: 0,
         bursts: 0,
     };
-    // Adaptive shading keeps one plan byte per triangle for the frame.
-    let mut plans = [0u8; TRIANGLES.len()];
-    let storage = RenderStorage {
-        plans: Some(&mut plans),
-    };
     let mode = ShadingMode::Quadric(SpanMethod::ForwardDifference);
     let stats = draw_frame(
         &mut display,
-        &frame,
+        &mut frame,
         mode,
         Cull::Back,
         buffers,

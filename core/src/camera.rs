@@ -1,9 +1,10 @@
 //! The camera: view and projection in `f32` (glam, scalar maths, libm), a
 //! viewport of `width x height` pixels.
 //!
-//! `f32` is used per vertex only. glam's scalar path and libm give the same
-//! correctly rounded operations on every target, so host and MCU snap the
-//! same vertices to the same sub-pixel positions.
+//! `f32` is used once per frame, to build the fixed-point
+//! [`crate::projection::Projection`] that every vertex goes through.
+//! glam's scalar path and libm give the same correctly rounded operations
+//! on every target, so host and MCU build the same projection.
 
 use glam::{Mat4, Vec3, Vec4};
 
@@ -12,6 +13,7 @@ use glam::{Mat4, Vec3, Vec4};
 pub struct Camera {
     view: Mat4,
     view_proj: Mat4,
+    near: f32,
     width: u32,
     height: u32,
 }
@@ -48,9 +50,34 @@ impl Camera {
         Camera {
             view,
             view_proj: proj * view,
+            near,
             width,
             height,
         }
+    }
+
+    /// The near plane's distance.
+    #[must_use]
+    pub const fn near(&self) -> f32 {
+        self.near
+    }
+
+    /// Row `i` of the view-projection matrix: clip coordinate `i` of a
+    /// world point `p` is `row . (p, 1)`.
+    #[must_use]
+    pub fn clip_row(&self, i: usize) -> [f32; 4] {
+        let c = self.view_proj.to_cols_array_2d();
+        [c[0][i], c[1][i], c[2][i], c[3][i]]
+    }
+
+    /// The rotation from world directions to the screen frame (x right,
+    /// y down, z towards the viewer): row `i` dotted with a direction gives
+    /// its component `i`.
+    #[must_use]
+    pub fn screen_rotation(&self) -> [[f32; 3]; 3] {
+        let c = self.view.to_cols_array_2d();
+        let row = |i: usize, sign: f32| [sign * c[0][i], sign * c[1][i], sign * c[2][i]];
+        [row(0, 1.0), row(1, -1.0), row(2, 1.0)]
     }
 
     /// Target width in pixels.

@@ -12,21 +12,27 @@
 //!
 //! Data flows one way, each arrow one function:
 //!
-//! [`scene::Frame::prepare`] (projected, lit nodes) ->
-//! [`render::FrameRenderer::next_strip`] (per strip, every triangle:
-//! [`shade::ShadedTriangle::new`] with the mode's surface, or
-//! [`adaptive::shade_triangle`] choosing one per triangle or piece) ->
-//! [`shade::ShadedTriangle::shade_row`] (per row seeds, span fill) ->
-//! the depth-tested strip ->
+//! [`mesh::pack_positions`] / [`mesh::pack_normals`] (once per mesh) ->
+//! [`scene::Frame::prepare`] (every vertex projected in fixed point,
+//! [`projection::Projection`]) ->
+//! [`render::FrameRenderer::new`] (culling and binning by first row; the
+//! nodes the survivors need lit once) ->
+//! [`render::FrameRenderer::next_strip`] (per strip: triangles set up as
+//! they start, [`shade::ShadedTriangle::new`] with the mode's surface or
+//! [`adaptive::shade_triangle`] choosing one per triangle or piece; every
+//! active triangle's rows through [`shade::ShadedTriangle::shade_row`],
+//! span fill and the depth-tested strip) ->
 //! `display::embedded_graphics::draw_frame` (one `fill_contiguous` per
 //! strip into the `DrawTarget`).
 //!
 //! Lower modules never import higher ones: numbers ([`intensity`],
-//! [`vector`], [`point`]) <- [`quadric`], [`span`], [`raster`], [`light`]
-//! <- [`shade`] <- [`adaptive`] <- [`render`] <- [`display`].
+//! [`num`], [`vector`], [`point`]) <- [`quadric`], [`span`], [`raster`],
+//! [`light`], [`mesh`], [`projection`] <- [`shade`], [`scene`] <-
+//! [`adaptive`] <- [`render`] <- [`display`].
 //!
-//! `#![no_std]`, no allocation, no float in the fit, the lighting or any
-//! span filler (f32 only for the camera, per vertex).
+//! `#![no_std]`, no allocation, no float per vertex, in the fit, the
+//! lighting or any span filler (`f32` once per frame, for the camera), and
+//! no `i128` anywhere.
 #![no_std]
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
@@ -40,9 +46,11 @@ pub mod camera;
 pub mod display;
 pub mod intensity;
 pub mod light;
+pub mod mesh;
 pub mod mode;
 pub mod num;
 pub mod point;
+pub mod projection;
 pub mod quadric;
 pub mod raster;
 pub mod render;
@@ -70,11 +78,13 @@ pub mod prelude {
     pub use crate::display::Palette;
     pub use crate::intensity::Intensity;
     pub use crate::light::{Lighting, Material, ReflectionModel};
+    pub use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
     pub use crate::mode::ShadingMode;
     pub use crate::raster::Cull;
     pub use crate::render::{
-        ColourMap, FrameRenderer, RenderError, RenderStats, RenderStorage, StripBuffers, Style,
+        ActiveSlot, ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats,
+        RenderStorage, StripBuffers, Style,
     };
-    pub use crate::scene::{build_edge_map, EdgeCache, Frame, FrameStorage, Mesh, VertexNode};
+    pub use crate::scene::{EdgeCache, Frame, FrameStorage, VertexNode};
     pub use crate::span::SpanMethod;
 }

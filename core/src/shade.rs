@@ -20,8 +20,8 @@ use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::Surface;
 use crate::point::GridTriangle;
-use crate::quadric::{Nodes, Plane, Quadric, WideQuadric};
-use crate::raster::{Cull, Reject, Setup};
+use crate::quadric::{FitFrame, Nodes, Plane, Quadric, WideQuadric};
+use crate::raster::{Cull, EdgeWalker, Reject, Setup};
 use crate::scene::TriangleNodes;
 use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
@@ -66,32 +66,59 @@ pub struct DepthPlane {
 }
 
 impl DepthPlane {
-    /// The depth plane of a whole triangle, local to `origin`; a triangle
-    /// whose depth gradient leaves `i32` gets its nearest vertex depth.
+    /// The depth plane of a whole triangle in its fit frame (local to the
+    /// frame's origin); a triangle whose depth gradient leaves `i32` gets
+    /// its nearest vertex depth.
     #[must_use]
-    pub fn of(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
-        let plane =
-            Plane::fit(&GridTriangle::new(nodes.position), origin, nodes.depth).unwrap_or(Plane {
+    pub fn of(nodes: &TriangleNodes, frame: &FitFrame) -> DepthPlane {
+        match Plane::fit_in(frame, nodes.depth) {
+            Ok(plane) => DepthPlane {
+                plane,
+                origin: frame.origin(),
+            },
+            Err(_) => DepthPlane::nearest(nodes, frame.origin()),
+        }
+    }
+
+    /// The depth plane of a whole triangle, local to `origin`.
+    #[must_use]
+    pub fn of_triangle(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
+        match FitFrame::new(&GridTriangle::new(nodes.position), origin) {
+            Ok(f) => DepthPlane::of(nodes, &f),
+            Err(_) => DepthPlane::nearest(nodes, origin),
+        }
+    }
+
+    /// The constant plane at a triangle's nearest vertex depth, for a
+    /// triangle no plane can be fitted to.
+    #[must_use]
+    pub fn nearest(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
+        DepthPlane {
+            plane: Plane {
                 d: 0,
                 e: 0,
                 f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
-            });
-        DepthPlane { plane, origin }
+            },
+            origin,
+        }
     }
 
-    /// Depth at pixel `(x, y)`, Q15.16, clamped to `0..=i32::MAX`.
+    /// Depth at pixel `(x, y)` of the triangle, Q15.15: exact in wrapping
+    /// `i32` (see [`Plane::value_wrapping`]), clamped to `0..`.
     fn at(&self, x: i32, y: i32) -> i32 {
         self.plane
-            .value_i64(x - self.origin.0, y - self.origin.1)
-            .clamp(0, i64::from(i32::MAX)) as i32
+            .value_wrapping(x - self.origin.0, y - self.origin.1)
+            .max(0)
     }
 }
 
-/// One triangle ready to shade rows.
+/// One triangle ready to shade rows, top to bottom.
 #[derive(Clone, Copy, Debug)]
 pub struct ShadedTriangle {
     /// The raster setup.
     pub raster: Setup,
+    /// The edges at the current row.
+    walker: EdgeWalker,
     origin: (i32, i32),
     depth: DepthPlane,
     fill: Fill,
@@ -145,26 +172,30 @@ fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
 }
 
 /// The fill of `surface` over `c` with edge midpoints `mids` (asked only
-/// by quadrics), local to `raster`'s clipped corner.
+/// by quadrics), in `frame` (local to `raster`'s clipped corner).
 fn build_fill(
     c: &Corners,
     mids: impl FnOnce() -> [Intensity; 3],
     surface: Surface,
-    raster: &Setup,
+    (raster, frame): (&Setup, Result<FitFrame, crate::quadric::FitError>),
     lighting: &Lighting,
 ) -> (Fill, Fallback) {
-    let origin = (raster.x_first, raster.y_first);
-    let tri = &c.position;
     let (w, h) = (
         raster.x_last - raster.x_first,
         raster.y_last - raster.y_first,
     );
+    let flat = || Fill::Flat(flat_intensity(&c.normal, lighting));
+    let Ok(frame) = frame else {
+        return match surface {
+            Surface::Flat => (flat(), Fallback::None),
+            _ => (flat(), Fallback::Flat),
+        };
+    };
     let gouraud = || {
-        Quadric::fit_linear(tri, origin, &c.vertex)
+        Quadric::fit_linear_in(&frame, &c.vertex)
             .ok()
             .and_then(|q| CheckedQuadric::new(q, w + 1, h))
     };
-    let flat = || Fill::Flat(flat_intensity(&c.normal, lighting));
     let gouraud_or_flat = || match gouraud() {
         Some(q) => (Fill::Gouraud(q), Fallback::Gouraud),
         None => (flat(), Fallback::Flat),
@@ -181,7 +212,7 @@ fn build_fill(
             // normalising per pixel restores the length, and 2^-20 per
             // component costs under 0.02 LSB at n = 200.
             let plane = |k: usize| {
-                Plane::fit(tri, origin, c.normal.map(|n| n.0[k] >> PHONG_PLANE_SHIFT)).ok()
+                Plane::fit_in(&frame, c.normal.map(|n| n.0[k] >> PHONG_PLANE_SHIFT)).ok()
             };
             match (plane(0), plane(1), plane(2)) {
                 (Some(x), Some(y), Some(z)) => (Fill::Phong([x, y, z]), Fallback::None),
@@ -193,7 +224,7 @@ fn build_fill(
                 vertex: c.vertex,
                 midpoint: mids(),
             };
-            match Quadric::fit_wide(tri, origin, &six) {
+            match Quadric::fit_wide_in(&frame, &six) {
                 Ok(q) => (Fill::Wide(q), Fallback::None),
                 Err(_) => gouraud_or_flat(),
             }
@@ -203,7 +234,7 @@ fn build_fill(
                 vertex: c.vertex,
                 midpoint: mids(),
             };
-            match Quadric::fit(tri, origin, &six) {
+            match Quadric::fit_in(&frame, &six) {
                 // + 1: the last segment's end point lies one past the span.
                 Ok(q) => match CheckedQuadric::new(q, w + 1, h) {
                     Some(c) => (Fill::Quadric(c, method), Fallback::None),
@@ -216,8 +247,9 @@ fn build_fill(
 }
 
 impl ShadedTriangle {
-    /// Sets up one whole triangle with `surface`. `midpoints` is asked
-    /// only by quadrics, so the others never light one.
+    /// Sets up one whole triangle with `surface`, at its first row.
+    /// `midpoints` is asked only by quadrics, so the others never light
+    /// one.
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
@@ -232,9 +264,15 @@ impl ShadedTriangle {
         let corners = Corners::of(nodes);
         let raster = Setup::new(&corners.position, size.0, size.1, cull)?;
         let origin = (raster.x_first, raster.y_first);
-        let depth = DepthPlane::of(nodes, origin);
-        let (fill, fallback) = build_fill(&corners, midpoints, surface, &raster, lighting);
+        // One frame, one reciprocal: the depth plane and the surface share it.
+        let frame = FitFrame::new(&corners.position, origin);
+        let depth = match &frame {
+            Ok(f) => DepthPlane::of(nodes, f),
+            Err(_) => DepthPlane::nearest(nodes, origin),
+        };
+        let (fill, fallback) = build_fill(&corners, midpoints, surface, (&raster, frame), lighting);
         Ok(ShadedTriangle {
+            walker: raster.walker_at(raster.y_first),
             raster,
             origin,
             depth,
@@ -244,8 +282,9 @@ impl ShadedTriangle {
     }
 
     /// Sets up one piece of a triangle (corners on any grid) with
-    /// `surface` and the whole triangle's `depth`. Pieces are not culled:
-    /// the whole triangle was, and its pieces share its winding.
+    /// `surface` and the whole triangle's `depth`, at its first row.
+    /// Pieces are not culled: the whole triangle was, and its pieces share
+    /// its winding.
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
@@ -258,20 +297,42 @@ impl ShadedTriangle {
         size: (u32, u32),
     ) -> Result<ShadedTriangle, Reject> {
         let raster = Setup::new(&corners.position, size.0, size.1, Cull::None)?;
-        let (fill, fallback) = build_fill(corners, midpoints, surface, &raster, lighting);
+        let origin = (raster.x_first, raster.y_first);
+        let frame = FitFrame::new(&corners.position, origin);
+        let (fill, fallback) = build_fill(corners, midpoints, surface, (&raster, frame), lighting);
         Ok(ShadedTriangle {
+            walker: raster.walker_at(raster.y_first),
             raster,
-            origin: (raster.x_first, raster.y_first),
+            origin,
             depth,
             fill,
             fallback,
         })
     }
 
-    /// Shades row `py` into `out[..len]`; `None` when the row is empty.
+    /// The row the triangle is at.
+    #[must_use]
+    pub const fn row(&self) -> i32 {
+        self.walker.row()
+    }
+
+    /// Moves to row `py` (exact, a division per edge): where a strip
+    /// starts below the triangle's first row.
+    pub fn seek(&mut self, py: i32) {
+        self.walker = self.raster.walker_at(py);
+    }
+
+    /// Moves to the next row (adds and compares only).
+    #[inline]
+    pub fn advance(&mut self) {
+        self.raster.advance(&mut self.walker);
+    }
+
+    /// Shades the current row into `out[..len]`; `None` when it is empty.
     /// `out` must hold the target's width.
-    pub fn shade_row(&self, py: i32, lighting: &Lighting, out: &mut [Intensity]) -> Option<Row> {
-        let (x0, x1) = self.raster.row_span(py)?;
+    pub fn shade_row(&self, lighting: &Lighting, out: &mut [Intensity]) -> Option<Row> {
+        let (x0, x1) = self.raster.span(&self.walker)?;
+        let py = self.walker.row();
         let len = (x1 - x0 + 1) as usize;
         let out = out.get_mut(..len)?;
         let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
@@ -304,10 +365,9 @@ impl ShadedTriangle {
 /// Per-pixel Phong: each normal component stepped linearly along the row,
 /// normalised, lit.
 fn phong_row(planes: &[Plane; 3], lighting: &Lighting, u0: i32, v: i32, out: &mut [Intensity]) {
-    let mut n = planes.map(|p| {
-        p.value_i64(u0, v)
-            .clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
-    });
+    // Inside the triangle each component is a convex combination of the
+    // corners' (Q4.20, under 2^21): exact in wrapping i32.
+    let mut n = planes.map(|p| p.value_wrapping(u0, v));
     let step = planes.map(|p| p.d);
     for slot in out.iter_mut() {
         let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);

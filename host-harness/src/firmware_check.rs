@@ -5,7 +5,7 @@
 //! the firmware's own calibration loop.
 
 use crate::methods;
-use crate::render::{prepare, HostStorage};
+use crate::render::{prepare, HostStorage, RenderBuffers};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
 use quadshade::display::hash::HashTarget;
@@ -136,27 +136,24 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     let mode = methods::parse(&f.mode)?;
     let camera = scene.camera(f.size.0, f.size.1);
     let mut storage = HostStorage::for_scene(&scene);
-    let frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
+    let mut frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
     let n = (f.size.0 * f.rows) as usize;
-    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u16; n]);
+    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
     let mut row = vec![Intensity::ZERO; f.size.0 as usize];
-    let mut plans = vec![0u8; scene.mesh.triangles.len()];
+    let mut render = RenderBuffers::for_frame(&frame);
     let mut target = HashTarget::new(f.size.0, f.size.1);
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
     };
-    let storage = RenderStorage {
-        plans: Some(&mut plans),
-    };
     draw_frame(
         &mut target,
-        &frame,
+        &mut frame,
         mode,
         Cull::Back,
         buffers,
-        storage,
+        render.storage(),
         Rgb565::BLACK,
     )
     .map_err(|e| format!("{e:?}"))?;

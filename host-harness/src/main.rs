@@ -162,10 +162,10 @@ fn run(cli: Cli) -> Result<(), String> {
                 let scene = load_scene(scene.as_deref(), mesh.as_deref())?;
                 let camera = scene.camera(w, h);
                 let mut storage = render::HostStorage::for_scene(&scene);
-                let frame =
+                let mut frame =
                     render::prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
                 let map = palette(scene.colour, Rgb888::BLACK);
-                let (px, _) = render::render_frame(&frame, mode, &map, rows.max(1));
+                let (px, _) = render::render_frame(&mut frame, mode, &map, rows.max(1));
                 let rgb: Vec<[u8; 3]> = px.iter().map(|c| [c.r(), c.g(), c.b()]).collect();
                 images::rgb(w, h, &rgb).save(&out).map_err(write_err)?;
             }

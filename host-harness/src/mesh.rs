@@ -1,8 +1,9 @@
-//! Host meshes: owned vertex data the core borrows, normals computed where
-//! a file has none, the edge map.
+//! Host meshes: owned vertex data the core borrows (packed once, as a
+//! firmware would store it), normals computed where a file has none, the
+//! edge map.
 
 use crate::obj::{self, Obj, ParseError};
-use quadshade::scene::{build_edge_map, Mesh, SceneError};
+use quadshade::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh, SceneError};
 use std::collections::HashMap;
 
 /// A mesh the harness owns.
@@ -16,10 +17,17 @@ pub struct HostMesh {
     pub normals: Vec<[f32; 3]>,
     /// Triangles.
     pub triangles: Vec<[u16; 3]>,
-    /// Edge map (see [`quadshade::scene::build_edge_map`]).
+    /// Edge map (see [`quadshade::mesh::build_edge_map`]).
     pub edge_map: Vec<[u32; 3]>,
     /// Number of edges.
     pub edges: usize,
+    /// The positions packed for the core.
+    pub packed_positions: Vec<[i16; 3]>,
+    /// The normals packed for the core: the mesh's normals as the core
+    /// (and the f64 reference) sees them.
+    pub packed_normals: Vec<[i16; 3]>,
+    /// The box the positions are packed in.
+    pub packing: Bounds,
 }
 
 /// Crease angle for computed normals: faces meeting at more than this
@@ -69,6 +77,11 @@ impl HostMesh {
         let mut edge_map = vec![[0u32; 3]; triangles.len()];
         let edges = build_edge_map(&triangles, &mut scratch, &mut edge_map)
             .map_err(|e| format!("{name}: {e:?}"))?;
+        let mut packed_positions = vec![[0i16; 3]; positions.len()];
+        let mut packed_normals = vec![[0i16; 3]; normals.len()];
+        let packing = pack_positions(&positions, &mut packed_positions)
+            .map_err(|e| format!("{name}: {e:?}"))?;
+        pack_normals(&normals, &mut packed_normals).map_err(|e| format!("{name}: {e:?}"))?;
         let mesh = HostMesh {
             name: name.to_string(),
             positions,
@@ -76,6 +89,9 @@ impl HostMesh {
             triangles,
             edge_map,
             edges,
+            packed_positions,
+            packed_normals,
+            packing,
         };
         mesh.core().map_err(|e| format!("{name}: {e:?}"))?;
         Ok(mesh)
@@ -86,7 +102,18 @@ impl HostMesh {
     /// # Errors
     /// As [`Mesh::new`].
     pub fn core(&self) -> Result<Mesh<'_>, SceneError> {
-        Mesh::new(&self.positions, &self.normals, &self.triangles)
+        Mesh::new(
+            &self.packed_positions,
+            &self.packed_normals,
+            &self.triangles,
+            self.packing,
+        )
+    }
+
+    /// Vertex `v`'s normal as the core reads it: the packed direction.
+    #[must_use]
+    pub fn packed_normal(&self, v: usize) -> [f32; 3] {
+        self.packed_normals[v].map(|c| f32::from(c) / 32767.0)
     }
 
     /// From a parsed OBJ: its normals where every corner has one, else

@@ -37,6 +37,16 @@ fn to_f64(v: [f32; 3]) -> Vec3 {
     v.map(f64::from)
 }
 
+/// A world direction in the screen frame, turned in f64 by the camera's
+/// rotation.
+fn screen_direction(camera: &Camera, d: [f32; 3]) -> Vec3 {
+    camera.screen_rotation().map(|r| {
+        (0..3)
+            .map(|k| f64::from(r[k]) * f64::from(d[k]))
+            .sum::<f64>()
+    })
+}
+
 impl FrameReference {
     /// Builds the references of a prepared frame.
     #[must_use]
@@ -64,10 +74,10 @@ impl FrameReference {
                 };
                 for (k, &index) in t.iter().enumerate() {
                     let v = usize::from(index);
-                    let p = frame.vertices()[v].position?;
+                    let p = frame.vertices()[v].projected?.position;
                     s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
-                    s.n[k] =
-                        reference::normalise(to_f64(camera.direction_to_screen(mesh.normals[v])));
+                    // The mesh's normal as the core reads it, turned in f64.
+                    s.n[k] = reference::normalise(screen_direction(camera, mesh.packed_normal(v)));
                 }
                 Some(s)
             })

@@ -37,7 +37,7 @@ pub fn comparison(
     let (w, h) = size;
     let camera = scene.camera(w, h);
     let mut storage = HostStorage::for_scene(scene);
-    let frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
+    let mut frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
     let reference = FrameReference::new(scene, &camera, &frame);
     let columns = modes.len() as u32;
     let (cw, ch) = (columns * w + (columns + 1) * GAP, LABEL + 2 * h + 3 * GAP);
@@ -46,8 +46,8 @@ pub fn comparison(
     let text = MonoTextStyle::new(&FONT_6X10, Rgb888::BLACK);
     for (k, &mode) in modes.iter().enumerate() {
         let x0 = GAP + k as u32 * (w + GAP);
-        let (colours, _) = render_frame(&frame, mode, &map, 16);
-        let (probe, _) = render_frame(&frame, mode, &ProbeMap, 16);
+        let (colours, _) = render_frame(&mut frame, mode, &map, 16);
+        let (probe, _) = render_frame(&mut frame, mode, &ProbeMap, 16);
         let errors = pixel_errors(&reference, &probe);
         let max = accuracy(&reference, &probe, false).max_err;
         let label = match mode {

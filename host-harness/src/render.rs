@@ -1,6 +1,6 @@
 //! Renders a scene with the core, the way a display would get it, and the
-//! probe render the metrics use: the same `render_strip`, with a colour map
-//! that keeps the raw Q16.16 intensity and the triangle of each pixel.
+//! probe render the metrics use: the same `FrameRenderer`, with a colour
+//! map that keeps the raw Q16.16 intensity and the triangle of each pixel.
 
 use crate::scenes::Scene;
 use quadshade::prelude::*;
@@ -30,8 +30,6 @@ pub struct HostStorage {
     pub vertices: Vec<VertexNode>,
     /// Midpoint intensities.
     pub midpoints: Vec<Intensity>,
-    /// Adaptive plans kept across strips.
-    pub plans: Vec<u8>,
 }
 
 impl HostStorage {
@@ -41,12 +39,55 @@ impl HostStorage {
         HostStorage {
             vertices: vec![VertexNode::default(); scene.mesh.positions.len()],
             midpoints: vec![Intensity::ZERO; scene.mesh.edges],
-            plans: vec![0; scene.mesh.triangles.len()],
         }
     }
 }
 
-/// Prepares the scene's frame (projection, lighting of all nodes).
+/// Active list slots the host renders with: enough that no triangle is
+/// set up twice on the built-in scenes (the list's use is measured).
+pub const HOST_ACTIVE: usize = 512;
+
+/// The render storage of a host render: bins, row heads, the active list
+/// and adaptive plans.
+#[derive(Debug)]
+pub struct RenderBuffers {
+    bins: Vec<u16>,
+    heads: Vec<u16>,
+    active: Vec<ActiveSlot>,
+    plans: Vec<u8>,
+}
+
+impl RenderBuffers {
+    /// Buffers for `triangles` on a target `height` rows high, with
+    /// `active` slots.
+    #[must_use]
+    pub fn new(triangles: usize, height: u32, active: usize) -> RenderBuffers {
+        RenderBuffers {
+            bins: vec![0; triangles],
+            heads: vec![0; height as usize],
+            active: vec![ActiveSlot::EMPTY; active],
+            plans: vec![0; triangles],
+        }
+    }
+
+    /// Buffers for `frame`, with [`HOST_ACTIVE`] slots.
+    #[must_use]
+    pub fn for_frame(frame: &Frame<'_, '_>) -> RenderBuffers {
+        RenderBuffers::new(frame.mesh().triangles().len(), frame.height(), HOST_ACTIVE)
+    }
+
+    /// The core's view of them.
+    pub fn storage(&mut self) -> RenderStorage<'_> {
+        RenderStorage {
+            bins: &mut self.bins,
+            heads: &mut self.heads,
+            active: &mut self.active,
+            plans: Some(&mut self.plans),
+        }
+    }
+}
+
+/// Prepares the scene's frame (every vertex projected).
 ///
 /// # Errors
 /// What the core refuses.
@@ -71,31 +112,29 @@ pub fn prepare<'s>(
     )
 }
 
-/// Renders a prepared frame `strip_rows` rows at a time, handing each
-/// finished strip (row-major, full width) to `sink`.
-pub fn render_strips<M: ColourMap>(
-    frame: &Frame<'_, '_>,
+/// Renders a prepared frame `strip_rows` rows at a time with `active`
+/// active-list slots, handing each finished strip (row-major, full
+/// width) to `sink`.
+pub fn render_strips_with<M: ColourMap>(
+    frame: &mut Frame<'_, '_>,
     mode: ShadingMode,
     map: &M,
-    strip_rows: u32,
+    (strip_rows, active): (u32, usize),
     mut sink: impl FnMut(&[M::Colour]),
 ) -> RenderStats {
     let (w, h) = (frame.width(), frame.height());
     let rows = strip_rows.clamp(1, h.max(1));
     let mut colour = vec![map.background(); (w * rows) as usize];
-    let mut depth = vec![0u16; (w * rows) as usize];
+    let mut depth = vec![0u32; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut plans = vec![0u8; frame.mesh().triangles().len()];
+    let mut buffers = RenderBuffers::new(frame.mesh().triangles().len(), h, active);
     let style = Style {
         mode,
         cull: Cull::Back,
         palette: map,
     };
-    let storage = RenderStorage {
-        plans: Some(&mut plans),
-    };
-    let mut renderer =
-        FrameRenderer::new::<()>(frame, style, storage).expect("plans sized for the mesh");
+    let mut renderer = FrameRenderer::new::<()>(frame, style, buffers.storage(), ())
+        .expect("storage sized for the frame");
     let mut buf = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
@@ -107,10 +146,21 @@ pub fn render_strips<M: ColourMap>(
     renderer.stats()
 }
 
+/// [`render_strips_with`] with [`HOST_ACTIVE`] slots.
+pub fn render_strips<M: ColourMap>(
+    frame: &mut Frame<'_, '_>,
+    mode: ShadingMode,
+    map: &M,
+    strip_rows: u32,
+    sink: impl FnMut(&[M::Colour]),
+) -> RenderStats {
+    render_strips_with(frame, mode, map, (strip_rows, HOST_ACTIVE), sink)
+}
+
 /// Renders a prepared frame into a full-frame buffer of `M::Colour`,
 /// `strip_rows` rows at a time.
 pub fn render_frame<M: ColourMap>(
-    frame: &Frame<'_, '_>,
+    frame: &mut Frame<'_, '_>,
     mode: ShadingMode,
     map: &M,
     strip_rows: u32,

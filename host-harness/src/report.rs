@@ -123,10 +123,10 @@ fn time_frames(
     let mut samples = Vec::with_capacity(opts.reps);
     for _ in 0..opts.reps.max(1) {
         let t0 = Instant::now();
-        let frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
+        let mut frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
         let map = palette(frame.lighting().material().colour, Rgb565::BLACK);
         let mut sum = 0u32;
-        render_strips(&frame, mode, &map, 16, |s| {
+        render_strips(&mut frame, mode, &map, 16, |s| {
             sum = sum.wrapping_add(u32::from(s[s.len() / 2].g()))
         });
         std::hint::black_box(sum);
@@ -148,13 +148,13 @@ pub fn run_scene(
     let (w, h) = opts.size;
     let camera = scene.camera(w, h);
     let mut storage = HostStorage::for_scene(scene);
-    let frame =
+    let mut frame =
         prepare(scene, &camera, &mut storage).map_err(|e| format!("{}: {e:?}", scene.mesh.name))?;
     let reference = FrameReference::new(scene, &camera, &frame);
     let mut pictures = Pictures::new();
 
     // The f64 Phong picture, the truth.
-    let (probe, _) = render_frame(&frame, ShadingMode::Flat, &ProbeMap, 16);
+    let (probe, _) = render_frame(&mut frame, ShadingMode::Flat, &ProbeMap, 16);
     let truth: Vec<[u8; 3]> = probe
         .iter()
         .enumerate()
@@ -192,11 +192,11 @@ pub fn run_scene(
     for mode in methods::report_modes(&opts.ks) {
         let name = methods::name(mode);
         tick(&name);
-        let (probe, stats) = render_frame(&frame, mode, &ProbeMap, 16);
+        let (probe, stats) = render_frame(&mut frame, mode, &ProbeMap, 16);
         let acc = accuracy(&reference, &probe, matches!(mode, ShadingMode::Quadric(_)));
         let errors = pixel_errors(&reference, &probe);
         let map = palette(scene.colour, Rgb888::BLACK);
-        let (rgb, _) = render_frame(&frame, mode, &map, 16);
+        let (rgb, _) = render_frame(&mut frame, mode, &map, 16);
         pictures.push((
             name.clone(),
             images::png_bytes(&images::rgb(w, h, &to_rgb888_rows(&rgb)))?,

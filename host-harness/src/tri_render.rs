@@ -82,14 +82,17 @@ pub fn render(
             continue;
         };
         let mut draw = |shaded: &ShadedTriangle, _| {
-            for py in shaded.raster.y_first..=shaded.raster.y_last {
-                if let Some(r) = shaded.shade_row(py, &lighting, &mut row) {
+            let mut s = *shaded;
+            while s.row() <= s.raster.y_last {
+                let py = s.row();
+                if let Some(r) = s.shade_row(&lighting, &mut row) {
                     let base = (py as u32 * width) as usize + r.x as usize;
                     for (j, &i) in row[..r.len].iter().enumerate() {
                         pixels[base + j] = Some(i);
                         owner[base + j] = Some(index);
                     }
                 }
+                s.advance();
             }
         };
         let window = Window {

@@ -70,7 +70,7 @@ pub fn shade_triangle(
     let corners = Corners::of(nodes);
     let origin =
         Setup::new(&corners.position, size.0, size.1, cull).map(|r| (r.x_first, r.y_first))?;
-    let depth = DepthPlane::of(nodes, origin);
+    let depth = DepthPlane::of_triangle(nodes, origin);
     let normal = &nodes.normal;
     let root = Piece::whole(&corners, midpoints);
     // A plan made now keeps the root's samples: its children's nodes.

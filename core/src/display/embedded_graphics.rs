@@ -6,26 +6,31 @@
 //! use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
 //! use quadshade::prelude::*;
 //!
-//! // One triangle facing the camera.
-//! let positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
-//! let normals = [[0.0, 0.0, 1.0]; 3];
+//! // One triangle facing the camera, packed once.
+//! let (mut positions, mut normals) = ([[0i16; 3]; 3], [[0i16; 3]; 3]);
+//! let bounds = pack_positions(&[[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]], &mut positions).unwrap();
+//! pack_normals(&[[0.0, 0.0, 1.0]; 3], &mut normals).unwrap();
 //! let triangles = [[0u16, 1, 2]];
-//! let mesh = Mesh::new(&positions, &normals, &triangles).unwrap();
+//! let mesh = Mesh::new(&positions, &normals, &triangles, bounds).unwrap();
 //! let camera = Camera::look_at([0.0, 0.0, 3.0], [0.0; 3], [0.0, 1.0, 0.0], 1.0, 0.1, 10.0, 16, 16);
 //! let material = Material::new(0.1, 0.7, 0.2, 20.0, [255, 200, 80]).unwrap();
 //!
-//! // Caller storage: one node per vertex, a strip of 16 x 4 pixels.
+//! // Caller storage: one node per vertex, a strip of 16 x 4 pixels, the
+//! // render's bins and active list.
 //! let mut vertices = [VertexNode::default(); 3];
 //! let storage = FrameStorage { vertices: &mut vertices, edges: None };
-//! let frame = Frame::prepare(mesh, &camera, [0.3, 0.5, 1.0], ReflectionModel::Blinn, material, storage).unwrap();
-//! let (mut colour, mut depth, mut row) = ([Rgb565::BLACK; 64], [0u16; 64], [Intensity::ZERO; 16]);
+//! let mut frame = Frame::prepare(mesh, &camera, [0.3, 0.5, 1.0], ReflectionModel::Blinn, material, storage).unwrap();
+//! let (mut colour, mut depth, mut row) = ([Rgb565::BLACK; 64], [0u32; 64], [Intensity::ZERO; 16]);
 //! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, row: &mut row };
+//! let (mut bins, mut heads, mut active) = ([0u16; 1], [0u16; 16], [ActiveSlot::EMPTY; 2]);
+//! let storage = RenderStorage { bins: &mut bins, heads: &mut heads, active: &mut active, plans: None };
 //!
 //! let mut display = MockDisplay::<Rgb565>::new();
 //! let mut screen = display.cropped(&embedded_graphics::primitives::Rectangle::new(Point::zero(), Size::new(16, 16)));
 //! let mode = ShadingMode::Quadric(SpanMethod::ForwardDifference);
-//! let stats = draw_frame(&mut screen, &frame, mode, Cull::Back, buffers, RenderStorage::default(), Rgb565::BLACK).unwrap();
+//! let stats = draw_frame(&mut screen, &mut frame, mode, Cull::Back, buffers, storage, Rgb565::BLACK).unwrap();
 //! assert!(stats.pixels > 0);
+//! assert_eq!(stats.setups, 1);
 //! ```
 
 use embedded_graphics::pixelcolor::Rgb888;
@@ -36,7 +41,8 @@ use super::palette::palette;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
 use crate::render::{
-    ColourMap, FrameRenderer, RenderError, RenderStats, RenderStorage, StripBuffers, Style,
+    ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats, RenderStorage,
+    StripBuffers, Style,
 };
 use crate::scene::Frame;
 
@@ -45,11 +51,11 @@ use crate::scene::Frame;
 ///
 /// # Errors
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
-/// [`RenderError::StorageTooSmall`] when the plans are too short;
+/// [`RenderError::StorageTooSmall`] when the render storage is too short;
 /// [`RenderError::Display`] passes the target's error through.
 pub fn draw_frame<D>(
     target: &mut D,
-    frame: &Frame<'_, '_>,
+    frame: &mut Frame<'_, '_>,
     mode: ShadingMode,
     cull: Cull,
     buffers: StripBuffers<'_, D::Color>,
@@ -66,35 +72,36 @@ where
         cull,
         palette: &palette,
     };
-    draw_frame_mapped(target, frame, style, buffers, storage)
+    draw_frame_mapped(target, frame, style, buffers, storage, ())
 }
 
 /// Draws `frame` with any colour map, for example
-/// [`crate::display::dither::DitheredRgb565`].
+/// [`crate::display::dither::DitheredRgb565`], telling `clock` each phase.
 ///
 /// # Errors
 /// As [`draw_frame`].
-pub fn draw_frame_mapped<D, M>(
+pub fn draw_frame_mapped<D, M, K>(
     target: &mut D,
-    frame: &Frame<'_, '_>,
+    frame: &mut Frame<'_, '_>,
     style: Style<'_, M>,
     mut buffers: StripBuffers<'_, D::Color>,
     storage: RenderStorage<'_>,
+    clock: K,
 ) -> Result<RenderStats, RenderError<D::Error>>
 where
     D: DrawTarget,
     M: ColourMap<Colour = D::Color>,
+    K: PhaseClock,
 {
-    if buffers.rows(frame.width()) == 0 {
+    let width = frame.width();
+    if buffers.rows(width) == 0 {
         return Err(RenderError::BuffersTooSmall);
     }
-    let mut renderer = FrameRenderer::new(frame, style, storage)?;
+    let mut renderer = FrameRenderer::new(frame, style, storage, clock)?;
     while let Some(strip) = renderer.next_strip(&mut buffers) {
-        let area = Rectangle::new(
-            Point::new(0, strip.y0 as i32),
-            Size::new(frame.width(), strip.rows),
-        );
-        let n = (frame.width() * strip.rows) as usize;
+        renderer.clock().enter(Phase::Output);
+        let area = Rectangle::new(Point::new(0, strip.y0 as i32), Size::new(width, strip.rows));
+        let n = (width * strip.rows) as usize;
         target
             .fill_contiguous(&area, buffers.colour[..n].iter().copied())
             .map_err(RenderError::Display)?;

@@ -11,6 +11,6 @@ mod product;
 mod reciprocal;
 mod scaled;
 
-pub use product::{mul_full, mul_full_u};
+pub use product::{mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;

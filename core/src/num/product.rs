@@ -45,6 +45,28 @@ pub fn mul_full(a: i32, b: i32) -> i64 {
     }
 }
 
+/// `a * b`, exact, for a 16-bit second factor: two 32-bit products on
+/// ARMv6-M (the high and the low half of `a` times `b`).
+///
+/// ```
+/// use quadshade::num::mul_32x16;
+/// assert_eq!(mul_32x16(i32::MIN, i16::MIN), 1 << 46);
+/// ```
+#[must_use]
+#[inline(always)]
+pub fn mul_32x16(a: i32, b: i16) -> i64 {
+    #[cfg(thumb_v6m)]
+    {
+        // a = high 2^16 + low, low in [0, 2^16): both products fit i32.
+        let (high, low) = (a >> 16, a & 0xffff);
+        (i64::from(high * i32::from(b)) << 16) + i64::from(low * i32::from(b))
+    }
+    #[cfg(not(thumb_v6m))]
+    {
+        i64::from(a) * i64::from(b)
+    }
+}
+
 /// The product from four 16 x 16 -> 32-bit multiplies (single `muls` each
 /// on ARMv6-M) and 64-bit adds.
 #[inline(always)]
@@ -83,6 +105,10 @@ mod tests {
             assert_eq!(halves_u(a, b), u64::from(a) * u64::from(b));
             let (sa, sb) = (a as i32, b as i32);
             assert_eq!(mul_full(sa, sb), i64::from(sa) * i64::from(sb));
+            let hb = sb as i16;
+            let (high, low) = (sa >> 16, sa & 0xffff);
+            let halves = (i64::from(high * i32::from(hb)) << 16) + i64::from(low * i32::from(hb));
+            assert_eq!(halves, i64::from(sa) * i64::from(hb));
         }
     }
 }

@@ -42,6 +42,8 @@ pub struct FitFrame {
     pub(super) inverse: Scaled,
     /// Every edge and corner offset under [`EXACT_EXTENT`].
     pub(super) exact: bool,
+    /// The origin pixel.
+    origin: (i32, i32),
 }
 
 impl FitFrame {
@@ -90,7 +92,14 @@ impl FitFrame {
             bits,
             inverse,
             exact,
+            origin,
         })
+    }
+
+    /// The pixel the coefficients are local to.
+    #[must_use]
+    pub const fn origin(&self) -> (i32, i32) {
+        self.origin
     }
 
     /// `n 2^k / det^power`, `power` 1 or 2, in block floating point.

@@ -77,6 +77,19 @@ impl Plane {
         })
     }
 
+    /// The value at `(u, v)` in wrapping `i32`: exact whenever the true
+    /// value fits `i32`, as it does inside the triangle the plane was
+    /// fitted to (a convex combination of values under [`VALUE_LIMIT`],
+    /// plus the coefficients' rounding).
+    #[must_use]
+    #[inline]
+    pub fn value_wrapping(&self, u: i32, v: i32) -> i32 {
+        self.d
+            .wrapping_mul(u)
+            .wrapping_add(self.e.wrapping_mul(v))
+            .wrapping_add(self.f)
+    }
+
     /// The exact value at `(u, v)`, in `i64`.
     #[must_use]
     #[inline]

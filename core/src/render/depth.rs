@@ -1,26 +1,33 @@
-//! The depth test of one span: nearer (strictly) wins.
+//! The depth test of one span: the smaller key wins.
+//!
+//! A key is the pixel's depth (Q15.15 cut to 16 bits) above the
+//! triangle's number: of two triangles at the same depth the lower number
+//! wins, whatever order they are drawn in, so the picture does not depend
+//! on the strip height or on the active list.
 
 use super::colour::ColourMap;
 use crate::intensity::Intensity;
 
 /// Writes the pixels of one span that are nearer than what the strip
 /// holds: `intensity[j]` is column `x0 + j`, depth starts at `depth0` and
-/// steps by `depth_step` per column (Q15.16), and is stored in 16 bits.
+/// steps by `depth_step` per column (Q15.15).
 #[inline]
 pub(super) fn write_span<M: ColourMap>(
-    (triangle, x0, y): (u32, u32, u32),
+    (triangle, x0, y): (u16, u32, u32),
     intensity: &[Intensity],
     (depth0, depth_step): (i32, i32),
     palette: &M,
     colour: &mut [M::Colour],
-    depth: &mut [u16],
+    depth: &mut [u32],
 ) {
     let mut z = depth0;
+    let id = u32::from(triangle);
     for (x, ((i, c), d)) in (x0..).zip(intensity.iter().zip(colour).zip(depth)) {
-        let zq = (z >> 16).clamp(0, i32::from(u16::MAX - 1)) as u16;
-        if zq < *d {
-            *d = zq;
-            *c = palette.colour(*i, triangle, x, y);
+        // Inside the triangle the depth stays in 0..2^30: 15 bits above.
+        let key = ((z >> 15).clamp(0, 0xfffe) as u32) << 16 | id;
+        if key < *d {
+            *d = key;
+            *c = palette.colour(*i, u32::from(triangle), x, y);
         }
         z = z.wrapping_add(depth_step);
     }

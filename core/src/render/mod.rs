@@ -1,36 +1,66 @@
-//! The frame loop: a frame drawn a band of rows at a time, so a display
-//! needs only a caller-sized colour and depth buffer, never a full frame.
+//! The frame loop: one setup per triangle per frame, strip by strip, so a
+//! display needs only a caller-sized colour and depth buffer.
 //!
-//! A 240 x 240 Rgb565 frame in strips of 240 x 16 needs 240 * 16 * (2 + 2)
-//! bytes of colour and depth plus 240 * 4 bytes of row intensities: 16 KiB.
-//! A [`FrameRenderer`] draws the strips of one frame top to bottom. Each
-//! strip walks every triangle; setup is repeated for a triangle that
-//! spans several strips (the lit nodes are not: they are per frame, and
-//! adaptive plans are kept per triangle in [`RenderStorage::plans`]). The
-//! bits do not depend on the strip height: every row is shaded from its
-//! own exact seed.
+//! A [`FrameRenderer`] draws one frame in three steps:
+//!
+//! 1. **Culling and binning** (once per frame): every triangle is culled
+//!    (invalid vertex, zero area, back face, outside the target) and the
+//!    survivors are bucketed by their first row, a linked list per row in
+//!    caller storage ([`RenderStorage::bins`], [`RenderStorage::heads`]).
+//! 2. **Lighting** (once per frame): the vertices of the binned triangles,
+//!    and the edge midpoints of those whose surface is a quadric, each
+//!    shared node once ([`crate::scene::Frame`]).
+//! 3. **Strips**, top to bottom ([`FrameRenderer::next_strip`]): the
+//!    triangles whose first row falls in the strip are set up (raster,
+//!    depth plane, surface) and join the active list
+//!    ([`RenderStorage::active`]); every active triangle shades its rows in
+//!    the strip, its edge walkers stepping from row to row, and leaves the
+//!    list after its last row.
+//!
+//! A triangle that finds the active list full is set up for the strip
+//! alone and binned again at the next strip's first row: the same
+//! picture, one more setup, counted in [`RenderStats::resetups`]. Depth
+//! ties go to the lower triangle number whatever the drawing order (the
+//! depth buffer holds depth and triangle), and every row is shaded from
+//! exact seeds, so the bits depend neither on the strip height nor on the
+//! size of the active list.
+//!
+//! Memory, per frame: 2 bytes per triangle and per target row for the
+//! bins, `size_of::<ActiveSlot>()` per active triangle, 1 byte per
+//! triangle for adaptive plans; per strip row `width` colours and depths
+//! (4 bytes each) and one row of intensities.
 
 mod colour;
 mod depth;
+mod phase;
 
 pub use colour::ColourMap;
+pub use phase::{Phase, PhaseClock};
 
 use crate::adaptive::{self, Choice, Window};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
-use crate::mode::{ShadingMode, SurfaceRule};
-use crate::raster::{Cull, Reject};
+use crate::mode::{ShadingMode, Surface, SurfaceRule};
+use crate::point::GridTriangle;
+use crate::raster::{self, Cull, Reject};
 use crate::scene::{Frame, TriangleNodes};
 use crate::shade::{Fallback, ShadedTriangle};
 use crate::span::SpanPath;
+
+/// The end of a bin list.
+const NONE: u16 = u16::MAX;
+
+/// The depth key of a pixel no triangle covers.
+pub const DEPTH_CLEAR: u32 = u32::MAX;
 
 /// The caller's buffers for one strip.
 #[derive(Debug)]
 pub struct StripBuffers<'b, C> {
     /// `width * rows` colours, row-major.
     pub colour: &'b mut [C],
-    /// `width * rows` depths (0 nearest).
-    pub depth: &'b mut [u16],
+    /// `width * rows` depth keys: depth in the high half, the triangle in
+    /// the low half; smaller is nearer.
+    pub depth: &'b mut [u32],
     /// `width` intensities: one row of a triangle.
     pub row: &'b mut [Intensity],
 }
@@ -47,17 +77,39 @@ impl<C> StripBuffers<'_, C> {
     }
 }
 
+/// A slot of the active list.
+#[derive(Clone, Copy, Debug)]
+pub struct ActiveSlot(Option<Active>);
+
+impl ActiveSlot {
+    /// An empty slot.
+    pub const EMPTY: ActiveSlot = ActiveSlot(None);
+}
+
+/// An active triangle: set up, at its current row.
+#[derive(Clone, Copy, Debug)]
+struct Active {
+    shaded: ShadedTriangle,
+    triangle: u16,
+}
+
 /// The caller's storage for one frame's render.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct RenderStorage<'r> {
+    /// One per triangle: the next triangle of its bin.
+    pub bins: &'r mut [u16],
+    /// One per target row: the first triangle of the row's bin.
+    pub heads: &'r mut [u16],
+    /// The active list: triangles set up and not finished. Any length
+    /// works, 0 included; too short costs setups, never a wrong picture.
+    pub active: &'r mut [ActiveSlot],
     /// One byte per triangle: adaptive shading keeps each triangle's plan
-    /// here, so a triangle that spans several strips is estimated once per
-    /// frame. `None` estimates it again in every strip it touches (the
-    /// same picture, more work).
+    /// here, so a triangle set up again (a full active list) is not
+    /// estimated again. `None` estimates it again (the same picture).
     pub plans: Option<&'r mut [u8]>,
 }
 
-/// The surfaces adaptive shading chose, every strip counted.
+/// The surfaces adaptive shading chose, every setup counted.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct AdaptiveCounts {
     /// Surfaces drawn by Gouraud.
@@ -83,10 +135,13 @@ impl AdaptiveCounts {
 /// What a render did, for reports and tests.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RenderStats {
-    /// Triangle setups that produced a surface (a triangle in k strips
-    /// counts k times; each piece of a split triangle counts).
+    /// Surfaces set up (each piece of a split triangle counts, and so
+    /// does every setup again of [`RenderStats::resetups`]).
     pub setups: u32,
-    /// Triangles dropped: invalid vertex, zero area, back face, outside.
+    /// Setups repeated because the active list was full.
+    pub resetups: u32,
+    /// Triangles dropped, once per frame: invalid vertex, zero area, back
+    /// face, outside.
     pub rejected: u32,
     /// Setups whose surface fell back (quadric to Gouraud or flat).
     pub fallbacks: u32,
@@ -105,7 +160,7 @@ pub struct RenderStats {
 pub enum RenderError<E> {
     /// The strip buffers hold no full row of the target.
     BuffersTooSmall,
-    /// [`RenderStorage::plans`] is shorter than the mesh's triangles.
+    /// [`RenderStorage`] is shorter than the mesh or the target needs.
     StorageTooSmall,
     /// The display refused a write.
     Display(E),
@@ -134,40 +189,99 @@ pub struct Strip {
 
 /// One frame's render, strip by strip from the top.
 #[derive(Debug)]
-pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M> {
-    frame: &'f Frame<'m, 's>,
+pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
+    frame: &'f mut Frame<'m, 's>,
     style: Style<'p, M>,
+    bins: &'r mut [u16],
+    heads: &'r mut [u16],
+    active: &'r mut [ActiveSlot],
+    active_len: usize,
     plans: Option<&'r mut [u8]>,
     next_row: u32,
     stats: RenderStats,
+    clock: K,
 }
 
-impl<'f, 'm, 's, 'p, 'r, M: ColourMap> FrameRenderer<'f, 'm, 's, 'p, 'r, M> {
-    /// A render of `frame` in `style`; the plans in `storage` are cleared.
+/// Whether triangles in `mode` need their edge midpoints lit.
+fn needs_midpoints(mode: ShadingMode) -> bool {
+    matches!(
+        mode.rule(),
+        SurfaceRule::Fixed(Surface::Quadric(_)) | SurfaceRule::Adaptive { .. }
+    )
+}
+
+impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
+    /// A render of `frame` in `style`: culls and bins every triangle and
+    /// lights what the survivors need. `clock` is told each phase as it
+    /// starts (`()` when nobody is counting).
     ///
     /// # Errors
-    /// [`RenderError::StorageTooSmall`] when the plans are too short.
+    /// [`RenderError::StorageTooSmall`] when the bins, the row heads or the
+    /// plans are shorter than the mesh and the target need.
     pub fn new<E>(
-        frame: &'f Frame<'m, 's>,
+        frame: &'f mut Frame<'m, 's>,
         style: Style<'p, M>,
         storage: RenderStorage<'r>,
+        mut clock: K,
     ) -> Result<Self, RenderError<E>> {
         let triangles = frame.mesh().triangles().len();
-        let plans = match storage.plans {
-            Some(p) if p.len() < triangles => return Err(RenderError::StorageTooSmall),
-            Some(p) => {
-                let p = &mut p[..triangles];
-                p.fill(adaptive::plan::UNDECIDED);
-                Some(p)
+        let height = frame.height() as usize;
+        let plans_short = storage.plans.as_ref().is_some_and(|p| p.len() < triangles);
+        if storage.bins.len() < triangles || storage.heads.len() < height || plans_short {
+            return Err(RenderError::StorageTooSmall);
+        }
+        let bins = &mut storage.bins[..triangles];
+        let heads = &mut storage.heads[..height];
+        let plans = storage.plans.map(|p| {
+            let p = &mut p[..triangles];
+            p.fill(adaptive::plan::UNDECIDED);
+            p
+        });
+        frame.begin_render();
+        let mut stats = RenderStats::default();
+
+        clock.enter(Phase::Setup);
+        heads.fill(NONE);
+        let (w, h) = (frame.width(), frame.height());
+        // Backwards, so that every bin lists its triangles in order.
+        for t in (0..triangles).rev() {
+            let culled = frame
+                .positions(t)
+                .ok_or(Reject::Outside)
+                .and_then(|p| raster::cull(&GridTriangle::new(p), w, h, style.cull));
+            match culled {
+                Ok(b) => {
+                    let row = b.y_first as usize;
+                    bins[t] = heads[row];
+                    heads[row] = t as u16;
+                }
+                Err(_) => stats.rejected += 1,
             }
-            None => None,
-        };
+        }
+
+        clock.enter(Phase::Lighting);
+        let midpoints = needs_midpoints(style.mode);
+        for &head in heads.iter() {
+            let mut t = head;
+            while t != NONE {
+                frame.light_vertices(usize::from(t));
+                if midpoints {
+                    frame.light_midpoints(usize::from(t));
+                }
+                t = bins[usize::from(t)];
+            }
+        }
         Ok(FrameRenderer {
             frame,
             style,
+            bins,
+            heads,
+            active_len: 0,
+            active: storage.active,
             plans,
             next_row: 0,
-            stats: RenderStats::default(),
+            stats,
+            clock,
         })
     }
 
@@ -177,100 +291,189 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap> FrameRenderer<'f, 'm, 's, 'p, 'r, M> {
         self.stats
     }
 
+    /// The phase clock, to count the output of each strip.
+    pub fn clock(&mut self) -> &mut K {
+        &mut self.clock
+    }
+
+    /// The frame being drawn.
+    #[must_use]
+    pub fn frame(&self) -> &Frame<'m, 's> {
+        self.frame
+    }
+
     /// Draws the next strip of as many rows as `buf` holds into `buf`
     /// (cleared first); `None` when the frame is done or `buf` holds no
     /// row. The intensity-to-colour table keeps the per-pixel work of the
     /// quadric path free of multiplies for any colour type.
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
-        let frame = self.frame;
+        let (width, height) = (self.frame.width(), self.frame.height());
         let y0 = self.next_row;
-        let rows = buf
-            .rows(frame.width())
-            .min(frame.height().saturating_sub(y0));
+        let rows = buf.rows(width).min(height.saturating_sub(y0));
         if rows == 0 {
             return None;
         }
         self.next_row += rows;
-        let width = frame.width() as usize;
-        let pixels = width * rows as usize;
-        let (mode, cull, palette) = (self.style.mode, self.style.cull, self.style.palette);
-        buf.colour[..pixels].fill(palette.background());
-        buf.depth[..pixels].fill(u16::MAX);
+        let pixels = width as usize * rows as usize;
         let (top, bottom) = (y0 as i32, (y0 + rows) as i32 - 1);
-        let mut rejected = 0;
-        let mut adaptive_counts = AdaptiveCounts::default();
-        let stats = &mut self.stats;
-        for t in 0..frame.mesh().triangles().len() {
-            let Some(nodes) = frame.triangle(t) else {
-                rejected += 1;
-                continue;
-            };
-            // Cheap row test before any setup: which rows can the vertices reach?
-            let ys = nodes.position.map(|p| p.y);
-            let y_min = (ys[0].min(ys[1]).min(ys[2]) - 128) >> 8;
-            let y_max = (ys[0].max(ys[1]).max(ys[2]) + 128) >> 8;
-            if y_max < top || y_min > bottom {
-                continue;
-            }
-            let mut draw = |shaded: &ShadedTriangle| {
-                stats.setups += 1;
-                if shaded.fallback != Fallback::None {
-                    stats.fallbacks += 1;
-                }
-                let first = shaded.raster.y_first.max(top);
-                let last = shaded.raster.y_last.min(bottom);
-                for py in first..=last {
-                    let Some(row) = shaded.shade_row(py, frame.lighting(), buf.row) else {
-                        continue;
-                    };
-                    stats.spans += 1;
-                    stats.pixels += row.len as u64;
-                    if row.path == SpanPath::Guarded {
-                        stats.guarded_spans += 1;
-                    }
-                    let base = (py - top) as usize * width + row.x as usize;
-                    depth::write_span(
-                        (t as u32, row.x as u32, py as u32),
-                        &buf.row[..row.len],
-                        (row.depth, row.depth_step),
-                        palette,
-                        &mut buf.colour[base..base + row.len],
-                        &mut buf.depth[base..base + row.len],
-                    );
-                }
-            };
-            let window = Window {
-                size: (frame.width(), frame.height()),
-                cull,
-                rows: (top, bottom),
-            };
-            let drawn = shade_triangle(
-                &nodes,
-                || frame.midpoints(t, &nodes),
-                frame.lighting(),
-                mode,
-                window,
-                self.plans.as_deref_mut().and_then(|p| p.get_mut(t)),
-                &mut |shaded, choice| {
-                    if let Some(c) = choice {
-                        adaptive_counts.count(c);
-                    }
-                    draw(shaded);
-                },
-            );
-            match drawn {
-                Ok(split) => adaptive_counts.splits += u32::from(split),
-                Err(_) => rejected += 1,
+
+        self.clock.enter(Phase::Output);
+        buf.colour[..pixels].fill(self.style.palette.background());
+        buf.depth[..pixels].fill(DEPTH_CLEAR);
+
+        self.clock.enter(Phase::Setup);
+        for row in top..=bottom {
+            let mut t = core::mem::replace(&mut self.heads[row as usize], NONE);
+            while t != NONE {
+                let next = self.bins[usize::from(t)];
+                self.admit(t, (top, bottom), buf);
+                t = next;
             }
         }
-        let stats = &mut self.stats;
-        stats.rejected += rejected;
-        stats.adaptive.gouraud += adaptive_counts.gouraud;
-        stats.adaptive.quadric += adaptive_counts.quadric;
-        stats.adaptive.phong += adaptive_counts.phong;
-        stats.adaptive.splits += adaptive_counts.splits;
+
+        self.clock.enter(Phase::Spans);
+        let mut k = 0;
+        while k < self.active_len {
+            let Some(a) = &mut self.active[k].0 else {
+                k += 1;
+                continue;
+            };
+            let done = draw_rows(
+                &mut a.shaded,
+                a.triangle,
+                (self.frame.lighting(), self.style.palette),
+                (top, bottom),
+                buf,
+                &mut self.stats,
+            );
+            if done {
+                // Order does not matter: depth ties go by triangle.
+                self.active_len -= 1;
+                self.active.swap(k, self.active_len);
+                self.active[self.active_len].0 = None;
+            } else {
+                k += 1;
+            }
+        }
         Some(Strip { y0, rows })
     }
+
+    /// Sets up triangle `t` (or its pieces) at the strip `rows`: into the
+    /// active list if there is room for every piece, else drawn for this
+    /// strip alone and binned again at the next strip's first row.
+    fn admit(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
+        let frame = &*self.frame;
+        let Some(nodes) = frame.triangle(usize::from(t)) else {
+            self.stats.rejected += 1;
+            return;
+        };
+        let mut pieces = [None; 4];
+        let mut count = 0;
+        let window = Window {
+            size: (frame.width(), frame.height()),
+            cull: self.style.cull,
+            rows: (rows.0, i32::MAX),
+        };
+        let stats = &mut self.stats;
+        let shaded = shade_triangle(
+            &nodes,
+            || frame.midpoints(usize::from(t), &nodes),
+            frame.lighting(),
+            self.style.mode,
+            window,
+            self.plans
+                .as_deref_mut()
+                .and_then(|p| p.get_mut(usize::from(t))),
+            &mut |s, choice| {
+                stats.setups += 1;
+                if s.fallback != Fallback::None {
+                    stats.fallbacks += 1;
+                }
+                if let Some(c) = choice {
+                    stats.adaptive.count(c);
+                }
+                pieces[count] = Some(*s);
+                count += 1;
+            },
+        );
+        match shaded {
+            Ok(split) => stats.adaptive.splits += u32::from(split),
+            Err(_) => {
+                stats.rejected += 1;
+                return;
+            }
+        }
+        let pieces = pieces.into_iter().flatten().map(|mut s| {
+            if s.row() < rows.0 {
+                s.seek(rows.0);
+            }
+            s
+        });
+        if self.active_len + count <= self.active.len() {
+            for shaded in pieces {
+                self.active[self.active_len].0 = Some(Active {
+                    shaded,
+                    triangle: t,
+                });
+                self.active_len += 1;
+            }
+            return;
+        }
+        // No room: this strip's rows now, the rest from a new setup.
+        let mut continues = false;
+        for mut shaded in pieces {
+            let done = draw_rows(
+                &mut shaded,
+                t,
+                (frame.lighting(), self.style.palette),
+                rows,
+                buf,
+                stats,
+            );
+            continues |= !done;
+        }
+        let next = rows.1 + 1;
+        if continues && (next as u32) < frame.height() {
+            stats.resetups += count as u32;
+            self.bins[usize::from(t)] = self.heads[next as usize];
+            self.heads[next as usize] = t;
+        }
+    }
+}
+
+/// Shades the rows of `shaded` from its current one to the strip's last,
+/// depth-tested into the strip; true when the triangle is finished.
+fn draw_rows<M: ColourMap>(
+    shaded: &mut ShadedTriangle,
+    triangle: u16,
+    (lighting, palette): (&Lighting, &M),
+    (top, bottom): (i32, i32),
+    buf: &mut StripBuffers<'_, M::Colour>,
+    stats: &mut RenderStats,
+) -> bool {
+    let width = buf.row.len();
+    let last = shaded.raster.y_last.min(bottom);
+    while shaded.row() <= last {
+        let py = shaded.row();
+        if let Some(row) = shaded.shade_row(lighting, buf.row) {
+            stats.spans += 1;
+            stats.pixels += row.len as u64;
+            if row.path == SpanPath::Guarded {
+                stats.guarded_spans += 1;
+            }
+            let base = (py - top) as usize * width + row.x as usize;
+            depth::write_span(
+                (triangle, row.x as u32, py as u32),
+                &buf.row[..row.len],
+                (row.depth, row.depth_step),
+                palette,
+                &mut buf.colour[base..base + row.len],
+                &mut buf.depth[base..base + row.len],
+            );
+        }
+        shaded.advance();
+    }
+    shaded.row() > shaded.raster.y_last
 }
 
 /// Shades one triangle in `mode`, handing every surface it is drawn with

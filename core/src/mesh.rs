@@ -1,0 +1,285 @@
+//! Meshes as the frame path reads them: 16-bit positions in the mesh's
+//! bounding box, 16-bit normals, 16-bit vertex indices, and the edge map
+//! that lets triangles share their edge midpoints.
+//!
+//! A mesh is packed once, from `f32` data ([`pack_positions`],
+//! [`pack_normals`]), on the host or at start-up, and can then live in
+//! flash. Per frame nothing converts from float: the projection multiplies
+//! 16-bit coordinates by 16-bit coefficients ([`crate::projection`]).
+//!
+//! | data | per | bytes |
+//! |---|---|---:|
+//! | position `[i16; 3]` | vertex | 6 |
+//! | normal `[i16; 3]` | vertex | 6 |
+//! | triangle `[u16; 3]` | triangle | 6 |
+//! | edge map `[u32; 3]` | triangle | 12 |
+//!
+//! Positions are `centre + half q / 32767` per axis, so a 240-px view of
+//! the box resolves 1/136 px; a non-finite position packs to
+//! [`INVALID_POSITION`] and its triangles are dropped. Normals keep their
+//! direction only: each is scaled so its largest component is ±32767
+//! (within 3e-5 rad), a zero or non-finite one packs to zero and is lit as
+//! ambient.
+
+/// Why a mesh or a frame was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SceneError {
+    /// `normals.len() != positions.len()`.
+    NormalCount,
+    /// A triangle names a vertex that does not exist, or the mesh has more
+    /// than 65535 triangles.
+    IndexOutOfRange,
+    /// Caller storage is shorter than the mesh needs.
+    StorageTooSmall,
+    /// The light direction is zero or not finite.
+    BadLight,
+}
+
+/// The packed position of a vertex that is not finite.
+pub const INVALID_POSITION: [i16; 3] = [i16::MIN; 3];
+
+/// Largest packed coordinate magnitude.
+pub const PACKED_ONE: i32 = 32767;
+
+/// The box a mesh's positions are packed into: `centre + half q / 32767`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Bounds {
+    /// Centre of the box.
+    pub centre: [f32; 3],
+    /// Half its size per axis (never zero).
+    pub half: [f32; 3],
+}
+
+impl Bounds {
+    /// The world position of packed coordinates `q`.
+    #[must_use]
+    pub fn unpack(&self, q: [i16; 3]) -> [f32; 3] {
+        core::array::from_fn(|k| {
+            self.centre[k] + self.half[k] * f32::from(q[k]) / PACKED_ONE as f32
+        })
+    }
+}
+
+/// Packs `positions` into `out` (one entry each) and returns the box.
+///
+/// # Errors
+/// [`SceneError::StorageTooSmall`] when `out` is shorter.
+pub fn pack_positions(positions: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<Bounds, SceneError> {
+    if out.len() < positions.len() {
+        return Err(SceneError::StorageTooSmall);
+    }
+    let finite = |p: &[f32; 3]| p.iter().all(|c| c.is_finite());
+    let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for p in positions.iter().filter(|p| finite(p)) {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let mut b = Bounds::default();
+    for k in 0..3 {
+        if lo[k] <= hi[k] {
+            b.centre[k] = lo[k] / 2.0 + hi[k] / 2.0;
+            b.half[k] = hi[k] / 2.0 - lo[k] / 2.0;
+        }
+        // A flat or empty axis still needs a scale.
+        if !(b.half[k] > 0.0 && b.half[k].is_finite()) {
+            b.half[k] = 1.0;
+        }
+    }
+    for (q, p) in out.iter_mut().zip(positions) {
+        *q = if finite(p) {
+            core::array::from_fn(|k| {
+                let t = (p[k] - b.centre[k]) / b.half[k];
+                libm::roundf(t.clamp(-1.0, 1.0) * PACKED_ONE as f32) as i16
+            })
+        } else {
+            INVALID_POSITION
+        };
+    }
+    Ok(b)
+}
+
+/// Packs `normals` into `out`, each scaled so its largest component is
+/// ±32767; zero or non-finite normals pack to zero.
+///
+/// # Errors
+/// [`SceneError::StorageTooSmall`] when `out` is shorter.
+pub fn pack_normals(normals: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<(), SceneError> {
+    if out.len() < normals.len() {
+        return Err(SceneError::StorageTooSmall);
+    }
+    for (q, n) in out.iter_mut().zip(normals) {
+        let max = n.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+        *q = if max > 0.0 && max.is_finite() && n.iter().all(|c| c.is_finite()) {
+            n.map(|c| libm::roundf(c / max * PACKED_ONE as f32) as i16)
+        } else {
+            [0; 3]
+        };
+    }
+    Ok(())
+}
+
+/// A triangle mesh with one normal per vertex, packed, borrowed.
+#[derive(Clone, Copy, Debug)]
+pub struct Mesh<'a> {
+    positions: &'a [[i16; 3]],
+    normals: &'a [[i16; 3]],
+    triangles: &'a [[u16; 3]],
+    bounds: Bounds,
+}
+
+impl<'a> Mesh<'a> {
+    /// A mesh, validated: one normal per position, every index in range,
+    /// at most 65535 triangles (render storage indexes them by `u16`).
+    ///
+    /// # Errors
+    /// [`SceneError::NormalCount`], [`SceneError::IndexOutOfRange`].
+    pub fn new(
+        positions: &'a [[i16; 3]],
+        normals: &'a [[i16; 3]],
+        triangles: &'a [[u16; 3]],
+        bounds: Bounds,
+    ) -> Result<Mesh<'a>, SceneError> {
+        if normals.len() != positions.len() {
+            return Err(SceneError::NormalCount);
+        }
+        if triangles.len() >= usize::from(u16::MAX)
+            || triangles
+                .iter()
+                .flatten()
+                .any(|&i| usize::from(i) >= positions.len())
+        {
+            return Err(SceneError::IndexOutOfRange);
+        }
+        Ok(Mesh {
+            positions,
+            normals,
+            triangles,
+            bounds,
+        })
+    }
+
+    /// Packed vertex positions.
+    #[must_use]
+    pub const fn positions(&self) -> &'a [[i16; 3]] {
+        self.positions
+    }
+
+    /// Packed vertex normals.
+    #[must_use]
+    pub const fn normals(&self) -> &'a [[i16; 3]] {
+        self.normals
+    }
+
+    /// Triangles as vertex indices.
+    #[must_use]
+    pub const fn triangles(&self) -> &'a [[u16; 3]] {
+        self.triangles
+    }
+
+    /// The box the positions are packed in.
+    #[must_use]
+    pub const fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+}
+
+/// One half-edge while the edge map is built: its vertices (low, high)
+/// and its slot `3 * triangle + k`.
+pub type EdgeKey = (u16, u16, u32);
+
+/// Builds the edge map: for triangle `t`, `map[t][k]` is the index of its
+/// edge from vertex `k` to vertex `k + 1`, shared by every triangle with
+/// that edge. Returns the number of edges. `scratch` needs `3 T` entries,
+/// `map` `T`. `O(T log T)`, no allocation.
+///
+/// # Errors
+/// [`SceneError::StorageTooSmall`].
+pub fn build_edge_map(
+    triangles: &[[u16; 3]],
+    scratch: &mut [EdgeKey],
+    map: &mut [[u32; 3]],
+) -> Result<usize, SceneError> {
+    let n = triangles.len();
+    if scratch.len() < 3 * n || map.len() < n {
+        return Err(SceneError::StorageTooSmall);
+    }
+    let scratch = &mut scratch[..3 * n];
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            scratch[3 * t + k] = (a.min(b), a.max(b), (3 * t + k) as u32);
+        }
+    }
+    scratch.sort_unstable();
+    let mut edges = 0usize;
+    for i in 0..scratch.len() {
+        if i > 0 && (scratch[i].0, scratch[i].1) != (scratch[i - 1].0, scratch[i - 1].1) {
+            edges += 1;
+        }
+        let slot = scratch[i].2 as usize;
+        map[slot / 3][slot % 3] = edges as u32;
+    }
+    Ok(if n == 0 { 0 } else { edges + 1 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shared_edges_get_one_index() {
+        let tris = [[0u16, 1, 2], [2, 1, 3]];
+        let mut scratch = [(0, 0, 0); 6];
+        let mut map = [[0u32; 3]; 2];
+        assert_eq!(build_edge_map(&tris, &mut scratch, &mut map), Ok(5));
+        // Edge 1-2 is edge 1 of the first triangle and edge 0 of the second.
+        assert_eq!(map[0][1], map[1][0]);
+        let mut all: heapless::Vec<u32, 6> = map.iter().flatten().copied().collect();
+        all.sort_unstable();
+        assert_eq!(&all[..], &[0, 1, 2, 2, 3, 4]);
+        assert_eq!(
+            build_edge_map(&tris, &mut scratch[..5], &mut map),
+            Err(SceneError::StorageTooSmall)
+        );
+    }
+
+    #[test]
+    fn bad_meshes_are_refused() {
+        let p = [[0i16; 3]; 3];
+        let b = Bounds::default();
+        assert_eq!(
+            Mesh::new(&p, &p[..2], &[[0, 1, 2]], b).err(),
+            Some(SceneError::NormalCount)
+        );
+        assert_eq!(
+            Mesh::new(&p, &p, &[[0, 1, 3]], b).err(),
+            Some(SceneError::IndexOutOfRange)
+        );
+        assert!(Mesh::new(&[], &[], &[], b).is_ok());
+    }
+
+    #[test]
+    fn packing_keeps_positions_and_directions() {
+        let p = [[-1.0, 2.0, 0.5], [3.0, -2.0, 0.5], [f32::NAN, 0.0, 0.0]];
+        let mut q = [[0i16; 3]; 3];
+        let b = pack_positions(&p, &mut q).unwrap();
+        assert_eq!(q[2], INVALID_POSITION);
+        for k in 0..2 {
+            let back = b.unpack(q[k]);
+            for a in 0..3 {
+                assert!((back[a] - p[k][a]).abs() <= 4.0 / 32767.0, "{back:?}");
+            }
+        }
+        let n = [
+            [0.0, 0.0, 2.0],
+            [0.6, -0.8, 0.0],
+            [0.0; 3],
+            [f32::INFINITY, 0.0, 0.0],
+        ];
+        let mut m = [[9i16; 3]; 4];
+        pack_normals(&n, &mut m).unwrap();
+        assert_eq!(m, [[0, 0, 32767], [24575, -32767, 0], [0; 3], [0; 3]]);
+    }
+}

@@ -1,0 +1,249 @@
+//! Projection in fixed point: packed mesh coordinates to sub-pixel screen
+//! positions and depths, with 32-bit integer operations per vertex and no
+//! float, so FPU-less cores pay tens of instructions per vertex instead of
+//! thousands, with the same bits as every other target.
+//!
+//! Once per frame, in `f32` ([`Projection::new`]): the camera's
+//! view-projection and viewport are folded with the mesh's packing box
+//! into three rows over the packed coordinates `q`,
+//!
+//! `X = (W/2)(clip_x + clip_w)`, `Y = (H/2)(clip_w - clip_y)`, `Wc = clip_w`,
+//!
+//! so that the pixel position is `(X / Wc, Y / Wc)`. Each row is scaled by
+//! its own power of two, the largest that keeps it within 2^45 anywhere in
+//! the box, and rounded to integers: each coefficient of `q` then fits
+//! `i32` and each row `i64`. A coefficient rounded to its half unit moves
+//! its row by at most `3 * 32767 / 2` of the row's 2^45 (5e-10), so the
+//! positions are those of the `f32` projection of the packed mesh to well
+//! under 1/256 px.
+//!
+//! Per vertex: the three rows (nine 32 x 16-bit products, two `muls` each
+//! on ARMv6-M), one reciprocal of `Wc` ([`crate::num::reciprocal`]), and
+//! two products for the position, rounded to 1/256 px. Depth is `1 / Wc`, affine on screen, mapped to
+//! Q15.15 in `0 ..= 32767 << 15` over the box's range of `Wc` (0 nearest).
+//! A vertex nearer than the near plane (or behind the camera) or beyond the
+//! guard band is invalid; its triangles are dropped.
+//!
+//! Normals turn by the view's rotation in Q2.30 (a 32 x 16-bit product per
+//! entry), unnormalised: lighting normalises them.
+
+use crate::camera::Camera;
+use crate::mesh::{Bounds, INVALID_POSITION, PACKED_ONE};
+use crate::num::{mul_32x16, mul_full_u, reciprocal, Scaled};
+use crate::point::{SubpixelPoint, GUARD_BAND_PX, SUBPIXEL_BITS};
+use crate::vector::Vec3q;
+
+/// Largest magnitude a projection row may reach in the box: 2^45, so
+/// that every coefficient of a packed coordinate fits `i32` (under
+/// 2^45 / 32767 / 3) and every row's sum `i64`.
+const ROW_LIMIT: f32 = (1u64 << 45) as f32;
+
+/// Largest depth, Q15.15 (exclusive): 32767 whole units.
+pub const DEPTH_LIMIT: i32 = 32767 << 15;
+
+/// A vertex on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ProjectedVertex {
+    /// Snapped position.
+    pub position: SubpixelPoint,
+    /// Depth, Q15.15, `0 ..`[`DEPTH_LIMIT`], 0 nearest.
+    pub depth: i32,
+}
+
+/// One row over packed coordinates: `c0 q0 + c1 q1 + c2 q2 + constant`,
+/// scaled by `2^exponent`.
+#[derive(Clone, Copy, Debug)]
+struct Row {
+    coefficient: [i32; 3],
+    constant: i64,
+    exponent: i32,
+}
+
+impl Row {
+    /// The row of `r` (coefficients of q, then the constant) scaled by the
+    /// largest power of two that keeps it within [`ROW_LIMIT`] in the box;
+    /// `None` when it is not finite.
+    fn new(r: [f32; 4]) -> Option<Row> {
+        let bound = (r[0].abs() + r[1].abs() + r[2].abs()) * PACKED_ONE as f32 + r[3].abs();
+        if !(bound.is_finite() && r.iter().all(|c| c.is_finite())) {
+            return None;
+        }
+        let (mut scale, mut exponent) = (1.0f32, 0i32);
+        if bound > 0.0 {
+            while bound * scale > ROW_LIMIT {
+                scale *= 0.5;
+                exponent -= 1;
+            }
+            while bound * scale * 2.0 <= ROW_LIMIT {
+                scale *= 2.0;
+                exponent += 1;
+            }
+        }
+        Some(Row {
+            coefficient: [0, 1, 2].map(|k| libm::roundf(r[k] * scale) as i32),
+            constant: libm::roundf(r[3] * scale) as i64,
+            exponent,
+        })
+    }
+
+    /// The row at `q`: three 32 x 16-bit products, exact in `i64`.
+    #[inline(always)]
+    fn at(&self, q: [i16; 3]) -> i64 {
+        let c = &self.coefficient;
+        mul_32x16(c[0], q[0]) + mul_32x16(c[1], q[1]) + mul_32x16(c[2], q[2]) + self.constant
+    }
+}
+
+/// `|x|` as a 32-bit mantissa and its power of two: `|x| ~ m 2^e`,
+/// truncated (relative error under 2^-31).
+fn top32(x: i64) -> (u32, i32) {
+    let mag = x.unsigned_abs();
+    let lz = mag.leading_zeros() as i32;
+    if lz >= 32 {
+        (mag as u32, 0)
+    } else {
+        ((mag >> (32 - lz)) as u32, 32 - lz)
+    }
+}
+
+/// One frame's projection of one mesh.
+#[derive(Clone, Copy, Debug)]
+pub struct Projection {
+    /// X, Y and Wc.
+    rows: [Row; 3],
+    /// The smallest `Wc` a vertex may have, in Wc's scale.
+    w_floor: i64,
+    /// `32767 2^15 Wc_far / (Wc_far - w_floor)`: depth is this times
+    /// `(Wc - w_floor) / Wc`.
+    depth_scale: Scaled,
+    /// World directions to the screen frame, Q2.30.
+    rotation: [[i32; 3]; 3],
+    /// False when the camera and the box give no finite rows (hostile
+    /// input): every vertex is then invalid.
+    finite: bool,
+}
+
+/// `x` rounded to the nearest integer, as `i32` (saturated).
+fn round_i32(x: f32) -> i32 {
+    libm::roundf(x).clamp(-2147483520.0, 2147483520.0) as i32
+}
+
+impl Projection {
+    /// The projection of a mesh packed in `bounds`, seen by `camera`.
+    #[must_use]
+    pub fn new(camera: &Camera, bounds: &Bounds) -> Projection {
+        let (w, h) = (camera.width() as f32 / 2.0, camera.height() as f32 / 2.0);
+        let (cx, cy, cw) = (camera.clip_row(0), camera.clip_row(1), camera.clip_row(3));
+        let world: [[f32; 4]; 3] = [
+            core::array::from_fn(|j| w * (cx[j] + cw[j])),
+            core::array::from_fn(|j| h * (cw[j] - cy[j])),
+            cw,
+        ];
+        // Over packed q: coefficient r_k half_k / 32767, constant r . (centre, 1).
+        let rows_f: [[f32; 4]; 3] = world.map(|r| {
+            let mut out = [0.0; 4];
+            for k in 0..3 {
+                out[k] = r[k] * bounds.half[k] / PACKED_ONE as f32;
+                out[3] += r[k] * bounds.centre[k];
+            }
+            out[3] += r[3];
+            out
+        });
+        let rotation = camera
+            .screen_rotation()
+            .map(|r| r.map(|c| round_i32(c.clamp(-1.0, 1.0) * (1u32 << 30) as f32)));
+        let rows = rows_f.map(Row::new);
+        let (Some(x), Some(y), Some(wc)) = (rows[0], rows[1], rows[2]) else {
+            let zero = Row {
+                coefficient: [0; 3],
+                constant: 0,
+                exponent: 0,
+            };
+            return Projection {
+                rows: [zero; 3],
+                w_floor: 1,
+                depth_scale: Scaled::ZERO,
+                rotation,
+                finite: false,
+            };
+        };
+        let spread = wc
+            .coefficient
+            .iter()
+            .map(|c| i64::from(c.unsigned_abs()))
+            .sum::<i64>()
+            * i64::from(PACKED_ONE);
+        let w_near = wc.constant - spread;
+        let w_far = wc.constant + spread;
+        let scale = libm::ldexpf(1.0, wc.exponent);
+        let near_plane = libm::roundf(camera.near() * scale) as i64;
+        let w_floor = w_near.max(near_plane).max(1);
+        let depth_scale = if w_far > w_floor {
+            let (m, e) = top32(w_far - w_floor);
+            let range = reciprocal(m).map_or(Scaled::ZERO, |r| {
+                Scaled::from_i64(i64::from(r.mantissa >> 1)).times_pow2(1 - r.shift as i32 - e)
+            });
+            Scaled::from_i64(i64::from(DEPTH_LIMIT >> 15) << 15) * Scaled::from_i64(w_far) * range
+        } else {
+            Scaled::ZERO
+        };
+        Projection {
+            rows: [x, y, wc],
+            w_floor,
+            depth_scale,
+            rotation,
+            finite: true,
+        }
+    }
+
+    /// The vertex at packed coordinates `q` on screen, or `None` when it is
+    /// invalid, nearer than the near plane, or beyond the guard band.
+    #[must_use]
+    pub fn vertex(&self, q: [i16; 3]) -> Option<ProjectedVertex> {
+        if q == INVALID_POSITION || !self.finite {
+            return None;
+        }
+        let [xr, yr, wr] = &self.rows;
+        let wc = wr.at(q);
+        if wc < self.w_floor {
+            return None;
+        }
+        // 1 / Wc = m 2^-(shift + e) from Wc's top 32 bits.
+        let (wm, we) = top32(wc);
+        let r = reciprocal(wm)?;
+        // X / Wc in 1/256 px, rows' scales included: |X| m 2^(xe - shift -
+        // we + 8 + e_w - e_x), rounded half away from 0.
+        let snap = |v: i64, row: &Row| -> Option<i32> {
+            let (xm, xe) = top32(v);
+            let up = xe - r.shift as i32 - we + SUBPIXEL_BITS as i32 + wr.exponent - row.exponent;
+            let p = mul_full_u(xm, r.mantissa);
+            let p = if up >= 0 {
+                p.checked_shl(up as u32).filter(|x| x >> up == p)?
+            } else if up > -64 {
+                let s = (-up) as u32;
+                (p >> s) + ((p >> (s - 1)) & 1)
+            } else {
+                0
+            };
+            let limit = (GUARD_BAND_PX as u64) << SUBPIXEL_BITS;
+            (p <= limit).then(|| if v < 0 { -(p as i32) } else { p as i32 })
+        };
+        let position = SubpixelPoint::new(snap(xr.at(q), xr)?, snap(yr.at(q), yr)?);
+        let inverse =
+            Scaled::from_i64(i64::from(r.mantissa >> 1)).times_pow2(1 - r.shift as i32 - we);
+        let depth = (Scaled::from_i64(wc - self.w_floor) * inverse * self.depth_scale)
+            .to_i64(0)
+            .unwrap_or(i64::MAX)
+            .clamp(0, i64::from(DEPTH_LIMIT - 1)) as i32;
+        Some(ProjectedVertex { position, depth })
+    }
+
+    /// The packed normal `n` turned into the screen frame, unnormalised.
+    #[must_use]
+    pub fn normal(&self, n: [i16; 3]) -> Vec3q {
+        // |R| <= 2^30, |n| <= 2^15: each sum under 3 2^45; >> 18 fits i32.
+        Vec3q(self.rotation.map(|r| {
+            ((mul_32x16(r[0], n[0]) + mul_32x16(r[1], n[1]) + mul_32x16(r[2], n[2])) >> 18) as i32
+        }))
+    }
+}
