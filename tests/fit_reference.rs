@@ -2,27 +2,7 @@
 
 use proptest::prelude::*;
 use quadshade::{FitError, GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
-use quadshade_harness::reference::{barycentric, quadric_value};
-
-/// Sum of the magnitudes of the P2 element's terms in corner 0's frame at
-/// `q` (docs: the fit's block-float error is relative to it), raw.
-fn term_sum(p: &[[f64; 2]; 3], n: &Nodes, q: [f64; 2]) -> f64 {
-    let w = barycentric(p, q).unwrap();
-    let (s, t) = (w[1], w[2]);
-    let i = |x: Intensity| f64::from(x.to_bits());
-    let ([i0, i1, i2], [i01, i12, i20]) = (n.vertex.map(i), n.midpoint.map(i));
-    let qs = 4.0 * i01 - 3.0 * i0 - i1;
-    let qt = 4.0 * i20 - 3.0 * i0 - i2;
-    let qss = 2.0 * i0 + 2.0 * i1 - 4.0 * i01;
-    let qtt = 2.0 * i0 + 2.0 * i2 - 4.0 * i20;
-    let qst = 4.0 * i0 + 4.0 * i12 - 4.0 * i01 - 4.0 * i20;
-    i0.abs()
-        + (qs * s).abs()
-        + (qt * t).abs()
-        + (qss * s * s).abs()
-        + (qtt * t * t).abs()
-        + (qst * s * t).abs()
-}
+use quadshade_harness::reference::quadric_value;
 
 fn to_px(p: SubpixelPoint) -> [f64; 2] {
     [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0]
@@ -32,13 +12,37 @@ fn lsb(raw: i32) -> f64 {
     f64::from(raw) / 65536.0
 }
 
+/// A majorant of every term the fit sums for a point `q` pixels from
+/// corner 0 (the block-float error is relative to it, docs in
+/// core/src/quadric/fit.rs): the P2 element in corner 0's frame with each
+/// of `s = s_x dx + s_y dy`, `t = t_x dx + t_y dy` replaced by the sum of
+/// its parts' magnitudes, raw.
+fn term_sum(p: &[[f64; 2]; 3], n: &Nodes, q: [f64; 2]) -> f64 {
+    let (e1, e2) = (
+        [p[1][0] - p[0][0], p[1][1] - p[0][1]],
+        [p[2][0] - p[0][0], p[2][1] - p[0][1]],
+    );
+    let det = e1[0] * e2[1] - e1[1] * e2[0];
+    let (dx, dy) = (q[0] - p[0][0], q[1] - p[0][1]);
+    let s = (dx * e2[1]).abs() / det.abs() + (dy * e2[0]).abs() / det.abs();
+    let t = (dy * e1[0]).abs() / det.abs() + (dx * e1[1]).abs() / det.abs();
+    let i = |x: Intensity| f64::from(x.to_bits());
+    let ([i0, i1, i2], [i01, i12, i20]) = (n.vertex.map(i), n.midpoint.map(i));
+    let qs = 4.0 * i01 - 3.0 * i0 - i1;
+    let qt = 4.0 * i20 - 3.0 * i0 - i2;
+    let qss = 2.0 * i0 + 2.0 * i1 - 4.0 * i01;
+    let qtt = 2.0 * i0 + 2.0 * i2 - 4.0 * i20;
+    let qst = 4.0 * i0 + 4.0 * i12 - 4.0 * i01 - 4.0 * i20;
+    i0.abs() + qs.abs() * s + qt.abs() * t + qss.abs() * s * s + qtt.abs() * t * t + qst.abs() * s * t
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
     /// At every pixel centre of the bounding box, the quantised surface is
     /// within its bound of the f64 surface: each coefficient rounded to
     /// half an ulp, 2^-17 LSB, times its monomial, plus the block-float
-    /// error, 2^-26 of the terms' magnitudes at the pixel and at the
+    /// error, 2^-26 of the majorant of the terms at the pixel and at the
     /// origin (core/src/quadric/fit.rs).
     #[test]
     fn fit_matches_the_f64_quadric(
