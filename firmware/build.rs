@@ -1,41 +1,97 @@
-//! Generates, for the target being built, the scene data (meshes as exact
-//! f32 bits, edge maps, cameras, lights, materials) from the host harness,
-//! so the firmware renders exactly the scenes the host check renders, and
-//! the linker's memory map of the emulated board.
+//! Generates, for the board being built, the scene data (meshes packed as
+//! the core packs them, edge maps, cameras as exact f32 bits, lights,
+//! materials) from the host harness, so the firmware renders exactly the
+//! frames the host check renders, and the linker's memory map.
+//!
+//! Boards: the BBC micro:bit (Cortex-M0, 16 KiB RAM; `thumbv6m-none-eabi`),
+//! the MPS2 AN385 running the same ARMv6-M code on its Cortex-M3 with 4 MiB
+//! of RAM (`thumbv6m-none-eabi`, feature `an385`), and the MPS2 AN386
+//! (Cortex-M4F; `thumbv7em-none-eabihf`).
 
 use quadshade::light::ReflectionModel;
 use quadshade_harness::scenes;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+/// One frame of a board: a built-in scene at a size.
+struct Shot {
+    scene: &'static str,
+    size: (u32, u32),
+}
+
 struct Board {
     memory: &'static str,
-    scenes: &'static [&'static str],
-    size: (u32, u32),
+    shots: &'static [Shot],
     strip_rows: u32,
+    active: usize,
     ram_bytes: usize,
 }
 
-fn board(target: &str) -> Board {
-    if target.starts_with("thumbv6m") {
+const SMALL: [Shot; 2] = [
+    Shot {
+        scene: "icosphere-1",
+        size: (128, 128),
+    },
+    Shot {
+        scene: "icosphere-2",
+        size: (128, 128),
+    },
+];
+
+fn board(target: &str, an385: bool) -> Board {
+    if target.starts_with("thumbv6m") && !an385 {
         // BBC micro:bit (nRF51822): 256 KiB flash, 16 KiB RAM.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
-            scenes: &["icosphere-1", "icosphere-2"],
-            size: (128, 128),
-            // 2 rows: 1 KiB of colour and depth, so that icosphere-2's node
-            // cache (7 KiB) and adaptive shading's deepest call chain fit;
-            // the firmware prints the stack it never touched.
+            shots: &SMALL,
             strip_rows: 2,
+            active: 16,
             ram_bytes: 16 << 10,
+        }
+    } else if target.starts_with("thumbv6m") {
+        // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
+        // icosphere-2 at 128x128 as on the micro:bit, with the same strips
+        // and active list, so the two counts can be compared.
+        Board {
+            memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
+            shots: &[
+                Shot {
+                    scene: "icosphere-2",
+                    size: (128, 128),
+                },
+                Shot {
+                    scene: "bunny",
+                    size: (240, 240),
+                },
+            ],
+            strip_rows: 2,
+            active: 16,
+            ram_bytes: 4 << 20,
         }
     } else {
         // MPS2 AN386 (Cortex-M4F): 4 MiB code SRAM, 4 MiB data SRAM.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
-            scenes: &["icosphere-2", "icosphere-3", "torus", "bunny"],
-            size: (240, 240),
+            shots: &[
+                Shot {
+                    scene: "icosphere-2",
+                    size: (240, 240),
+                },
+                Shot {
+                    scene: "icosphere-3",
+                    size: (240, 240),
+                },
+                Shot {
+                    scene: "torus",
+                    size: (240, 240),
+                },
+                Shot {
+                    scene: "bunny",
+                    size: (240, 240),
+                },
+            ],
             strip_rows: 16,
+            active: 128,
             ram_bytes: 4 << 20,
         }
     }
@@ -51,34 +107,37 @@ fn v3(v: [f32; 3]) -> String {
 
 fn main() {
     let target = std::env::var("TARGET").unwrap_or_default();
+    let an385 = std::env::var_os("CARGO_FEATURE_AN385").is_some();
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    let b = board(&target);
+    let b = board(&target, an385);
     std::fs::write(out.join("memory.x"), b.memory).expect("write memory.x");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=build.rs");
 
     let mut src = String::new();
-    let (mut max_v, mut max_e, mut max_t) = (0, 0, 0);
+    let (mut max_v, mut max_e, mut max_t, mut max_w, mut max_h) = (0, 0, 0, 0, 0);
     let mut list = String::new();
-    for (k, name) in b.scenes.iter().enumerate() {
-        let s = scenes::built_in(name).expect("a built-in scene");
+    for (k, shot) in b.shots.iter().enumerate() {
+        let s = scenes::built_in(shot.scene).expect("a built-in scene");
         let m = &s.mesh;
         max_v = max_v.max(m.positions.len());
         max_e = max_e.max(m.edges);
         max_t = max_t.max(m.triangles.len());
+        max_w = max_w.max(shot.size.0);
+        max_h = max_h.max(shot.size.1);
         let join = |items: Vec<String>| items.join(", ");
-        let _ = writeln!(
-            src,
-            "static POSITIONS_{k}: [[f32; 3]; {}] = [{}];",
-            m.positions.len(),
-            join(m.positions.iter().map(|&p| v3(p)).collect())
-        );
-        let _ = writeln!(
-            src,
-            "static NORMALS_{k}: [[f32; 3]; {}] = [{}];",
-            m.normals.len(),
-            join(m.normals.iter().map(|&p| v3(p)).collect())
-        );
+        let arrays = [
+            ("POSITIONS", "[i16; 3]", &m.packed_positions),
+            ("NORMALS", "[i16; 3]", &m.packed_normals),
+        ];
+        for (name, ty, data) in arrays {
+            let _ = writeln!(
+                src,
+                "static {name}_{k}: [{ty}; {}] = [{}];",
+                data.len(),
+                join(data.iter().map(|p| format!("{p:?}")).collect())
+            );
+        }
         let _ = writeln!(
             src,
             "static TRIANGLES_{k}: [[u16; 3]; {}] = [{}];",
@@ -95,25 +154,38 @@ fn main() {
         let [ka, kd, ks, n] = s.coefficients;
         let _ = writeln!(
             list,
-            "    SceneData {{ name: {name:?}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, triangles: &TRIANGLES_{k}, \
-             edge_map: &EDGE_MAP_{k}, edges: {}, eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {}, light: {}, \
-             coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
-            m.edges, v3(c.eye), v3(c.target), v3(c.up), f(c.fov_y), f(c.near), f(c.far), v3(s.light),
-            f(ka), f(kd), f(ks), f(n), s.colour, s.model == ReflectionModel::Blinn
+            "    SceneData {{ name: {:?}, width: {}, height: {}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, \
+             triangles: &TRIANGLES_{k}, edge_map: &EDGE_MAP_{k}, edges: {}, centre: {}, half: {}, eye: {}, target: {}, \
+             up: {}, fov_y: {}, near: {}, far: {}, light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
+            shot.scene,
+            shot.size.0,
+            shot.size.1,
+            m.edges,
+            v3(m.packing.centre),
+            v3(m.packing.half),
+            v3(c.eye),
+            v3(c.target),
+            v3(c.up),
+            f(c.fov_y),
+            f(c.near),
+            f(c.far),
+            v3(s.light),
+            f(ka),
+            f(kd),
+            f(ks),
+            f(n),
+            s.colour,
+            s.model == ReflectionModel::Blinn
         );
     }
-    let _ = writeln!(
-        src,
-        "pub static SCENES: [SceneData; {}] = [\n{list}];",
-        b.scenes.len()
-    );
-    let _ = writeln!(
-        src,
-        "pub const WIDTH: u32 = {};\npub const HEIGHT: u32 = {};",
-        b.size.0, b.size.1
-    );
+    let _ = writeln!(src, "pub static SCENES: [SceneData; {}] = [\n{list}];", b.shots.len());
+    let _ = writeln!(src, "pub const MAX_WIDTH: u32 = {max_w};\npub const MAX_HEIGHT: u32 = {max_h};");
     let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {};", b.strip_rows);
+    let _ = writeln!(src, "pub const ACTIVE: usize = {};", b.active);
     let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);
-    let _ = writeln!(src, "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};");
+    let _ = writeln!(
+        src,
+        "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};"
+    );
     std::fs::write(out.join("scenes.rs"), src).expect("write scenes.rs");
 }

@@ -56,6 +56,16 @@ pub struct VertexNode {
     lit: u8,
 }
 
+impl VertexNode {
+    /// A node not projected yet (for static storage).
+    pub const EMPTY: VertexNode = VertexNode {
+        projected: None,
+        normal: Vec3q::ZERO,
+        intensity: Intensity::ZERO,
+        lit: 0,
+    };
+}
+
 /// A midpoint intensity not lit yet in this render: lighting is never
 /// negative.
 const UNLIT: Intensity = Intensity::from_bits(i32::MIN);

@@ -34,6 +34,31 @@ pub struct FrameLine {
     pub pixels: u64,
     /// Triangle setups.
     pub setups: u64,
+    /// Setups repeated because the active list was full.
+    pub resetups: u64,
+    /// Active list slots.
+    pub active: u64,
+    /// Ticks per phase, in [`Phase::ALL`] order (projection is `prepare`).
+    pub phases: [u64; 5],
+}
+
+impl FrameLine {
+    /// The whole frame's ticks: `prepare` and `draw_frame`.
+    #[must_use]
+    pub const fn frame_ticks(&self) -> u64 {
+        self.prepare_ticks + self.draw_ticks
+    }
+}
+
+/// One `part` line: one function timed alone, `reps` calls.
+#[derive(Debug, Clone)]
+pub struct PartLine {
+    /// What was timed.
+    pub name: String,
+    /// Calls.
+    pub reps: u64,
+    /// Ticks spent.
+    pub ticks: u64,
 }
 
 /// One `span` line: a span method alone, `reps` spans of `n` pixels.
@@ -58,6 +83,10 @@ pub struct Log {
     pub frames: Vec<FrameLine>,
     /// The span measurements.
     pub spans: Vec<SpanLine>,
+    /// The parts timed alone.
+    pub parts: Vec<PartLine>,
+    /// Bytes of stack the firmware never touched, when it says.
+    pub stack_free: Option<u64>,
 }
 
 fn fields(line: &str) -> HashMap<&str, &str> {
@@ -74,6 +103,8 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
     let mut ipt = None;
     let mut frames = Vec::new();
     let mut spans = Vec::new();
+    let mut parts = Vec::new();
+    let mut stack_free = None;
     let mut done = false;
     for (n, line) in text.lines().enumerate() {
         let at = |what: &str| format!("{name}:{}: {what}", n + 1);
@@ -99,7 +130,24 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                 draw_ticks: num("draw_ticks")?,
                 pixels: num("pixels")?,
                 setups: num("setups")?,
+                resetups: num("resetups")?,
+                active: num("active")?,
+                phases: [
+                    num("projection_ticks")?,
+                    num("lighting_ticks")?,
+                    num("setup_ticks")?,
+                    num("spans_ticks")?,
+                    num("output_ticks")?,
+                ],
             });
+        } else if line.starts_with("part ") {
+            parts.push(PartLine {
+                name: get("name")?.to_string(),
+                reps: num("reps")?,
+                ticks: num("ticks")?,
+            });
+        } else if line.starts_with("stack ") {
+            stack_free = Some(num("never-used")?);
         } else if line.starts_with("span ") {
             spans.push(SpanLine {
                 method: get("method")?.to_string(),
@@ -124,6 +172,8 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
         instructions_per_tick,
         frames,
         spans,
+        parts,
+        stack_free,
     })
 }
 
@@ -160,32 +210,37 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     Ok(target.hash)
 }
 
-/// Checks every frame; returns the table and the number of mismatches.
+/// Checks every frame; returns the tables and the number of mismatches.
 ///
 /// # Errors
 /// As [`host_hash`].
 pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
+    let insns = |t: u64| t as f64 * log.instructions_per_tick;
     let mut out = format!(
         "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
-         {:<12} {:<13} {:>9} {:>10} {:>11} {:>9} {:>9} {:>8} {:>7}  hash\n",
+         whole frames (prepare + draw), instructions per shaded pixel, and per phase\n\
+         {:<12} {:<13} {:>8} {:>7} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
         log.instructions_per_tick,
         "scene",
         "mode",
         "size",
-        "prepare",
-        "draw",
+        "rows",
+        "frame",
         "per px",
-        "per tri",
         "/gour.",
-        "/flat"
+        "project",
+        "light",
+        "setup",
+        "spans",
+        "output",
+        "setups"
     );
     let mut mismatches = 0;
-    let insns = |t: u64| t as f64 * log.instructions_per_tick;
     let find = |f: &FrameLine, mode: &str| {
         log.frames
             .iter()
-            .find(|g| g.scene == f.scene && g.mode == mode)
-            .map(|g| insns(g.draw_ticks))
+            .find(|g| g.scene == f.scene && g.size == f.size && g.mode == mode)
+            .map(|g| insns(g.frame_ticks()))
     };
     for f in &log.frames {
         let host = host_hash(f)?;
@@ -193,20 +248,30 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         if !ok {
             mismatches += 1;
         }
-        let draw = insns(f.draw_ticks);
-        let ratio = |m: &str| find(f, m).map_or("-".to_string(), |b| format!("{:.2}", draw / b));
+        let frame = insns(f.frame_ticks());
+        let px = f.pixels.max(1) as f64;
+        let ratio = |m: &str| find(f, m).map_or("-".to_string(), |b| format!("{:.2}", frame / b));
+        let per = |t: u64| format!("{:.1}", insns(t) / px);
         let _ = writeln!(
             out,
-            "{:<12} {:<13} {:>9} {:>10.0} {:>11.0} {:>9.1} {:>9.0} {:>8} {:>7}  {}",
+            "{:<12} {:<13} {:>8} {:>7} {:>8.2}M {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
             f.scene,
             f.mode,
             format!("{}x{}", f.size.0, f.size.1),
-            insns(f.prepare_ticks),
-            draw,
-            draw / f.pixels.max(1) as f64,
-            draw / f.setups.max(1) as f64,
+            f.rows,
+            frame / 1e6,
+            frame / px,
             ratio("gouraud"),
-            ratio("flat"),
+            per(f.phases[0]),
+            per(f.phases[1]),
+            per(f.phases[2]),
+            per(f.phases[3]),
+            per(f.phases[4]),
+            if f.resetups > 0 {
+                format!("{}+{}", f.setups - f.resetups, f.resetups)
+            } else {
+                f.setups.to_string()
+            },
             if ok {
                 format!("{:08x} = host", f.hash)
             } else {
@@ -214,10 +279,19 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
             }
         );
     }
+    if !log.parts.is_empty() {
+        let _ = writeln!(out, "\n{machine}: parts timed alone, instructions per call");
+        for p in &log.parts {
+            let _ = writeln!(
+                out,
+                "  {:<34} {:>9.0}",
+                p.name,
+                insns(p.ticks) / p.reps.max(1) as f64
+            );
+        }
+    }
     if !log.spans.is_empty() {
-        let per_px = |s: &SpanLine| {
-            s.ticks as f64 * log.instructions_per_tick / (s.n * s.reps).max(1) as f64
-        };
+        let per_px = |s: &SpanLine| insns(s.ticks) / (s.n * s.reps).max(1) as f64;
         let base = |m: &str| log.spans.iter().find(|s| s.method == m).map(per_px);
         let _ = writeln!(
             out,
@@ -236,6 +310,9 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
                 ratio(base("flat-fill"))
             );
         }
+    }
+    if let Some(free) = log.stack_free {
+        let _ = writeln!(out, "\n{machine}: {free} bytes of stack never used");
     }
     Ok((out, mismatches))
 }

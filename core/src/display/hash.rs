@@ -1,6 +1,7 @@
-//! A `DrawTarget` that hashes what it is given (FNV-1a, 32 bit, over each
-//! pixel's raw storage, little-endian, in drawing order), so a render on an
-//! MCU and on the host can be compared bit for bit without a frame buffer.
+//! A `DrawTarget` that hashes what it is given (FNV-1a, 32 bit, taking each
+//! pixel's 16-bit raw storage as one unit, in drawing order), so a render
+//! on an MCU and on the host can be compared bit for bit without a frame
+//! buffer, at an exclusive-or and a multiply per pixel.
 
 use embedded_graphics::pixelcolor::{IntoStorage, Rgb565};
 use embedded_graphics::prelude::*;
@@ -36,10 +37,9 @@ impl HashTarget {
         }
     }
 
+    #[inline(always)]
     fn add(&mut self, c: Rgb565) {
-        for b in c.into_storage().to_le_bytes() {
-            self.hash = (self.hash ^ u32::from(b)).wrapping_mul(FNV_PRIME);
-        }
+        self.hash = (self.hash ^ u32::from(c.into_storage())).wrapping_mul(FNV_PRIME);
         self.pixels += 1;
     }
 }
@@ -83,19 +83,17 @@ mod tests {
     use embedded_graphics::pixelcolor::RgbColor;
 
     #[test]
-    fn fnv1a_of_known_bytes() {
-        // FNV-1a of the bytes 0x00 0xF8 (Rgb565::RED little-endian).
+    fn fnv1a_of_known_pixels() {
+        // FNV-1a of the one 16-bit unit 0xF800 (Rgb565::RED).
         let mut t = HashTarget::new(1, 1);
         t.fill_contiguous(
             &Rectangle::new(Point::zero(), Size::new(1, 1)),
             [Rgb565::RED],
         )
         .unwrap();
-        let mut h = FNV_OFFSET;
-        for b in [0x00u8, 0xF8] {
-            h = (h ^ u32::from(b)).wrapping_mul(FNV_PRIME);
-        }
+        let h = (FNV_OFFSET ^ 0xF800).wrapping_mul(FNV_PRIME);
         assert_eq!(t.hash, h);
+        assert_eq!(h, 0x04b4_351f);
         assert_eq!((t.pixels, t.fills), (1, 1));
     }
 }
