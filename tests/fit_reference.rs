@@ -33,7 +33,12 @@ fn term_sum(p: &[[f64; 2]; 3], n: &Nodes, q: [f64; 2]) -> f64 {
     let qss = 2.0 * i0 + 2.0 * i1 - 4.0 * i01;
     let qtt = 2.0 * i0 + 2.0 * i2 - 4.0 * i20;
     let qst = 4.0 * i0 + 4.0 * i12 - 4.0 * i01 - 4.0 * i20;
-    i0.abs() + qs.abs() * s + qt.abs() * t + qss.abs() * s * s + qtt.abs() * t * t + qst.abs() * s * t
+    i0.abs()
+        + qs.abs() * s
+        + qt.abs() * t
+        + qss.abs() * s * s
+        + qtt.abs() * t * t
+        + qst.abs() * s * t
 }
 
 proptest! {
@@ -41,9 +46,11 @@ proptest! {
 
     /// At every pixel centre of the bounding box, the quantised surface is
     /// within its bound of the f64 surface: each coefficient rounded to
-    /// half an ulp, 2^-17 LSB, times its monomial, plus the block-float
-    /// error, 2^-26 of the majorant of the terms at the pixel and at the
-    /// origin (core/src/quadric/fit.rs).
+    /// half an ulp, 2^-17 LSB, times its monomial (from corner 0 where the
+    /// numerators are exact, from the origin where they are block float),
+    /// the origin's D, E, F rounded once more, plus the
+    /// block-float error, 2^-26 of the majorant of the terms at the pixel
+    /// and at the origin (core/src/quadric/fit.rs).
     #[test]
     fn fit_matches_the_f64_quadric(
         xs in prop::array::uniform3(0i32..4096 * 256),
@@ -78,6 +85,16 @@ proptest! {
             Err(FitError::OutOfRange) => return Ok(()),
         };
         let p = tri.map(to_px);
+        let exact = [
+            tri[1].x - tri[0].x,
+            tri[1].y - tri[0].y,
+            tri[2].x - tri[0].x,
+            tri[2].y - tri[0].y,
+            tri[0].x - (origin.0 * 256 + 128),
+            tri[0].y - (origin.1 * 256 + 128),
+        ]
+        .iter()
+        .all(|d| d.abs() < 1 << 15);
         let w = tri.iter().map(|p| p.x >> 8).max().unwrap() - origin.0;
         let h = tri.iter().map(|p| p.y >> 8).max().unwrap() - origin.1;
         for (fu, fv) in samples {
@@ -94,9 +111,18 @@ proptest! {
             let (uf, vf) = (f64::from(u), f64::from(v));
             let origin_centre = [f64::from(origin.0) + 0.5, f64::from(origin.1) + 0.5];
             let terms = term_sum(&p, &n, centre) + term_sum(&p, &n, origin_centre);
-            let bound = ((uf * uf + vf * vf + uf * vf + uf + vf + 1.0) * 0.5
-                + terms * 2f64.powi(-26))
-                / 65536.0;
+            // Half an ulp of each coefficient times its monomial: exact
+            // numerators (every edge and corner 0's offset under 2^15 grid
+            // units) round in corner 0's frame, block-float ones at the
+            // origin. Half an ulp each for D, E and F moved to the origin;
+            // the block-float part.
+            let (du, dv) = if exact {
+                ((centre[0] - p[0][0]).abs(), (centre[1] - p[0][1]).abs())
+            } else {
+                (uf, vf)
+            };
+            let rounded = du * du + dv * dv + du * dv + du + dv;
+            let bound = ((rounded + uf + vf + 1.0) * 0.5 + terms * 2f64.powi(-26)) / 65536.0;
             // f64's own rounding on values that may reach 2^40 before cancelling.
             let slack = 1e-9 * (1.0 + truth.abs()) * (1.0 + uf * uf + vf * vf);
             prop_assert!((got - truth).abs() <= bound + slack,

@@ -28,15 +28,20 @@
 //!
 //! **Coefficient error.** Each of `A, B, C, D0, E0` is within `2^-28` of
 //! its own magnitude of the exact value (the numerator's normalisation,
-//! the reciprocal and the products, each within `2^-30`; exact numerators
-//! below 128 px, block-float ones above, whose error is relative to the
-//! sum of their terms), and the move to the origin adds `2^-28` of each
-//! term it sums. Rounded to Q16.16 that is half an ulp plus, for surfaces
-//! under a few hundred LSB, well under one raw step more: the Q16.16
-//! quantisation bound of `span::bounds` holds with one ulp per
-//! coefficient where it assumed half, and the wide coefficients of
-//! [`super::WideQuadric`] keep `2^-28` relative where they were exact to
-//! `2^-41` LSB. `tests/fit_reference.rs` checks the surface against f64.
+//! the reciprocal and the products, each within `2^-30`). Below 128 px
+//! (every edge and corner 0's offset under [`EXACT_EXTENT`]) the
+//! numerators are exact, the five are rounded to Q16.16 in corner 0's
+//! frame and moved to the origin exactly, so only `D`, `E`, `F` round
+//! again: the surface is the corner-frame one to half an ulp per
+//! coefficient times its monomial from corner 0, plus half an ulp per
+//! origin term of `D`, `E`, `F`. Above, numerators and the move are block
+//! floating point, within `2^-28` of the sum of their terms, rounded once
+//! at the origin. For surfaces under a few hundred LSB that is well under
+//! one raw step more than the half-ulp quantisation `span::bounds`
+//! assumes per coefficient: it holds with one ulp per coefficient, and the
+//! wide coefficients of [`super::WideQuadric`] keep `2^-28` relative where
+//! they were exact to `2^-41` LSB. `tests/fit_reference.rs` checks the
+//! surface against f64 with exactly these bounds.
 
 use super::frame::{FitFrame, EXACT_EXTENT};
 use super::plane::Plane;
@@ -138,8 +143,9 @@ impl Local {
     }
 }
 
-/// `A, B, C, D0, E0` in corner 0's frame, raw units per pixel power.
-fn corner_coefficients<N: Numerator>(f: &FitFrame, q: &Local) -> [Scaled; 5] {
+/// The numerators of `A, B, C, D0, E0` in corner 0's frame (the module
+/// docs): `A = n_a 2^2g / det^2` and so on, `D0 = n_d 2^g / det`.
+fn numerators<N: Numerator>(f: &FitFrame, q: &Local) -> [N; 5] {
     let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
     let n_a = N::prod3(q.ss, e2y, e2y)
         .plus(N::prod3(q.tt, e1y, e1y))
@@ -153,14 +159,49 @@ fn corner_coefficients<N: Numerator>(f: &FitFrame, q: &Local) -> [Scaled; 5] {
         .minus(N::prod3(2 * q.tt, e1x, e1y));
     let n_d = N::prod(q.s, e2y).minus(N::prod(q.t, e1y));
     let n_e = N::prod(q.t, e1x).minus(N::prod(q.s, e2x));
+    [n_a, n_b, n_c, n_d, n_e]
+}
+
+/// The powers of 2^g and of `det` each numerator is scaled by.
+const SCALES: [(i32, u32); 5] = [(2, 2), (2, 2), (2, 2), (1, 1), (1, 1)];
+
+/// `A, B, C, D0, E0` in corner 0's frame, raw units per pixel power.
+fn corner_coefficients<N: Numerator>(f: &FitFrame, q: &Local) -> [Scaled; 5] {
     let g = f.bits as i32;
-    [
-        f.over_det(n_a.scaled(), 2 * g, 2),
-        f.over_det(n_b.scaled(), 2 * g, 2),
-        f.over_det(n_c.scaled(), 2 * g, 2),
-        f.over_det(n_d.scaled(), g, 1),
-        f.over_det(n_e.scaled(), g, 1),
-    ]
+    let n = numerators::<N>(f, q);
+    core::array::from_fn(|k| f.over_det(n[k].scaled(), SCALES[k].0 * g, SCALES[k].1))
+}
+
+/// The Q16.16 fit of a triangle under [`EXACT_EXTENT`]: the coefficients in
+/// corner 0's frame from exact numerators and one division each by the
+/// frame's reciprocal, rounded, then moved to the origin exactly (every
+/// product under 2^62) and rounded once more. `None` when a coefficient
+/// leaves Q16.16.
+fn exact_fit(f: &FitFrame, q: &Local) -> Option<Quadric> {
+    let g = f.bits as i32;
+    let n = numerators::<i64>(f, q);
+    let q32 = |v: Option<i64>| v.and_then(|v| i32::try_from(v).ok());
+    let c: [Option<i32>; 5] =
+        core::array::from_fn(|k| q32(f.divide(n[k], SCALES[k].0 * g, SCALES[k].1)));
+    let [a, b, c, d0, e0] = [c[0]?, c[1]?, c[2]?, c[3]?, c[4]?];
+    // Corner 0 lies at p0 / 2^g px from the origin; |p0| < 2^15.
+    let [px, py] = f.p0;
+    let round = |x: i64, s: i32| (x + (1 << (s - 1))) >> s;
+    let d = i64::from(d0) - round(2 * mul_full(a, px) + mul_full(c, py), g);
+    let e = i64::from(e0) - round(2 * mul_full(b, py) + mul_full(c, px), g);
+    let quad = i64::prod3(a, px, px)
+        .checked_add(i64::prod3(b, py, py))?
+        .checked_add(i64::prod3(c, px, py))?;
+    let lin = (mul_full(d0, px) + mul_full(e0, py)) << g;
+    let fc = i64::from(q.i0) + round(quad.checked_sub(lin)?, 2 * g);
+    Some(Quadric {
+        a,
+        b,
+        c,
+        d: q32(Some(d))?,
+        e: q32(Some(e))?,
+        f: q32(Some(fc))?,
+    })
 }
 
 /// The six coefficients local to the origin, block floating point.
@@ -209,6 +250,9 @@ impl Quadric {
     /// # Errors
     /// As [`Quadric::fit`].
     pub fn fit_in(frame: &FitFrame, nodes: &Nodes) -> Result<Quadric, FitError> {
+        if frame.exact {
+            return exact_fit(frame, &Local::of(nodes)?).ok_or(FitError::OutOfRange);
+        }
         let c = origin_coefficients(frame, nodes)?;
         let q16 = |x: Scaled| {
             x.to_i64(0)

@@ -14,12 +14,13 @@
 //!
 //! Each coefficient in corner 0's frame is then within `2^-28` of its own
 //! magnitude plus half an ulp of the exact one (normalising the numerator,
-//! the reciprocal and one or two products, each within `2^-30`). Moving the
-//! surface to the local origin pixel is exact rational arithmetic on those
-//! coefficients, rounded once more; see [`super::fit`].
+//! the reciprocal and one or two products, each within `2^-30`).
+//! [`FitFrame::divide`] gives such a coefficient as an integer;
+//! [`FitFrame::over_det`] in block floating point. Moving a surface to the
+//! local origin pixel is done in [`super::fit`] and [`super::plane`].
 
 use super::surface::FitError;
-use crate::num::{mul_full, reciprocal, Scaled};
+use crate::num::{mul_full, mul_full_u, reciprocal, Scaled};
 use crate::point::GridTriangle;
 
 /// Largest edge or corner offset, in grid units, for which every fit
@@ -38,8 +39,15 @@ pub struct FitFrame {
     pub(super) p0: [i32; 2],
     /// Grid units per pixel, as a power of two.
     pub(super) bits: u32,
-    /// `1 / det`, signed.
+    /// `1 / det`, signed, in block floating point.
     pub(super) inverse: Scaled,
+    /// `1 / |det| = inverse_mantissa 2^-inverse_shift`, mantissa in
+    /// `[2^31, 2^32)`.
+    inverse_mantissa: u32,
+    /// See `inverse_mantissa`.
+    inverse_shift: i32,
+    /// `det < 0`.
+    negative: bool,
     /// Every edge and corner offset under [`EXACT_EXTENT`].
     pub(super) exact: bool,
     /// The origin pixel.
@@ -77,10 +85,11 @@ impl FitFrame {
         let top = ((magnitude << lz) >> 32) as u32;
         let r = reciprocal(top).ok_or(FitError::ZeroArea)?;
         // 1/|det| = 1 / (top 2^(32 - lz)) = mantissa 2^-(shift + 32 - lz).
+        let inverse_shift = r.shift as i32 + 32 - lz as i32;
         let m = (r.mantissa >> 1) as i32;
         let inverse = Scaled {
             mantissa: if det < 0 { -m } else { m },
-            exponent: 1 - (r.shift as i32 + 32 - lz as i32),
+            exponent: 1 - inverse_shift,
         };
         let exact = [e1[0], e1[1], e2[0], e2[1], p0[0], p0[1]]
             .iter()
@@ -91,6 +100,9 @@ impl FitFrame {
             p0,
             bits,
             inverse,
+            inverse_mantissa: r.mantissa,
+            inverse_shift,
+            negative: det < 0,
             exact,
             origin,
         })
@@ -102,6 +114,23 @@ impl FitFrame {
         self.origin
     }
 
+    /// `round(n 2^k / det^power)`, `power` 1 or 2, half away from zero:
+    /// `n`'s top 32 bits times the reciprocal's mantissa (once more for
+    /// `det^2`), one shift. `None` when it leaves `i64`.
+    pub(super) fn divide(&self, n: i64, k: i32, power: u32) -> Option<i64> {
+        let (nm, ne) = top32(n);
+        let mut p = mul_full_u(nm, self.inverse_mantissa);
+        let mut e = ne + k - self.inverse_shift;
+        if power == 2 {
+            let (pm, pe) = top32_u(p);
+            p = mul_full_u(pm, self.inverse_mantissa);
+            e += pe - self.inverse_shift;
+        }
+        let magnitude = shift_round(p, e)?;
+        let negative = (n < 0) != (self.negative && power == 1);
+        Some(if negative { -magnitude } else { magnitude })
+    }
+
     /// `n 2^k / det^power`, `power` 1 or 2, in block floating point.
     pub(super) fn over_det(&self, n: Scaled, k: i32, power: u32) -> Scaled {
         let once = (n * self.inverse).times_pow2(k);
@@ -110,5 +139,34 @@ impl FitFrame {
         } else {
             once
         }
+    }
+}
+
+/// `|x|` as a 32-bit mantissa and its power of two, truncated.
+fn top32(x: i64) -> (u32, i32) {
+    top32_u(x.unsigned_abs())
+}
+
+/// `x` as a 32-bit mantissa and its power of two, truncated (relative
+/// error under 2^-31).
+fn top32_u(x: u64) -> (u32, i32) {
+    let lz = x.leading_zeros() as i32;
+    if lz >= 32 {
+        (x as u32, 0)
+    } else {
+        ((x >> (32 - lz)) as u32, 32 - lz)
+    }
+}
+
+/// `round(p 2^e)` half up, as `i64`; `None` when it does not fit.
+fn shift_round(p: u64, e: i32) -> Option<i64> {
+    if e >= 0 {
+        let v = p.checked_shl(e as u32).filter(|v| v >> e == p)?;
+        i64::try_from(v).ok()
+    } else if e > -64 {
+        let s = (-e) as u32;
+        i64::try_from((p >> s) + ((p >> (s - 1)) & 1)).ok()
+    } else {
+        Some(0)
     }
 }

@@ -11,7 +11,7 @@
 
 use super::frame::FitFrame;
 use super::surface::FitError;
-use crate::num::{mul_full, Scaled};
+use crate::num::mul_full;
 use crate::point::GridTriangle;
 
 /// Largest value magnitude a plane fit accepts (exclusive).
@@ -59,8 +59,7 @@ impl Plane {
         let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
         let g = f.bits as i32;
         let rate = |n: i64| {
-            f.over_det(Scaled::from_i64(n), g, 1)
-                .to_i64(0)
+            f.divide(n, g, 1)
                 .and_then(|v| i32::try_from(v).ok())
                 .ok_or(FitError::OutOfRange)
         };
