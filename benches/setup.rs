@@ -8,7 +8,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use quadshade::mode::Surface;
 use quadshade::raster::Cull;
 use quadshade::scene::TriangleNodes;
-use quadshade::shade::ShadedTriangle;
+use quadshade::shade::{ShadedTriangle, Window};
 use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use std::hint::black_box;
 
@@ -47,6 +47,11 @@ fn setup(c: &mut Criterion) {
     };
     let mid: [Intensity; 3] =
         [0, 1, 2].map(|k| l.midpoint_intensity(normal[k], normal[(k + 1) % 3]));
+    let window = Window {
+        size: (240, 240),
+        cull: Cull::None,
+        rows: (0, 239),
+    };
     for (name, mode) in [
         ("flat", Surface::Flat),
         ("gouraud", Surface::Gouraud),
@@ -54,9 +59,7 @@ fn setup(c: &mut Criterion) {
         ("quadric", Surface::Quadric(SpanMethod::ForwardDifference)),
     ] {
         group.bench_function(format!("shaded-triangle/{name}"), |b| {
-            b.iter(|| {
-                ShadedTriangle::new(black_box(&nodes), || mid, &l, mode, (240, 240), Cull::None)
-            })
+            b.iter(|| ShadedTriangle::new(black_box(&nodes), || mid, &l, mode, window))
         });
     }
     group.finish();

@@ -9,9 +9,9 @@ mod common;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use quadshade::light::Lighting;
 use quadshade::mode::Surface;
-use quadshade::raster::Cull;
+use quadshade::raster::{Cull, Setup};
 use quadshade::scene::TriangleNodes;
-use quadshade::shade::ShadedTriangle;
+use quadshade::shade::{ShadedTriangle, Window};
 use quadshade::span::{fill_linear, MAX_K};
 use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use quadshade_harness::baseline::phong_f32_span;
@@ -48,15 +48,15 @@ fn spans(c: &mut Criterion) {
     )
     .unwrap();
     let plane = Quadric::fit_linear(&nodes.position.into(), (0, 0), &nodes.vertex).unwrap();
-    let phong = ShadedTriangle::new(
-        &nodes,
-        || mid,
-        &lighting,
-        Surface::Phong,
-        (512, 512),
-        Cull::None,
-    )
-    .unwrap();
+    let raster = Setup::new(&nodes.position.into(), 512, 512, Cull::None).unwrap();
+    let phong_at = |row: i32| {
+        let window = Window {
+            size: (512, 512),
+            cull: Cull::None,
+            rows: (row, row),
+        };
+        ShadedTriangle::new(&nodes, || mid, &lighting, Surface::Phong, window).unwrap()
+    };
     let mut methods = SpanMethod::FIXED.to_vec();
     for k in [2u8, 4, 6, MAX_K as u8] {
         methods.push(SpanMethod::Segments { k });
@@ -82,17 +82,11 @@ fn spans(c: &mut Criterion) {
         // The row of the big triangle whose covered run is nearest n pixels;
         // its own length is the throughput.
         let (row, len) = (0..300)
-            .filter_map(|y| {
-                phong
-                    .raster
-                    .row_span(y)
-                    .map(|(a, b)| (y, (b - a + 1) as usize))
-            })
+            .filter_map(|y| raster.row_span(y).map(|(a, b)| (y, (b - a + 1) as usize)))
             .min_by_key(|&(_, l)| l.abs_diff(n))
             .unwrap();
         group.throughput(Throughput::Elements(len as u64));
-        let mut at_row = phong;
-        at_row.seek(row);
+        let at_row = phong_at(row);
         group.bench_with_input(BenchmarkId::new("phong-fixed", n), &n, |b, _| {
             b.iter(|| black_box(&at_row).shade_row(&lighting, &mut out));
         });

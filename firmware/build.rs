@@ -113,6 +113,9 @@ fn main() {
     std::fs::write(out.join("memory.x"), b.memory).expect("write memory.x");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-env-changed=QUADSHADE_PROFILE");
+    // `scene:mode`: one frame alone, for scripts/profile-firmware.
+    let profile = std::env::var("QUADSHADE_PROFILE").ok();
 
     let mut src = String::new();
     let (mut max_v, mut max_e, mut max_t, mut max_w, mut max_h) = (0, 0, 0, 0, 0);
@@ -178,8 +181,22 @@ fn main() {
             s.model == ReflectionModel::Blinn
         );
     }
-    let _ = writeln!(src, "pub static SCENES: [SceneData; {}] = [\n{list}];", b.shots.len());
-    let _ = writeln!(src, "pub const MAX_WIDTH: u32 = {max_w};\npub const MAX_HEIGHT: u32 = {max_h};");
+    let _ = writeln!(
+        src,
+        "pub static SCENES: [SceneData; {}] = [\n{list}];",
+        b.shots.len()
+    );
+    let _ = match profile.as_deref().and_then(|p| p.split_once(':')) {
+        Some((scene, mode)) => writeln!(
+            src,
+            "pub const PROFILE: Option<(&str, &str)> = Some(({scene:?}, {mode:?}));"
+        ),
+        None => writeln!(src, "pub const PROFILE: Option<(&str, &str)> = None;"),
+    };
+    let _ = writeln!(
+        src,
+        "pub const MAX_WIDTH: u32 = {max_w};\npub const MAX_HEIGHT: u32 = {max_h};"
+    );
     let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {};", b.strip_rows);
     let _ = writeln!(src, "pub const ACTIVE: usize = {};", b.active);
     let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);

@@ -21,7 +21,7 @@ use crate::light::Lighting;
 use crate::mode::Surface;
 use crate::point::GridTriangle;
 use crate::quadric::{FitFrame, Nodes, Plane, Quadric, WideQuadric};
-use crate::raster::{Cull, EdgeWalker, Reject, Setup};
+use crate::raster::{cull, Cull, Reject, Setup, Walker};
 use crate::scene::TriangleNodes;
 use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
@@ -112,13 +112,25 @@ impl DepthPlane {
     }
 }
 
+/// Where a triangle is drawn: the target size, culling, and the rows the
+/// current strip covers.
+#[derive(Clone, Copy, Debug)]
+pub struct Window {
+    /// Target width and height.
+    pub size: (u32, u32),
+    /// Back-face culling of the whole triangle.
+    pub cull: Cull,
+    /// First and last row of the strip: a triangle is set up at its first
+    /// row or the strip's first, whichever is lower.
+    pub rows: (i32, i32),
+}
+
 /// One triangle ready to shade rows, top to bottom.
 #[derive(Clone, Copy, Debug)]
 pub struct ShadedTriangle {
-    /// The raster setup.
-    pub raster: Setup,
     /// The edges at the current row.
-    walker: EdgeWalker,
+    walker: Walker,
+    /// The first candidate pixel: local coordinates count from it.
     origin: (i32, i32),
     depth: DepthPlane,
     fill: Fill,
@@ -247,9 +259,9 @@ fn build_fill(
 }
 
 impl ShadedTriangle {
-    /// Sets up one whole triangle with `surface`, at its first row.
-    /// `midpoints` is asked only by quadrics, so the others never light
-    /// one.
+    /// Sets up one whole triangle with `surface`, at its first row in
+    /// `window`. `midpoints` is asked only by quadrics, so the others never
+    /// light one.
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
@@ -258,11 +270,14 @@ impl ShadedTriangle {
         midpoints: impl FnOnce() -> [Intensity; 3],
         lighting: &Lighting,
         surface: Surface,
-        size: (u32, u32),
-        cull: Cull,
+        window: Window,
     ) -> Result<ShadedTriangle, Reject> {
         let corners = Corners::of(nodes);
-        let raster = Setup::new(&corners.position, size.0, size.1, cull)?;
+        let (w, h) = window.size;
+        let raster = Setup::of(
+            &corners.position,
+            cull(&corners.position, w, h, window.cull)?,
+        );
         let origin = (raster.x_first, raster.y_first);
         // One frame, one reciprocal: the depth plane and the surface share it.
         let frame = FitFrame::new(&corners.position, origin);
@@ -272,8 +287,7 @@ impl ShadedTriangle {
         };
         let (fill, fallback) = build_fill(&corners, midpoints, surface, (&raster, frame), lighting);
         Ok(ShadedTriangle {
-            walker: raster.walker_at(raster.y_first),
-            raster,
+            walker: raster.walker_at(window.rows.0),
             origin,
             depth,
             fill,
@@ -282,9 +296,9 @@ impl ShadedTriangle {
     }
 
     /// Sets up one piece of a triangle (corners on any grid) with
-    /// `surface` and the whole triangle's `depth`, at its first row.
-    /// Pieces are not culled: the whole triangle was, and its pieces share
-    /// its winding.
+    /// `surface` and the whole triangle's `depth`, at its first row in
+    /// `window`. Pieces are not culled: the whole triangle was, and its
+    /// pieces share its winding.
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
@@ -294,15 +308,18 @@ impl ShadedTriangle {
         surface: Surface,
         depth: DepthPlane,
         lighting: &Lighting,
-        size: (u32, u32),
+        window: Window,
     ) -> Result<ShadedTriangle, Reject> {
-        let raster = Setup::new(&corners.position, size.0, size.1, Cull::None)?;
+        let (w, h) = window.size;
+        let raster = Setup::of(
+            &corners.position,
+            cull(&corners.position, w, h, Cull::None)?,
+        );
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
         let (fill, fallback) = build_fill(corners, midpoints, surface, (&raster, frame), lighting);
         Ok(ShadedTriangle {
-            walker: raster.walker_at(raster.y_first),
-            raster,
+            walker: raster.walker_at(window.rows.0),
             origin,
             depth,
             fill,
@@ -316,22 +333,28 @@ impl ShadedTriangle {
         self.walker.row()
     }
 
-    /// Moves to row `py` (exact, a division per edge): where a strip
-    /// starts below the triangle's first row.
-    pub fn seek(&mut self, py: i32) {
-        self.walker = self.raster.walker_at(py);
+    /// The triangle's last row.
+    #[must_use]
+    pub const fn last_row(&self) -> i32 {
+        self.walker.y_last()
+    }
+
+    /// Whether every row is shaded.
+    #[must_use]
+    pub const fn is_done(&self) -> bool {
+        self.walker.is_done()
     }
 
     /// Moves to the next row (adds and compares only).
     #[inline]
     pub fn advance(&mut self) {
-        self.raster.advance(&mut self.walker);
+        self.walker.advance();
     }
 
     /// Shades the current row into `out[..len]`; `None` when it is empty.
     /// `out` must hold the target's width.
     pub fn shade_row(&self, lighting: &Lighting, out: &mut [Intensity]) -> Option<Row> {
-        let (x0, x1) = self.raster.span(&self.walker)?;
+        let (x0, x1) = self.walker.span()?;
         let py = self.walker.row();
         let len = (x1 - x0 + 1) as usize;
         let out = out.get_mut(..len)?;

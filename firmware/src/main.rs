@@ -221,7 +221,7 @@ fn parts() {
     use quadshade::quadric::{FitFrame, Plane};
     use quadshade::raster::{self, Setup};
     use quadshade::scene::TriangleNodes;
-    use quadshade::shade::ShadedTriangle;
+    use quadshade::shade::{ShadedTriangle, Window};
     use quadshade::vector::{Vec3q, VEC_ONE};
     use quadshade::{GridTriangle, Nodes, Quadric, SubpixelPoint};
     const REPS: u32 = 100;
@@ -236,25 +236,51 @@ fn parts() {
         midpoint: [lsb(150), lsb(230), lsb(110)],
     };
     let material = Material::new(0.1, 0.6, 0.3, 40.0, [255; 3]).expect("valid");
-    let lighting =
-        Lighting::new(Vec3q([VEC_ONE / 3, VEC_ONE / 2, VEC_ONE]), ReflectionModel::Blinn, material).expect("light");
+    let lighting = Lighting::new(
+        Vec3q([VEC_ONE / 3, VEC_ONE / 2, VEC_ONE]),
+        ReflectionModel::Blinn,
+        material,
+    )
+    .expect("light");
     let normal = Vec3q([VEC_ONE / 5, -VEC_ONE / 7, VEC_ONE / 2]);
     let unit = normal.normalised().expect("nonzero");
-    part("raster::cull", REPS, || raster::cull(black_box(&tri), 240, 240, Cull::None));
-    part("Setup::new", REPS, || Setup::new(black_box(&tri), 240, 240, Cull::None));
-    part("FitFrame::new", REPS, || FitFrame::new(black_box(&tri), (10, 10)));
+    part("raster::cull", REPS, || {
+        raster::cull(black_box(&tri), 240, 240, Cull::None)
+    });
+    part("Setup::new", REPS, || {
+        Setup::new(black_box(&tri), 240, 240, Cull::None)
+    });
+    part("FitFrame::new", REPS, || {
+        FitFrame::new(black_box(&tri), (10, 10))
+    });
     let frame = FitFrame::new(&tri, (10, 10)).expect("area");
-    part("Plane::fit_in", REPS, || Plane::fit_in(black_box(&frame), [1 << 20, 3 << 20, 2 << 20]));
-    part("Quadric::fit_in", REPS, || Quadric::fit_in(black_box(&frame), &nodes));
+    part("Plane::fit_in", REPS, || {
+        Plane::fit_in(black_box(&frame), [1 << 20, 3 << 20, 2 << 20])
+    });
+    part("Quadric::fit_in", REPS, || {
+        Quadric::fit_in(black_box(&frame), &nodes)
+    });
     part("Vec3q::normalised", REPS, || black_box(normal).normalised());
-    part("Lighting::intensity", REPS, || lighting.intensity(black_box(unit)));
+    part("Lighting::intensity", REPS, || {
+        lighting.intensity(black_box(unit))
+    });
     let t = TriangleNodes {
         position: tri.corners,
         depth: [100 << 15, 200 << 15, 150 << 15],
         normal: [unit; 3],
         vertex: nodes.vertex,
     };
-    for surface in [Surface::Flat, Surface::Gouraud, Surface::Quadric(SpanMethod::ForwardDifference), Surface::Phong] {
+    let window = |first: i32| Window {
+        size: (240, 240),
+        cull: Cull::None,
+        rows: (first, 239),
+    };
+    for surface in [
+        Surface::Flat,
+        Surface::Gouraud,
+        Surface::Quadric(SpanMethod::ForwardDifference),
+        Surface::Phong,
+    ] {
         let name = match surface {
             Surface::Flat => "ShadedTriangle::new/flat",
             Surface::Gouraud => "ShadedTriangle::new/gouraud",
@@ -262,19 +288,32 @@ fn parts() {
             Surface::Quadric(_) => "ShadedTriangle::new/forward-diff",
         };
         part(name, REPS, || {
-            ShadedTriangle::new(black_box(&t), || nodes.midpoint, &lighting, surface, (240, 240), Cull::None)
+            ShadedTriangle::new(
+                black_box(&t),
+                || nodes.midpoint,
+                &lighting,
+                surface,
+                window(0),
+            )
         });
     }
-    let shaded = ShadedTriangle::new(&t, || nodes.midpoint, &lighting, Surface::Gouraud, (240, 240), Cull::None)
-        .expect("pixels");
+    let at = ShadedTriangle::new(
+        &t,
+        || nodes.midpoint,
+        &lighting,
+        Surface::Gouraud,
+        window(13),
+    )
+    .expect("pixels");
     let mut row = [Intensity::ZERO; 240];
-    let mut at = shaded;
-    at.seek(13);
-    part("shade_row/gouraud", REPS, || black_box(&at).shade_row(&lighting, &mut row).map(|r| r.len));
+    part("shade_row/gouraud", REPS, || {
+        black_box(&at).shade_row(&lighting, &mut row).map(|r| r.len)
+    });
+    // In place: past its last row a walker still steps (nothing reads it).
+    let mut walking = at;
     part("advance", REPS, || {
-        let mut a = black_box(at);
-        a.advance();
-        a.row()
+        black_box(&mut walking).advance();
+        walking.row()
     });
 }
 
@@ -352,10 +391,16 @@ fn main() -> ! {
     let t0 = now();
     spin(spins);
     let calibration = now() - t0;
-    hprintln!("calibration instructions={} ticks={}", 2 * spins, calibration);
+    hprintln!(
+        "calibration instructions={} ticks={}",
+        2 * spins,
+        calibration
+    );
 
-    spans();
-    parts();
+    if PROFILE.is_none() {
+        spans();
+        parts();
+    }
 
     // SAFETY: the only reference to STORAGE, taken once, before any frame.
     #[allow(unsafe_code)]
@@ -365,22 +410,44 @@ fn main() -> ! {
             centre: scene.centre,
             half: scene.half,
         };
-        let mesh = Mesh::new(scene.positions, scene.normals, scene.triangles, bounds).expect("valid mesh");
+        let mesh =
+            Mesh::new(scene.positions, scene.normals, scene.triangles, bounds).expect("valid mesh");
         let (w, h) = (scene.width, scene.height);
-        let camera = Camera::look_at(scene.eye, scene.target, scene.up, scene.fov_y, scene.near, scene.far, w, h);
+        let camera = Camera::look_at(
+            scene.eye,
+            scene.target,
+            scene.up,
+            scene.fov_y,
+            scene.near,
+            scene.far,
+            w,
+            h,
+        );
         let [ka, kd, ks, n] = scene.coefficients;
         let material = Material::new(ka, kd, ks, n, scene.colour).expect("valid material");
-        let model = if scene.blinn { ReflectionModel::Blinn } else { ReflectionModel::Phong };
+        let model = if scene.blinn {
+            ReflectionModel::Blinn
+        } else {
+            ReflectionModel::Phong
+        };
         let palette = quadshade::display::palette(scene.colour, Rgb565::BLACK);
         let nt = scene.triangles.len();
         for mode in MODES {
+            if PROFILE
+                .is_some_and(|(n, m)| n != scene.name || ShadingMode::parse(m).ok() != Some(mode))
+            {
+                continue;
+            }
             let t0 = now();
             let storage = FrameStorage {
                 vertices: &mut s.vertices[..scene.positions.len()],
-                edges: Some(EdgeCache { map: scene.edge_map, midpoints: &mut s.midpoints[..scene.edges] }),
+                edges: Some(EdgeCache {
+                    map: scene.edge_map,
+                    midpoints: &mut s.midpoints[..scene.edges],
+                }),
             };
-            let mut frame =
-                Frame::prepare(mesh, &camera, scene.light, model, material, storage).expect("valid frame");
+            let mut frame = Frame::prepare(mesh, &camera, scene.light, model, material, storage)
+                .expect("valid frame");
             let t1 = now();
             let mut target = HashTarget::new(w, h);
             let strip = (w * STRIP_ROWS) as usize;
@@ -395,10 +462,15 @@ fn main() -> ! {
                 active: &mut s.active,
                 plans: Some(&mut s.plans[..nt]),
             };
-            let style = Style { mode, cull: Cull::Back, palette: &palette };
+            let style = Style {
+                mode,
+                cull: Cull::Back,
+                palette: &palette,
+            };
             let mut phases = PhaseTicks::default();
-            let stats = draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
-                .expect("infallible target");
+            let stats =
+                draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
+                    .expect("infallible target");
             phases.stop();
             let t2 = now();
             let p = phases.ticks;

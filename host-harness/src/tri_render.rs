@@ -81,9 +81,8 @@ pub fn render(
         let Some((nodes, mid)) = core_nodes(t, &lighting) else {
             continue;
         };
-        let mut draw = |shaded: &ShadedTriangle, _| {
-            let mut s = *shaded;
-            while s.row() <= s.raster.y_last {
+        let mut draw = |s: &mut ShadedTriangle, _| {
+            while !s.is_done() {
                 let py = s.row();
                 if let Some(r) = s.shade_row(&lighting, &mut row) {
                     let base = (py as u32 * width) as usize + r.x as usize;

@@ -21,25 +21,14 @@ pub use choice::Choice;
 
 use crate::intensity::Intensity;
 use crate::light::Lighting;
-use crate::raster::{Cull, Reject, Setup};
+use crate::raster::{self, Reject};
 use crate::scene::TriangleNodes;
+pub use crate::shade::Window;
 use crate::shade::{Corners, DepthPlane, ShadedTriangle};
 use crate::vector::Vec3q;
 use estimate::{choose, Decision};
 use plan::Plan;
 use split::Piece;
-
-/// Where a triangle is drawn: the target size, culling, and the rows the
-/// current strip covers.
-#[derive(Clone, Copy, Debug)]
-pub struct Window {
-    /// Target width and height.
-    pub size: (u32, u32),
-    /// Back-face culling of the whole triangle.
-    pub cull: Cull,
-    /// First and last row of the strip.
-    pub rows: (i32, i32),
-}
 
 /// Shades one triangle adaptively within `budget`, handing every surface
 /// and its choice to `draw`: the whole triangle, or four pieces that
@@ -61,15 +50,17 @@ pub fn shade_triangle(
     midpoints: [Intensity; 3],
     lighting: &Lighting,
     budget: Intensity,
-    Window { size, cull, rows }: Window,
+    window: Window,
     kept: Option<&mut u8>,
-    draw: &mut dyn FnMut(&ShadedTriangle, Choice),
+    draw: &mut dyn FnMut(&mut ShadedTriangle, Choice),
 ) -> Result<bool, Reject> {
     // The whole triangle's setup decides culling and rejection, and its
     // depth plane serves every piece.
     let corners = Corners::of(nodes);
+    let rows = window.rows;
+    let (w, h) = window.size;
     let origin =
-        Setup::new(&corners.position, size.0, size.1, cull).map(|r| (r.x_first, r.y_first))?;
+        raster::cull(&corners.position, w, h, window.cull).map(|b| (b.x_first, b.y_first))?;
     let depth = DepthPlane::of_triangle(nodes, origin);
     let normal = &nodes.normal;
     let root = Piece::whole(&corners, midpoints);
@@ -87,7 +78,7 @@ pub fn shade_triangle(
     };
     match plan {
         Plan::Whole(c) => {
-            emit(&root, normal, c, depth, lighting, size, draw);
+            emit(&root, normal, c, depth, lighting, window, draw);
             Ok(false)
         }
         Plan::Split(choices) => {
@@ -108,7 +99,7 @@ pub fn shade_triangle(
                 if !fresh && c == Choice::Quadric {
                     kid.midpoint = root.child_midpoints(i, normal, lighting, None);
                 }
-                emit(kid, normal, c, depth, lighting, size, draw);
+                emit(kid, normal, c, depth, lighting, window, draw);
             }
             Ok(true)
         }
@@ -159,19 +150,19 @@ fn emit(
     choice: Choice,
     depth: DepthPlane,
     lighting: &Lighting,
-    size: (u32, u32),
-    draw: &mut dyn FnMut(&ShadedTriangle, Choice),
+    window: Window,
+    draw: &mut dyn FnMut(&mut ShadedTriangle, Choice),
 ) {
     let corners = piece.corners(normal);
-    let shaded = ShadedTriangle::piece(
+    let mut shaded = ShadedTriangle::piece(
         &corners,
         || piece.midpoint,
         choice.surface(),
         depth,
         lighting,
-        size,
+        window,
     );
-    if let Ok(s) = shaded {
-        draw(&s, choice);
+    if let Ok(s) = &mut shaded {
+        draw(s, choice);
     }
 }

@@ -10,21 +10,42 @@
 //! triangles sharing an edge see it with opposite directions, so exactly
 //! one of them owns a centre on it: no gap, no pixel twice.
 //!
-//! Along row `py`, `E = k(py) - step px` with `step = dy 2^bits`, so each
-//! edge bounds the row's columns by `floor(k / step)` (from the right,
-//! `step > 0`) or `ceil(k / step)` (from the left). Between rows `k` grows
-//! by `dx 2^bits`: an [`EdgeWalker`] keeps `k = q |step| + r` with
-//! `0 <= r < |step|` and steps `q` and `r` by the quotient and remainder
-//! of that growth, computed once per triangle, so a row costs adds and one
-//! compare per edge and is exactly the division it replaces. Everything is
-//! `i64`: coordinates within the guard band of ±32767 px on the finest
-//! grid need 27 bits, `k` 56. The span is cut to the target, so a triangle
-//! far outside costs nothing per pixel and nothing is ever written outside.
+//! Measured from the centre of the first candidate pixel, along local row
+//! `v`, `E = k(v) - step u` with `step = dy 2^bits` and `u` the local
+//! column, so each edge bounds the row's columns by `floor(k / step)` (from
+//! the right, `step > 0`) or `ceil(k / step)` (from the left). Between rows
+//! `k` grows by `dk = dx 2^bits`: a [`Walker`] keeps `k = q |step| + r`
+//! with `0 <= r < |step|` and steps `q` and `r` by the quotient and
+//! remainder of `dk`, computed once per triangle, so a row costs adds and
+//! one compare per edge and is exactly the division it replaces.
+//!
+//! **Widths.** Where the triangle spans less than [`NARROW_EXTENT`] grid
+//! units in x and in y (112 px on the base grid), every corner, and every
+//! pixel centre of its candidate rectangle and of the row after it, lies
+//! within 2^15 units of the first candidate centre, so every `dx`, `dy`
+//! and offset is under 2^15 and every `E` under `2 (2^15)^2 = 2^31`: the
+//! walk runs in `i32`, two 32-bit divisions per edge to set it up. Larger
+//! triangles (corners within the guard band need 27 bits on the finest
+//! grid, `k` up to 56) step `k` in `i64` and divide once per edge and row:
+//! their rows are long, and their walkers stay as small as narrow ones.
+//! The span is cut to the target, so a triangle far outside costs nothing
+//! per pixel and nothing is ever written outside.
 
-use crate::point::{Grid, GridTriangle};
+mod walker;
+
+pub use walker::Walker;
+
+use crate::num::mul_full;
+use crate::point::{Grid, GridTriangle, GUARD_BAND_PX};
+use walker::{Lane, Lanes};
 
 /// Largest target side accepted, in pixels (the span guard's domain).
 pub const MAX_TARGET: u32 = 8192;
+
+/// A triangle whose corners span fewer grid units than this in x and in
+/// y walks its edges in `i32`: with a pixel's reach of the finest grid
+/// ([`Grid::MAX_EXTRA_BITS`]) added, still under 2^15 (see the module docs).
+pub const NARROW_EXTENT: i32 = (1 << 15) - (1 << 12);
 
 /// Which triangles to drop by winding.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -46,63 +67,17 @@ pub enum Reject {
     BackFacing,
     /// No pixel centre of the target lies in its bounding box.
     Outside,
-}
-
-/// One edge's constants: `E = k(py) - step px`.
-#[derive(Clone, Copy, Debug)]
-struct Edge {
-    /// `dy 2^bits`: positive bounds a row from the right, negative from
-    /// the left, zero is horizontal.
-    step: i64,
-    /// `k` at the setup's first candidate row.
-    k_first: i64,
-    /// `k`'s growth per row, `dx 2^bits`.
-    dk: i64,
-    /// `floor(dk / |step|)` and the remainder (0 for a horizontal edge).
-    dq: i64,
-    /// See `dq`.
-    dr: i64,
-}
-
-/// A triangle ready to give its spans.
-#[derive(Clone, Copy, Debug)]
-pub struct Setup {
-    edges: [Edge; 3],
-    /// First candidate column, inside the target.
-    pub x_first: i32,
-    /// Last candidate column.
-    pub x_last: i32,
-    /// First candidate row, inside the target.
-    pub y_first: i32,
-    /// Last candidate row.
-    pub y_last: i32,
-    /// Twice the signed area in grid units squared (negative for a
-    /// triangle that appears counter-clockwise on screen).
-    pub area2: i64,
-}
-
-/// One edge at one row: `k = q |step| + r`, `0 <= r < |step|`; for a
-/// horizontal edge `q` is `k` itself.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-struct EdgeState {
-    q: i64,
-    r: i64,
-}
-
-/// The three edges of a [`Setup`] at one row, stepped row by row.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct EdgeWalker {
-    row: i32,
-    state: [EdgeState; 3],
+    /// A corner lies beyond the guard band ([`GUARD_BAND_PX`] pixels).
+    BeyondGuardBand,
 }
 
 /// First and last pixel whose centre lies in `[lo, hi]` units of `grid`:
 /// a ceiling and a floor division by one pixel, `2^bits` units, so
 /// arithmetic shifts.
-fn centre_range(lo: i32, hi: i32, grid: Grid) -> (i64, i64) {
-    let (bits, half) = (grid.bits(), grid.one() / 2);
-    let first = -((half - i64::from(lo)) >> bits);
-    let last = (i64::from(hi) - half) >> bits;
+fn centre_range(lo: i32, hi: i32, grid: Grid) -> (i32, i32) {
+    let (bits, half) = (grid.bits(), 1 << (grid.bits() - 1));
+    let first = -((half - lo) >> bits);
+    let last = (hi - half) >> bits;
     (first, last)
 }
 
@@ -125,12 +100,24 @@ pub struct Bounds {
 /// Culls `tri` for a `width x height` target: zero area, the back-face
 /// test and the bounding box against the target, no edge set up.
 ///
+/// Corners within the guard band ([`GUARD_BAND_PX`] on their grid, as
+/// snapping and projection give) have differences in `i32` and products
+/// in `i64`; a corner beyond it is refused.
+///
 /// # Errors
 /// [`Reject`] says why the triangle has no pixels.
 pub fn cull(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<Bounds, Reject> {
     let (v, grid) = (&tri.corners, tri.grid);
-    let p = v.map(|p| (i64::from(p.x), i64::from(p.y)));
-    let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
+    let band = GUARD_BAND_PX << grid.bits();
+    if v.iter()
+        .any(|p| p.x.unsigned_abs() > band as u32 || p.y.unsigned_abs() > band as u32)
+    {
+        return Err(Reject::BeyondGuardBand);
+    }
+    // Within the band differences are under 2^27: exact in i32.
+    let d = |a: i32, b: i32| b - a;
+    let area2 = mul_full(d(v[0].x, v[1].x), d(v[0].y, v[2].y))
+        - mul_full(d(v[0].y, v[1].y), d(v[0].x, v[2].x));
     if area2 == 0 {
         return Err(Reject::ZeroArea);
     }
@@ -140,8 +127,8 @@ pub fn cull(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<B
     let (xs, ys) = (v.map(|p| p.x), v.map(|p| p.y));
     let (x_first, x_last) = centre_range(min3(xs), max3(xs), grid);
     let (y_first, y_last) = centre_range(min3(ys), max3(ys), grid);
-    let w = i64::from(width.min(MAX_TARGET));
-    let h = i64::from(height.min(MAX_TARGET));
+    let w = width.min(MAX_TARGET) as i32;
+    let h = height.min(MAX_TARGET) as i32;
     let (x_first, x_last) = (x_first.max(0), x_last.min(w - 1));
     let (y_first, y_last) = (y_first.max(0), y_last.min(h - 1));
     if x_first > x_last || y_first > y_last {
@@ -149,11 +136,82 @@ pub fn cull(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<B
     }
     Ok(Bounds {
         area2,
-        x_first: x_first as i32,
-        x_last: x_last as i32,
-        y_first: y_first as i32,
-        y_last: y_last as i32,
+        x_first,
+        x_last,
+        y_first,
+        y_last,
     })
+}
+
+/// One edge's constants in the lane type: `E = k(v) - step u` at local
+/// row `v` and column `u`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Line<T> {
+    /// `dy 2^bits`: positive bounds a row from the right, negative from
+    /// the left, zero is horizontal.
+    step: T,
+    /// `k` at local row 0.
+    k0: T,
+    /// `k`'s growth per row, `dx 2^bits`.
+    dk: T,
+}
+
+/// The three edges in the narrowest lane that holds them.
+#[derive(Clone, Copy, Debug)]
+enum Lines {
+    Narrow([Line<i32>; 3]),
+    Wide([Line<i64>; 3]),
+}
+
+/// The three edge lines of `tri`, wound so the interior is positive,
+/// measured from the centre of pixel `(x0, y0)`, in lane `T`.
+fn lines<T: Lane>(tri: &GridTriangle, sign: i64, (x0, y0): (i32, i32)) -> [Line<T>; 3] {
+    let bits = tri.grid.bits();
+    let half = T::from_i64(1 << (bits - 1));
+    let origin = (
+        (T::from_i64(i64::from(x0)) << bits) + half,
+        (T::from_i64(i64::from(y0)) << bits) + half,
+    );
+    let p = tri.corners.map(|c| {
+        (
+            T::from_i64(i64::from(c.x)) - origin.0,
+            T::from_i64(i64::from(c.y)) - origin.1,
+        )
+    });
+    core::array::from_fn(|k| {
+        let (a, b) = (p[k], p[(k + 1) % 3]);
+        let (dx, dy) = if sign > 0 {
+            (b.0 - a.0, b.1 - a.1)
+        } else {
+            (a.0 - b.0, a.1 - b.1)
+        };
+        let zero = T::from_i64(0);
+        let top_left = (dy == zero && dx > zero) || dy < zero;
+        let bias = T::from_i64(if top_left { 0 } else { -1 });
+        // E(0, 0) = dx (0 - ay) - dy (0 - ax) + bias.
+        Line {
+            step: dy << bits,
+            k0: dy * a.0 - dx * a.1 + bias,
+            dk: dx << bits,
+        }
+    })
+}
+
+/// A triangle ready to give its spans.
+#[derive(Clone, Copy, Debug)]
+pub struct Setup {
+    lines: Lines,
+    /// First candidate column, inside the target.
+    pub x_first: i32,
+    /// Last candidate column.
+    pub x_last: i32,
+    /// First candidate row, inside the target.
+    pub y_first: i32,
+    /// Last candidate row.
+    pub y_last: i32,
+    /// Twice the signed area in grid units squared (negative for a
+    /// triangle that appears counter-clockwise on screen).
+    pub area2: i64,
 }
 
 impl Setup {
@@ -171,129 +229,58 @@ impl Setup {
         height: u32,
         cull_mode: Cull,
     ) -> Result<Setup, Reject> {
-        let Bounds {
-            area2,
-            x_first,
-            x_last,
-            y_first,
-            y_last,
-        } = cull(tri, width, height, cull_mode)?;
-        let (v, grid) = (&tri.corners, tri.grid);
-        let p = v.map(|p| (i64::from(p.x), i64::from(p.y)));
-        let (x_first, x_last, y_first, y_last) = (
-            i64::from(x_first),
-            i64::from(x_last),
-            i64::from(y_first),
-            i64::from(y_last),
-        );
-        let (bits, half) = (grid.bits(), grid.one() / 2);
-        let sign = area2.signum();
-        let yc = (y_first << bits) + half;
-        let edges = [0, 1, 2].map(|k| {
-            let (a, b) = (p[k], p[(k + 1) % 3]);
-            let (dx, dy) = (sign * (b.0 - a.0), sign * (b.1 - a.1));
-            let top_left = (dy == 0 && dx > 0) || dy < 0;
-            let bias = if top_left { 0 } else { -1 };
-            let step = dy << bits;
-            let dk = dx << bits;
-            // E(px, py) = dx (yc - ay) - dy (px 2^bits + half - ax) + bias.
-            let k_first = dx * (yc - a.1) - dy * (half - a.0) + bias;
-            let (dq, dr) = if step == 0 {
-                (0, 0)
-            } else {
-                let s = step.abs();
-                (dk.div_euclid(s), dk.rem_euclid(s))
-            };
-            Edge {
-                step,
-                k_first,
-                dk,
-                dq,
-                dr,
-            }
-        });
-        Ok(Setup {
-            edges,
-            x_first: x_first as i32,
-            x_last: x_last as i32,
-            y_first: y_first as i32,
-            y_last: y_last as i32,
-            area2,
-        })
+        Ok(Setup::of(tri, cull(tri, width, height, cull_mode)?))
     }
 
-    /// The edge walker at row `py` (any row; exact, one division per edge).
+    /// Sets up `tri`, already culled to `bounds`.
     #[must_use]
-    pub fn walker_at(&self, py: i32) -> EdgeWalker {
-        let rows = i64::from(py) - i64::from(self.y_first);
-        EdgeWalker {
-            row: py,
-            state: self.edges.map(|e| {
-                let k = e.k_first + e.dk * rows;
-                if e.step == 0 {
-                    EdgeState { q: k, r: 0 }
-                } else {
-                    let s = e.step.abs();
-                    EdgeState {
-                        q: k.div_euclid(s),
-                        r: k.rem_euclid(s),
-                    }
-                }
-            }),
-        }
-    }
-
-    /// The covered columns `first..=last` of the walker's row, or `None`.
-    #[must_use]
-    #[inline]
-    pub fn span(&self, w: &EdgeWalker) -> Option<(i32, i32)> {
-        if w.row < self.y_first || w.row > self.y_last {
-            return None;
-        }
-        let (mut lo, mut hi) = (i64::from(self.x_first), i64::from(self.x_last));
-        for (e, s) in self.edges.iter().zip(&w.state) {
-            match e.step.signum() {
-                0 if s.q < 0 => return None,
-                0 => {}
-                1 => hi = hi.min(s.q),
-                _ => lo = lo.max(-s.q),
-            }
-        }
-        (lo <= hi).then_some((lo as i32, hi as i32))
-    }
-
-    /// Moves the walker to the next row: adds and a compare per edge.
-    #[inline]
-    pub fn advance(&self, w: &mut EdgeWalker) {
-        w.row += 1;
-        for (e, s) in self.edges.iter().zip(&mut w.state) {
-            if e.step == 0 {
-                s.q += e.dk;
+    pub fn of(tri: &GridTriangle, bounds: Bounds) -> Setup {
+        let c = &tri.corners;
+        let extent = |a: [i32; 3]| max3(a).wrapping_sub(min3(a));
+        let narrow =
+            extent(c.map(|p| p.x)) < NARROW_EXTENT && extent(c.map(|p| p.y)) < NARROW_EXTENT;
+        let (sign, origin) = (bounds.area2.signum(), (bounds.x_first, bounds.y_first));
+        Setup {
+            lines: if narrow {
+                Lines::Narrow(lines(tri, sign, origin))
             } else {
-                s.q += e.dq;
-                s.r += e.dr;
-                let size = e.step.abs();
-                if s.r >= size {
-                    s.r -= size;
-                    s.q += 1;
-                }
-            }
+                Lines::Wide(lines(tri, sign, origin))
+            },
+            x_first: bounds.x_first,
+            x_last: bounds.x_last,
+            y_first: bounds.y_first,
+            y_last: bounds.y_last,
+            area2: bounds.area2,
         }
+    }
+
+    /// Whether the edges walk in `i32` (see the module docs).
+    #[must_use]
+    pub const fn is_narrow(&self) -> bool {
+        matches!(self.lines, Lines::Narrow(_))
+    }
+
+    /// The edge walker at row `py`, clamped to the candidate rows and one
+    /// past them (exact; two 32-bit divisions per narrow edge).
+    #[must_use]
+    pub fn walker_at(&self, py: i32) -> Walker {
+        let py = py.clamp(self.y_first, self.y_last + 1);
+        let v = py - self.y_first;
+        let lanes = match &self.lines {
+            Lines::Narrow(l) => Lanes::narrow(l, v),
+            Lines::Wide(l) => Lanes::wide(l, v),
+        };
+        Walker::new(lanes, py, (self.x_first, self.x_last), self.y_last)
     }
 
     /// The covered columns `first..=last` of row `py`, or `None` (random
     /// access, through [`Setup::walker_at`]).
     #[must_use]
     pub fn row_span(&self, py: i32) -> Option<(i32, i32)> {
-        self.span(&self.walker_at(py))
-    }
-}
-
-impl EdgeWalker {
-    /// The row the walker is at.
-    #[must_use]
-    pub const fn row(&self) -> i32 {
-        self.row
+        if py < self.y_first || py > self.y_last {
+            return None;
+        }
+        self.walker_at(py).span()
     }
 }
 
@@ -367,8 +354,8 @@ mod tests {
             let mut w = s.walker_at(start);
             for py in start..=s.y_last {
                 assert_eq!(w, s.walker_at(py), "{c:?} row {py}");
-                assert_eq!(s.span(&w), s.row_span(py));
-                s.advance(&mut w);
+                assert_eq!(w.span(), s.row_span(py));
+                w.advance();
             }
         }
     }

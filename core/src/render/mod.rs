@@ -37,14 +37,14 @@ mod phase;
 pub use colour::ColourMap;
 pub use phase::{Phase, PhaseClock};
 
-use crate::adaptive::{self, Choice, Window};
+use crate::adaptive::{self, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::point::GridTriangle;
 use crate::raster::{self, Cull, Reject};
 use crate::scene::{Frame, TriangleNodes};
-use crate::shade::{Fallback, ShadedTriangle};
+use crate::shade::{Fallback, ShadedTriangle, Window};
 use crate::span::SpanPath;
 
 /// The end of a bin list.
@@ -347,10 +347,13 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                 &mut self.stats,
             );
             if done {
-                // Order does not matter: depth ties go by triangle.
+                // Order does not matter: depth ties go by triangle. The
+                // last active triangle moves into the hole; slots from
+                // `active_len` on are never read.
                 self.active_len -= 1;
-                self.active.swap(k, self.active_len);
-                self.active[self.active_len].0 = None;
+                if k < self.active_len {
+                    self.active[k] = self.active[self.active_len];
+                }
             } else {
                 k += 1;
             }
@@ -358,42 +361,66 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
         Some(Strip { y0, rows })
     }
 
-    /// Sets up triangle `t` (or its pieces) at the strip `rows`: into the
-    /// active list if there is room for every piece, else drawn for this
-    /// strip alone and binned again at the next strip's first row.
+    /// Sets up triangle `t` (or its pieces) at the strip `rows`. A piece
+    /// that ends in the strip is drawn at once; one that goes on joins the
+    /// active list if the list has room for every piece the mode can make,
+    /// else it is drawn for this strip alone and the triangle is binned
+    /// again at the next strip's first row.
     fn admit(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
-        let frame = &*self.frame;
+        let FrameRenderer {
+            frame,
+            style,
+            bins,
+            heads,
+            active,
+            active_len,
+            plans,
+            stats,
+            clock,
+            ..
+        } = self;
+        let frame = &**frame;
         let Some(nodes) = frame.triangle(usize::from(t)) else {
-            self.stats.rejected += 1;
+            stats.rejected += 1;
             return;
         };
-        let mut pieces = [None; 4];
-        let mut count = 0;
+        let room = active.len() - *active_len >= style.mode.max_pieces();
         let window = Window {
             size: (frame.width(), frame.height()),
-            cull: self.style.cull,
+            cull: style.cull,
             rows: (rows.0, i32::MAX),
         };
-        let stats = &mut self.stats;
+        let mut again = 0;
         let shaded = shade_triangle(
             &nodes,
             || frame.midpoints(usize::from(t), &nodes),
             frame.lighting(),
-            self.style.mode,
+            style.mode,
             window,
-            self.plans
-                .as_deref_mut()
-                .and_then(|p| p.get_mut(usize::from(t))),
-            &mut |s, choice| {
+            plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
+            &mut |shaded, choice| {
                 stats.setups += 1;
-                if s.fallback != Fallback::None {
+                if shaded.fallback != Fallback::None {
                     stats.fallbacks += 1;
                 }
                 if let Some(c) = choice {
                     stats.adaptive.count(c);
                 }
-                pieces[count] = Some(*s);
-                count += 1;
+                if room && shaded.last_row() > rows.1 {
+                    active[*active_len].0 = Some(Active {
+                        shaded: *shaded,
+                        triangle: t,
+                    });
+                    *active_len += 1;
+                    return;
+                }
+                clock.enter(Phase::Spans);
+                let palette = style.palette;
+                draw_rows(shaded, t, (frame.lighting(), palette), rows, buf, stats);
+                clock.enter(Phase::Setup);
+                if !shaded.is_done() {
+                    again += 1;
+                }
             },
         );
         match shaded {
@@ -403,40 +430,12 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                 return;
             }
         }
-        let pieces = pieces.into_iter().flatten().map(|mut s| {
-            if s.row() < rows.0 {
-                s.seek(rows.0);
-            }
-            s
-        });
-        if self.active_len + count <= self.active.len() {
-            for shaded in pieces {
-                self.active[self.active_len].0 = Some(Active {
-                    shaded,
-                    triangle: t,
-                });
-                self.active_len += 1;
-            }
-            return;
-        }
-        // No room: this strip's rows now, the rest from a new setup.
-        let mut continues = false;
-        for mut shaded in pieces {
-            let done = draw_rows(
-                &mut shaded,
-                t,
-                (frame.lighting(), self.style.palette),
-                rows,
-                buf,
-                stats,
-            );
-            continues |= !done;
-        }
+        // No room: the rest from a new setup.
         let next = rows.1 + 1;
-        if continues && (next as u32) < frame.height() {
-            stats.resetups += count as u32;
-            self.bins[usize::from(t)] = self.heads[next as usize];
-            self.heads[next as usize] = t;
+        if again > 0 && (next as u32) < frame.height() {
+            stats.resetups += again;
+            bins[usize::from(t)] = heads[next as usize];
+            heads[next as usize] = t;
         }
     }
 }
@@ -452,7 +451,7 @@ fn draw_rows<M: ColourMap>(
     stats: &mut RenderStats,
 ) -> bool {
     let width = buf.row.len();
-    let last = shaded.raster.y_last.min(bottom);
+    let last = shaded.last_row().min(bottom);
     while shaded.row() <= last {
         let py = shaded.row();
         if let Some(row) = shaded.shade_row(lighting, buf.row) {
@@ -473,7 +472,7 @@ fn draw_rows<M: ColourMap>(
         }
         shaded.advance();
     }
-    shaded.row() > shaded.raster.y_last
+    shaded.is_done()
 }
 
 /// Shades one triangle in `mode`, handing every surface it is drawn with
@@ -491,19 +490,15 @@ pub fn shade_triangle(
     mode: ShadingMode,
     window: Window,
     kept: Option<&mut u8>,
-    draw: &mut dyn FnMut(&ShadedTriangle, Option<Choice>),
+    draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>),
 ) -> Result<bool, Reject> {
     match mode.rule() {
         SurfaceRule::Fixed(surface) => {
-            let shaded = ShadedTriangle::new(
-                nodes,
-                midpoints,
-                lighting,
-                surface,
-                window.size,
-                window.cull,
-            )?;
-            draw(&shaded, None);
+            // Borrowed in place: a triangle is too big to move for free.
+            match &mut ShadedTriangle::new(nodes, midpoints, lighting, surface, window) {
+                Ok(shaded) => draw(shaded, None),
+                Err(e) => return Err(*e),
+            }
             Ok(false)
         }
         SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(

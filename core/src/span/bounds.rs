@@ -13,11 +13,14 @@
 //!    `t` pixels into the piece, and the DDA's floor adds less than 1:
 //!    at most `|A| 2^(2k-2) + 1`.
 //! 2. **The quantised coefficients against the real ones.** Each is
-//!    rounded half up, so off by at most half an ulp: at local `(u, v)`
-//!    the surface is off by at most `(u^2 + v^2 + |u v| + |u| + |v| + 1) / 2`
-//!    raw (docs/method.md section 5: 0.5 LSB at 256 px from the origin, 128 LSB
-//!    at 4096 px). Re-seeding cannot remove this part; only wider
-//!    coefficients can ([`super::wide`]).
+//!    rounded half up, so off by at most half an ulp: `(u, v)` pixels
+//!    from the point they were rounded at, the surface is off by at most
+//!    `(u^2 + v^2 + |u v| + |u| + |v| + 1) / 2` raw (docs/method.md
+//!    section 5: 0.5 LSB at 256 px, 128 LSB at 4096 px). That point is the
+//!    local origin for block-float fits, and corner 0 for the exact fits
+//!    of triangles under 128 px, which add half a raw step per origin term
+//!    of `D`, `E` and `F` ([`crate::quadric`]'s fit). Re-seeding cannot
+//!    remove this part; only wider coefficients can ([`super::wide`]).
 //!
 //! `tests/span_bounds.rs` checks part 1 on random quadrics and spans to
 //! 4096 px; `tests/fit_reference.rs` checks part 2 against f64.

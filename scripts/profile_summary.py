@@ -1,0 +1,72 @@
+"""Sums a QEMU `-d exec` trace (one instruction per line) per function.
+
+    python3 profile_summary.py <elf>  < trace
+
+Every executed address is symbolised with its inline chain
+(llvm-symbolizer), so functions inlined into others still count: `self`
+is where the instruction's code was written, `inclusive` every function
+on its inline chain. The top 45 of each are printed, and the callers of
+the memory copies with their call counts.
+"""
+import re
+import subprocess
+import sys
+from collections import Counter
+
+elf = sys.argv[1]
+trace = re.compile(r"Trace \d+: 0x[0-9a-f]+ \[[0-9a-f]+/([0-9a-f]+)/")
+nm = subprocess.run(["llvm-nm", "--defined-only", elf], capture_output=True, text=True, check=True).stdout
+copies = {
+    int(a, 16) & ~1
+    for a, _, name in (l.split(None, 2) for l in nm.splitlines() if len(l.split(None, 2)) == 3)
+    if re.search(r"memcpy|memmove|memset", name)
+}
+counts = Counter()
+calls = Counter()
+previous = None
+for line in sys.stdin:
+    m = trace.match(line)
+    if m:
+        pc = int(m.group(1), 16)
+        counts[pc] += 1
+        if pc in copies and previous is not None and previous not in copies:
+            calls[previous] += 1
+        previous = pc
+for pc in calls:
+    counts.setdefault(pc, 0)
+pcs = sorted(counts)
+out = subprocess.run(
+    ["llvm-symbolizer", "--obj", elf, "--inlines", "--demangle", "--functions=linkage"],
+    input="".join(f"0x{pc:x}\n" for pc in pcs),
+    capture_output=True,
+    text=True,
+    check=True,
+).stdout
+blocks = out.strip("\n").split("\n\n")
+assert len(blocks) == len(pcs), (len(blocks), len(pcs))
+
+
+def short(name):
+    name = re.sub(r"::h[0-9a-f]{16}$", "", name)
+    return re.sub(r"<[^<>]*>", "", re.sub(r"<[^<>]*>", "", name))
+
+
+own = Counter()
+inclusive = Counter()
+callers = Counter()
+for pc, block in zip(pcs, blocks):
+    lines = block.split("\n")
+    chain = [short(lines[i]) for i in range(0, len(lines), 2)]
+    if pc in calls:
+        where = " <- ".join(f"{c} ({lines[2 * i + 1].rsplit('/', 1)[-1]})" for i, c in enumerate(chain[:3]))
+        callers[where] += calls[pc]
+    n = counts[pc]
+    own[chain[0]] += n
+    for f in set(chain):
+        inclusive[f] += n
+total = sum(counts.values())
+print(f"{total} instructions traced")
+for title, table in (("self", own), ("inclusive", inclusive), ("memcpy, memmove, memset calls by caller", callers)):
+    print(f"\n{title}:")
+    for name, n in table.most_common(45):
+        print(f"{n:>12} {100 * n / total:6.2f} %  {name}")
