@@ -45,13 +45,14 @@ fn board(target: &str, an385: bool) -> Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
             shots: &SMALL,
             strip_rows: 2,
-            active: 16,
+            active: 6,
             ram_bytes: 16 << 10,
         }
     } else if target.starts_with("thumbv6m") {
         // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
         // icosphere-2 at 128x128 as on the micro:bit, with the same strips
-        // and active list, so the two counts can be compared.
+        // and active list, so the two counts can be compared; the bunny
+        // at 240x240 with taller strips.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
             shots: &[
@@ -65,7 +66,7 @@ fn board(target: &str, an385: bool) -> Board {
                 },
             ],
             strip_rows: 2,
-            active: 16,
+            active: 6,
             ram_bytes: 4 << 20,
         }
     } else {

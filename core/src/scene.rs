@@ -10,7 +10,7 @@
 //!
 //! | what                     | per        | bytes                       |
 //! |--------------------------|------------|-----------------------------|
-//! | [`VertexNode`]           | vertex     | `size_of::<VertexNode>()` (36) |
+//! | [`VertexNode`]           | vertex     | `size_of::<VertexNode>()` (28) |
 //! | midpoint intensities     | edge       | 4                           |
 //!
 //! Without an [`EdgeCache`] the midpoints are lit per triangle instead
@@ -42,32 +42,73 @@ pub struct FrameStorage<'m, 's> {
     pub edges: Option<EdgeCache<'m, 's>>,
 }
 
-/// A vertex as the frame sees it.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// A vertex as the frame sees it: 28 bytes, invalid and unlit states kept
+/// in sentinels rather than tags.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VertexNode {
-    /// Snapped screen position and depth; `None` when the vertex is
-    /// invalid, nearer than the near plane or outside the guard band.
-    pub projected: Option<ProjectedVertex>,
+    /// Snapped screen position (meaningful when the depth is valid).
+    position: SubpixelPoint,
+    /// Depth, Q15.15, or [`INVALID_DEPTH`] when the vertex is invalid,
+    /// nearer than the near plane or outside the guard band.
+    depth: i32,
     /// Unit normal in the screen frame, once lit.
-    pub normal: Vec3q,
-    /// Light at the vertex, once lit.
-    pub intensity: Intensity,
-    /// The render that lit it (see [`Frame::begin_render`]).
-    lit: u8,
+    normal: Vec3q,
+    /// Light at the vertex, or [`UNLIT`] until this render lights it.
+    intensity: Intensity,
 }
+
+/// The depth of a vertex that projects nowhere: depths are never negative.
+const INVALID_DEPTH: i32 = -1;
 
 impl VertexNode {
     /// A node not projected yet (for static storage).
     pub const EMPTY: VertexNode = VertexNode {
-        projected: None,
+        position: SubpixelPoint::new(0, 0),
+        depth: INVALID_DEPTH,
         normal: Vec3q::ZERO,
-        intensity: Intensity::ZERO,
-        lit: 0,
+        intensity: UNLIT,
     };
+
+    /// The node of a projection, not lit.
+    const fn of(projected: Option<ProjectedVertex>) -> VertexNode {
+        match projected {
+            Some(p) => VertexNode {
+                position: p.position,
+                depth: p.depth,
+                ..VertexNode::EMPTY
+            },
+            None => VertexNode::EMPTY,
+        }
+    }
+
+    /// Where the vertex projects, or `None` when it is invalid.
+    #[must_use]
+    #[inline]
+    pub const fn projected(&self) -> Option<ProjectedVertex> {
+        if self.depth == INVALID_DEPTH {
+            None
+        } else {
+            Some(ProjectedVertex {
+                position: self.position,
+                depth: self.depth,
+            })
+        }
+    }
+
+    /// The unit normal and the light, once lit in this render.
+    #[must_use]
+    pub fn lit(&self) -> Option<(Vec3q, Intensity)> {
+        (self.intensity != UNLIT).then_some((self.normal, self.intensity))
+    }
 }
 
-/// A midpoint intensity not lit yet in this render: lighting is never
-/// negative.
+impl Default for VertexNode {
+    fn default() -> VertexNode {
+        VertexNode::EMPTY
+    }
+}
+
+/// A node not lit yet in this render: lighting is never negative.
 const UNLIT: Intensity = Intensity::from_bits(i32::MIN);
 
 /// One frame: the projected nodes of a mesh seen by a camera.
@@ -79,8 +120,6 @@ pub struct Frame<'m, 's> {
     edges: Option<(&'m [[u32; 3]], &'s mut [Intensity])>,
     vertices: &'s mut [VertexNode],
     lighting: Lighting,
-    /// The current render's mark on the nodes it lit; 0 never is one.
-    generation: u8,
     width: u32,
     height: u32,
 }
@@ -104,6 +143,7 @@ impl<'m, 's> Frame<'m, 's> {
     ///
     /// # Errors
     /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
+    #[inline(never)]
     pub fn prepare(
         mesh: Mesh<'m>,
         camera: &Camera,
@@ -123,10 +163,7 @@ impl<'m, 's> Frame<'m, 's> {
         let projection = Projection::new(camera, mesh.bounds());
         let vertices = &mut storage.vertices[..nv];
         for (node, &q) in vertices.iter_mut().zip(mesh.positions()) {
-            *node = VertexNode {
-                projected: projection.vertex(q),
-                ..VertexNode::default()
-            };
+            *node = VertexNode::of(projection.vertex(q));
         }
         let edges = match storage.edges {
             Some(EdgeCache { map, midpoints }) => {
@@ -149,7 +186,6 @@ impl<'m, 's> Frame<'m, 's> {
             edges,
             vertices,
             lighting,
-            generation: 0,
             width: camera.width(),
             height: camera.height(),
         })
@@ -185,14 +221,9 @@ impl<'m, 's> Frame<'m, 's> {
         self.vertices
     }
 
-    /// Starts a render: nothing is lit yet. Lit nodes are marked with the
-    /// render's number, so this touches no vertex until the numbers wrap.
+    /// Starts a render: nothing is lit yet (a store per node).
     pub fn begin_render(&mut self) {
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.vertices.iter_mut().for_each(|v| v.lit = 0);
-            self.generation = 1;
-        }
+        self.vertices.iter_mut().for_each(|v| v.intensity = UNLIT);
         if let Some((_, mid)) = &mut self.edges {
             mid.fill(UNLIT);
         }
@@ -204,9 +235,8 @@ impl<'m, 's> Frame<'m, 's> {
     pub fn positions(&self, t: usize) -> Option<[SubpixelPoint; 3]> {
         let tri = self.mesh.triangles().get(t)?;
         let p = |k: usize| {
-            self.vertices[usize::from(tri[k])]
-                .projected
-                .map(|v| v.position)
+            let v = &self.vertices[usize::from(tri[k])];
+            (v.depth != INVALID_DEPTH).then_some(v.position)
         };
         Some([p(0)?, p(1)?, p(2)?])
     }
@@ -217,13 +247,12 @@ impl<'m, 's> Frame<'m, 's> {
             return;
         };
         for i in tri.map(usize::from) {
-            if self.vertices[i].lit != self.generation {
+            if self.vertices[i].intensity == UNLIT {
                 let n = self.projection.normal(self.mesh.normals()[i]);
                 let unit = n.normalised().unwrap_or(Vec3q::ZERO);
                 let node = &mut self.vertices[i];
                 node.normal = unit;
                 node.intensity = self.lighting.intensity(unit);
-                node.lit = self.generation;
             }
         }
     }
@@ -254,20 +283,16 @@ impl<'m, 's> Frame<'m, 's> {
     #[must_use]
     pub fn triangle(&self, t: usize) -> Option<TriangleNodes> {
         let tri = self.mesh.triangles().get(t)?;
-        let nodes = tri.map(|i| self.vertices[usize::from(i)]);
-        if nodes
-            .iter()
-            .any(|n| n.lit != self.generation || self.generation == 0)
-        {
+        let [a, b, c] = tri.map(|i| &self.vertices[usize::from(i)]);
+        let valid = |n: &VertexNode| n.depth != INVALID_DEPTH && n.intensity != UNLIT;
+        if !(valid(a) && valid(b) && valid(c)) {
             return None;
         }
-        let p = |k: usize| nodes[k].projected;
-        let (a, b, c) = (p(0)?, p(1)?, p(2)?);
         Some(TriangleNodes {
             position: [a.position, b.position, c.position],
             depth: [a.depth, b.depth, c.depth],
-            normal: nodes.map(|n| n.normal),
-            vertex: nodes.map(|n| n.intensity),
+            normal: [a.normal, b.normal, c.normal],
+            vertex: [a.intensity, b.intensity, c.intensity],
         })
     }
 
@@ -307,7 +332,7 @@ mod tests {
 
     #[test]
     fn the_memory_table_is_true() {
-        assert_eq!(core::mem::size_of::<VertexNode>(), 36);
+        assert_eq!(core::mem::size_of::<VertexNode>(), 28);
         assert_eq!(core::mem::size_of::<Intensity>(), 4);
     }
 }

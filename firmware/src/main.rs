@@ -145,9 +145,15 @@ const SPAN_SURFACES: [Option<Surface>; 11] = [
     Some(Surface::Quadric(SpanMethod::Bisection { k: 4 })),
 ];
 
-fn spans() {
+/// Spans of the target's width (at most 256 px), in the frame storage.
+#[inline(never)]
+fn spans(s: &mut Storage) {
     use quadshade::{fill_span, Nodes, Quadric, SubpixelPoint};
-    const N: usize = 256;
+    const N: usize = if MAX_WIDTH < 256 {
+        MAX_WIDTH as usize
+    } else {
+        256
+    };
     const REPS: u32 = 50;
     let lsb = Intensity::from_lsb;
     let tri = [
@@ -161,19 +167,18 @@ fn spans() {
     };
     let q = Quadric::fit(&tri.into(), (0, 0), &nodes).expect("a real triangle");
     let plane = Quadric::fit_linear(&tri.into(), (0, 0), &nodes.vertex).expect("a real triangle");
-    let palette = quadshade::display::palette([255, 200, 80], Rgb565::BLACK);
-    let mut out = [Intensity::ZERO; N];
-    let mut row = [Rgb565::BLACK; N];
+    set_palette(&mut s.palette, [255, 200, 80]);
+    let (palette, out, row) = (&s.palette, &mut s.row[..N], &mut s.colour[..N]);
     for surface in SPAN_SURFACES {
         let t0 = now();
         for r in 0..REPS {
             let v = (r % 4) as i32;
             match surface {
                 None => out.fill(lsb(128 + v as i16)),
-                Some(Surface::Quadric(method)) => drop(fill_span(&q, method, 0, v, &mut out)),
-                Some(_) => drop(quadshade::span::fill_linear(&plane, 0, v, &mut out)),
+                Some(Surface::Quadric(method)) => drop(fill_span(&q, method, 0, v, out)),
+                Some(_) => drop(quadshade::span::fill_linear(&plane, 0, v, out)),
             }
-            for (c, i) in row.iter_mut().zip(&out) {
+            for (c, i) in row.iter_mut().zip(out.iter()) {
                 *c = palette.colour(*i, 0, 0, 0);
             }
         }
@@ -215,7 +220,8 @@ fn part<T>(name: &str, reps: u32, mut f: impl FnMut() -> T) {
 
 /// The per-triangle and per-node parts of a frame, timed one by one on a
 /// 20-px triangle.
-fn parts() {
+#[inline(never)]
+fn parts(s: &mut Storage) {
     use core::hint::black_box;
     use quadshade::light::Lighting;
     use quadshade::quadric::{FitFrame, Plane};
@@ -305,9 +311,9 @@ fn parts() {
         window(13),
     )
     .expect("pixels");
-    let mut row = [Intensity::ZERO; 240];
+    let row = &mut s.row;
     part("shade_row/gouraud", REPS, || {
-        black_box(&at).shade_row(&lighting, &mut row).map(|r| r.len)
+        black_box(&at).shade_row(&lighting, row).map(|r| r.len)
     });
     // In place: past its last row a walker still steps (nothing reads it).
     let mut walking = at;
@@ -361,6 +367,7 @@ struct Storage {
     colour: [Rgb565; (MAX_WIDTH * STRIP_ROWS) as usize],
     depth: [u32; (MAX_WIDTH * STRIP_ROWS) as usize],
     row: [Intensity; MAX_WIDTH as usize],
+    palette: Palette<Rgb565>,
 }
 
 static mut STORAGE: Storage = Storage {
@@ -373,6 +380,10 @@ static mut STORAGE: Storage = Storage {
     colour: [Rgb565::BLACK; (MAX_WIDTH * STRIP_ROWS) as usize],
     depth: [0; (MAX_WIDTH * STRIP_ROWS) as usize],
     row: [Intensity::ZERO; MAX_WIDTH as usize],
+    palette: Palette {
+        colours: [Rgb565::BLACK; 256],
+        background: Rgb565::BLACK,
+    },
 };
 
 #[entry]
@@ -397,14 +408,14 @@ fn main() -> ! {
         calibration
     );
 
-    if PROFILE.is_none() {
-        spans();
-        parts();
-    }
-
-    // SAFETY: the only reference to STORAGE, taken once, before any frame.
+    // SAFETY: the only reference to STORAGE, taken once, before any use.
     #[allow(unsafe_code)]
     let s = unsafe { &mut *core::ptr::addr_of_mut!(STORAGE) };
+    if PROFILE.is_none() {
+        spans(s);
+        parts(s);
+    }
+
     for scene in &SCENES {
         let bounds = Bounds {
             centre: scene.centre,
@@ -412,17 +423,7 @@ fn main() -> ! {
         };
         let mesh =
             Mesh::new(scene.positions, scene.normals, scene.triangles, bounds).expect("valid mesh");
-        let (w, h) = (scene.width, scene.height);
-        let camera = Camera::look_at(
-            scene.eye,
-            scene.target,
-            scene.up,
-            scene.fov_y,
-            scene.near,
-            scene.far,
-            w,
-            h,
-        );
+        let camera = camera_of(scene);
         let [ka, kd, ks, n] = scene.coefficients;
         let material = Material::new(ka, kd, ks, n, scene.colour).expect("valid material");
         let model = if scene.blinn {
@@ -430,55 +431,15 @@ fn main() -> ! {
         } else {
             ReflectionModel::Phong
         };
-        let palette = quadshade::display::palette(scene.colour, Rgb565::BLACK);
-        let nt = scene.triangles.len();
+        set_palette(&mut s.palette, scene.colour);
         for mode in MODES {
             if PROFILE
                 .is_some_and(|(n, m)| n != scene.name || ShadingMode::parse(m).ok() != Some(mode))
             {
                 continue;
             }
-            let t0 = now();
-            let storage = FrameStorage {
-                vertices: &mut s.vertices[..scene.positions.len()],
-                edges: Some(EdgeCache {
-                    map: scene.edge_map,
-                    midpoints: &mut s.midpoints[..scene.edges],
-                }),
-            };
-            let mut frame = Frame::prepare(mesh, &camera, scene.light, model, material, storage)
-                .expect("valid frame");
-            let t1 = now();
-            let mut target = HashTarget::new(w, h);
-            let strip = (w * STRIP_ROWS) as usize;
-            let buffers = StripBuffers {
-                colour: &mut s.colour[..strip],
-                depth: &mut s.depth[..strip],
-                row: &mut s.row[..w as usize],
-            };
-            let render = RenderStorage {
-                bins: &mut s.bins[..nt],
-                heads: &mut s.heads[..h as usize],
-                active: &mut s.active,
-                plans: Some(&mut s.plans[..nt]),
-            };
-            let style = Style {
-                mode,
-                cull: Cull::Back,
-                palette: &palette,
-            };
-            let mut phases = PhaseTicks::default();
-            let stats =
-                draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
-                    .expect("infallible target");
-            phases.stop();
-            let t2 = now();
-            let p = phases.ticks;
-            hprintln!(
-                "frame scene={} mode={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={}",
-                scene.name, mode, w, h, STRIP_ROWS, ACTIVE, target.hash, t1 - t0, t2 - t1, stats.pixels, stats.spans,
-                stats.setups, stats.resetups, t1 - t0, p[1], p[2], p[3], p[4]
-            );
+            let line = render_frame(scene, (mesh, &camera), (model, material), mode, s);
+            print_frame(scene, mode, &line);
         }
     }
     hprintln!("stack never-used={} ram={}", stack_free(), RAM_BYTES);
@@ -487,4 +448,103 @@ fn main() -> ! {
     loop {
         cortex_m::asm::bkpt();
     }
+}
+
+/// Renders one frame of `scene` in `mode` into a hashing target. Out of
+/// line: only the frame's own locals are on the stack while it draws.
+#[inline(never)]
+fn render_frame(
+    scene: &SceneData,
+    (mesh, camera): (Mesh<'static>, &Camera),
+    (model, material): (ReflectionModel, Material),
+    mode: ShadingMode,
+    s: &mut Storage,
+) -> FrameLine {
+    let (w, h) = (scene.width, scene.height);
+    let nt = scene.triangles.len();
+    let t0 = now();
+    let storage = FrameStorage {
+        vertices: &mut s.vertices[..scene.positions.len()],
+        edges: Some(EdgeCache {
+            map: scene.edge_map,
+            midpoints: &mut s.midpoints[..scene.edges],
+        }),
+    };
+    let mut frame =
+        Frame::prepare(mesh, camera, scene.light, model, material, storage).expect("valid frame");
+    let t1 = now();
+    let mut target = HashTarget::new(w, h);
+    let strip = (w * STRIP_ROWS) as usize;
+    let buffers = StripBuffers {
+        colour: &mut s.colour[..strip],
+        depth: &mut s.depth[..strip],
+        row: &mut s.row[..w as usize],
+    };
+    let render = RenderStorage {
+        bins: &mut s.bins[..nt],
+        heads: &mut s.heads[..h as usize],
+        active: &mut s.active,
+        plans: Some(&mut s.plans[..nt]),
+    };
+    let style = Style {
+        mode,
+        cull: Cull::Back,
+        palette: &s.palette,
+    };
+    let mut phases = PhaseTicks::default();
+    let stats = draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
+        .expect("infallible target");
+    phases.stop();
+    let t2 = now();
+    FrameLine {
+        hash: target.hash,
+        prepare: t1 - t0,
+        draw: t2 - t1,
+        stats,
+        phases: phases.ticks,
+    }
+}
+
+/// What one frame measured.
+struct FrameLine {
+    hash: u32,
+    prepare: u64,
+    draw: u64,
+    stats: RenderStats,
+    phases: [u64; 5],
+}
+
+/// Prints one frame's line. Out of line: the formatter's frame is not on
+/// the stack while a frame draws.
+#[inline(never)]
+fn print_frame(scene: &SceneData, mode: ShadingMode, f: &FrameLine) {
+    let p = &f.phases;
+    hprintln!(
+        "frame scene={} mode={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={}",
+        scene.name, mode, scene.width, scene.height, STRIP_ROWS, ACTIVE, f.hash, f.prepare, f.draw, f.stats.pixels,
+        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare, p[1], p[2], p[3], p[4]
+    );
+}
+
+/// The palette of `colour` into `palette`. Out of line, so that its
+/// temporaries (half a kilobyte each) leave the stack before a frame.
+#[inline(never)]
+fn set_palette(palette: &mut Palette<Rgb565>, colour: [u8; 3]) {
+    *palette = quadshade::display::palette(colour, Rgb565::BLACK);
+}
+
+/// The camera of `scene`. Out of line, so that its matrix temporaries
+/// leave the stack before a frame.
+#[inline(never)]
+fn camera_of(scene: &SceneData) -> Camera {
+    Camera::look_at(
+        scene.eye,
+        scene.target,
+        scene.up,
+        scene.fov_y,
+        scene.near,
+        scene.far,
+        scene.width,
+        scene.height,
+    )
 }

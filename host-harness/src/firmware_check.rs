@@ -316,3 +316,51 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     }
     Ok((out, mismatches))
 }
+
+/// Compares the instruction counts of the frames two logs share (same
+/// scene, mode, size, strips and active list): the same code on two boards
+/// should count the same instructions, to within one SysTick tick of
+/// either clock per measured interval. Returns the table and the frames
+/// that differ by more.
+#[must_use]
+pub fn same_counts(a: &Log, b: &Log, names: (&str, &str)) -> (String, usize) {
+    let mut out = format!(
+        "instructions per frame, {} against {}\n{:<12} {:<13} {:>8} {:>12} {:>12} {:>8}\n",
+        names.0, names.1, "scene", "mode", "size", names.0, names.1, "diff"
+    );
+    let (mut differ, mut shared) = (0, 0);
+    // prepare and draw: two intervals, each within a tick of either clock.
+    let slack = 2.0 * (a.instructions_per_tick + b.instructions_per_tick);
+    for f in &a.frames {
+        let Some(g) = b.frames.iter().find(|g| {
+            g.scene == f.scene
+                && g.mode == f.mode
+                && g.size == f.size
+                && g.rows == f.rows
+                && g.active == f.active
+        }) else {
+            continue;
+        };
+        shared += 1;
+        let x = f.frame_ticks() as f64 * a.instructions_per_tick;
+        let y = g.frame_ticks() as f64 * b.instructions_per_tick;
+        let bad = (x - y).abs() > slack;
+        differ += usize::from(bad);
+        let _ = writeln!(
+            out,
+            "{:<12} {:<13} {:>8} {:>12.0} {:>12.0} {:>+8.0}{}",
+            f.scene,
+            f.mode,
+            format!("{}x{}", f.size.0, f.size.1),
+            x,
+            y,
+            y - x,
+            if bad { "  differs" } else { "" }
+        );
+    }
+    if shared == 0 {
+        differ += 1;
+        out.push_str("no frame in common\n");
+    }
+    (out, differ)
+}

@@ -68,6 +68,10 @@ enum Command {
         /// Name of the machine, for the table.
         #[arg(long, default_value = "mcu")]
         machine: String,
+        /// Another board's log of the same code: the frames both ran must
+        /// count the same instructions.
+        #[arg(long)]
+        same_as: Option<String>,
     },
     /// The comparison picture: modes side by side over their error heat
     /// maps (the README's picture is `assets/comparison.png`).
@@ -188,7 +192,11 @@ fn run(cli: Cli) -> Result<(), String> {
                 .map_err(|e| format!("{}: {e}", out.display()))?;
             println!("wrote {}", out.display());
         }
-        Command::FirmwareCheck { log, machine } => {
+        Command::FirmwareCheck {
+            log,
+            machine,
+            same_as,
+        } => {
             let text = std::fs::read_to_string(&log).map_err(|e| format!("{log}: {e}"))?;
             let parsed = firmware_check::parse(&text, &log)?;
             let (table, mismatches) = firmware_check::check(&parsed, &machine)?;
@@ -203,6 +211,18 @@ fn run(cli: Cli) -> Result<(), String> {
                 "{machine}: all {} frames hash equal to the host",
                 parsed.frames.len()
             );
+            if let Some(other) = same_as {
+                let text = std::fs::read_to_string(&other).map_err(|e| format!("{other}: {e}"))?;
+                let theirs = firmware_check::parse(&text, &other)?;
+                let (table, differ) =
+                    firmware_check::same_counts(&parsed, &theirs, (&log, &other));
+                print!("\n{table}");
+                if differ > 0 {
+                    return Err(format!(
+                        "{log} and {other}: {differ} shared frames count different instructions"
+                    ));
+                }
+            }
         }
         Command::Report {
             mesh,

@@ -74,7 +74,7 @@ impl FrameReference {
                 };
                 for (k, &index) in t.iter().enumerate() {
                     let v = usize::from(index);
-                    let p = frame.vertices()[v].projected?.position;
+                    let p = frame.vertices()[v].projected()?.position;
                     s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
                     // The mesh's normal as the core reads it, turned in f64.
                     s.n[k] = reference::normalise(screen_direction(camera, mesh.packed_normal(v)));

@@ -182,7 +182,7 @@ fn exact_fit(f: &FitFrame, q: &Local) -> Option<Quadric> {
     let n = numerators::<i64>(f, q);
     let q32 = |v: Option<i64>| v.and_then(|v| i32::try_from(v).ok());
     let c: [Option<i32>; 5] =
-        core::array::from_fn(|k| q32(f.divide(n[k], SCALES[k].0 * g, SCALES[k].1)));
+        core::array::from_fn(|k| f.divide(n[k], SCALES[k].0 * g, SCALES[k].1));
     let [a, b, c, d0, e0] = [c[0]?, c[1]?, c[2]?, c[3]?, c[4]?];
     // Corner 0 lies at p0 / 2^g px from the origin; |p0| < 2^15.
     let [px, py] = f.p0;
@@ -247,8 +247,11 @@ impl Quadric {
     /// [`Quadric::fit`] in a frame already made (shared with the
     /// triangle's other surfaces).
     ///
+    /// Out of line: its frame is paid for only by the quadric surfaces.
+    ///
     /// # Errors
     /// As [`Quadric::fit`].
+    #[inline(never)]
     pub fn fit_in(frame: &FitFrame, nodes: &Nodes) -> Result<Quadric, FitError> {
         if frame.exact {
             return exact_fit(frame, &Local::of(nodes)?).ok_or(FitError::OutOfRange);
@@ -287,6 +290,7 @@ impl Quadric {
     ///
     /// # Errors
     /// As [`Quadric::fit_wide`].
+    #[inline(never)]
     pub fn fit_wide_in(frame: &FitFrame, nodes: &Nodes) -> Result<WideQuadric, FitError> {
         let c = origin_coefficients(frame, nodes)?;
         let wide = |x: Scaled| x.to_i64(WIDE_EXTRA as i32).ok_or(FitError::OutOfRange);

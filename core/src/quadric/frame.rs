@@ -116,8 +116,8 @@ impl FitFrame {
 
     /// `round(n 2^k / det^power)`, `power` 1 or 2, half away from zero:
     /// `n`'s top 32 bits times the reciprocal's mantissa (once more for
-    /// `det^2`), one shift. `None` when it leaves `i64`.
-    pub(super) fn divide(&self, n: i64, k: i32, power: u32) -> Option<i64> {
+    /// `det^2`), one shift. `None` when it leaves `i32`.
+    pub(super) fn divide(&self, n: i64, k: i32, power: u32) -> Option<i32> {
         let (nm, ne) = top32(n);
         let mut p = mul_full_u(nm, self.inverse_mantissa);
         let mut e = ne + k - self.inverse_shift;
@@ -126,7 +126,7 @@ impl FitFrame {
             p = mul_full_u(pm, self.inverse_mantissa);
             e += pe - self.inverse_shift;
         }
-        let magnitude = shift_round(p, e)?;
+        let magnitude = round_to_i32(p, e)?;
         let negative = (n < 0) != (self.negative && power == 1);
         Some(if negative { -magnitude } else { magnitude })
     }
@@ -158,15 +158,23 @@ fn top32_u(x: u64) -> (u32, i32) {
     }
 }
 
-/// `round(p 2^e)` half up, as `i64`; `None` when it does not fit.
-fn shift_round(p: u64, e: i32) -> Option<i64> {
-    if e >= 0 {
-        let v = p.checked_shl(e as u32).filter(|v| v >> e == p)?;
-        i64::try_from(v).ok()
-    } else if e > -64 {
-        let s = (-e) as u32;
-        i64::try_from((p >> s) + ((p >> (s - 1)) & 1)).ok()
+/// `round(p 2^e)` half up, as a non-negative `i32`; `None` when it does
+/// not fit.
+#[inline]
+fn round_to_i32(p: u64, e: i32) -> Option<i32> {
+    let m = if e >= 0 {
+        // p 2^e < 2^31.
+        if e > 31 || p >> (31 - e) != 0 {
+            return None;
+        }
+        (p << e) as u32
+    } else if e >= -64 {
+        // Half up: keep one bit more, add it, drop it.
+        let twice = p >> ((-e) as u32 - 1);
+        let m = (twice >> 1) + (twice & 1);
+        u32::try_from(m).ok()?
     } else {
-        Some(0)
-    }
+        0
+    };
+    i32::try_from(m).ok()
 }

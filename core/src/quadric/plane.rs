@@ -58,11 +58,7 @@ impl Plane {
         let (dv1, dv2) = (values[1] - values[0], values[2] - values[0]);
         let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
         let g = f.bits as i32;
-        let rate = |n: i64| {
-            f.divide(n, g, 1)
-                .and_then(|v| i32::try_from(v).ok())
-                .ok_or(FitError::OutOfRange)
-        };
+        let rate = |n: i64| f.divide(n, g, 1).ok_or(FitError::OutOfRange);
         let d = rate(mul_full(dv1, e2y) - mul_full(dv2, e1y))?;
         let e = rate(mul_full(dv2, e1x) - mul_full(dv1, e2x))?;
         // (D p0x + E p0y) / 2^g, rounded half up: under 2^60 before the shift.

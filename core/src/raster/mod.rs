@@ -234,6 +234,7 @@ impl Setup {
 
     /// Sets up `tri`, already culled to `bounds`.
     #[must_use]
+    #[inline]
     pub fn of(tri: &GridTriangle, bounds: Bounds) -> Setup {
         let c = &tri.corners;
         let extent = |a: [i32; 3]| max3(a).wrapping_sub(min3(a));
@@ -263,6 +264,7 @@ impl Setup {
     /// The edge walker at row `py`, clamped to the candidate rows and one
     /// past them (exact; two 32-bit divisions per narrow edge).
     #[must_use]
+    #[inline]
     pub fn walker_at(&self, py: i32) -> Walker {
         let py = py.clamp(self.y_first, self.y_last + 1);
         let v = py - self.y_first;

@@ -218,6 +218,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// # Errors
     /// [`RenderError::StorageTooSmall`] when the bins, the row heads or the
     /// plans are shorter than the mesh and the target need.
+    #[inline(never)]
     pub fn new<E>(
         frame: &'f mut Frame<'m, 's>,
         style: Style<'p, M>,
@@ -306,6 +307,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// (cleared first); `None` when the frame is done or `buf` holds no
     /// row. The intensity-to-colour table keeps the per-pixel work of the
     /// quadric path free of multiplies for any colour type.
+    #[inline(never)]
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
         let (width, height) = (self.frame.width(), self.frame.height());
         let y0 = self.next_row;
@@ -366,6 +368,10 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// active list if the list has room for every piece the mode can make,
     /// else it is drawn for this strip alone and the triangle is binned
     /// again at the next strip's first row.
+    ///
+    /// Out of line, so its frame is not added to its caller's (the M0's
+    /// 16 KiB count).
+    #[inline(never)]
     fn admit(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
         let FrameRenderer {
             frame,
@@ -452,14 +458,13 @@ fn draw_rows<M: ColourMap>(
 ) -> bool {
     let width = buf.row.len();
     let last = shaded.last_row().min(bottom);
+    let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
     while shaded.row() <= last {
         let py = shaded.row();
         if let Some(row) = shaded.shade_row(lighting, buf.row) {
-            stats.spans += 1;
-            stats.pixels += row.len as u64;
-            if row.path == SpanPath::Guarded {
-                stats.guarded_spans += 1;
-            }
+            spans += 1;
+            pixels += row.len as u32;
+            guarded += u32::from(row.path == SpanPath::Guarded);
             let base = (py - top) as usize * width + row.x as usize;
             depth::write_span(
                 (triangle, row.x as u32, py as u32),
@@ -472,6 +477,9 @@ fn draw_rows<M: ColourMap>(
         }
         shaded.advance();
     }
+    stats.spans += spans;
+    stats.pixels += u64::from(pixels);
+    stats.guarded_spans += guarded;
     shaded.is_done()
 }
 
