@@ -12,7 +12,9 @@ use quadshade::raster::Setup;
 use quadshade::span::MAX_K;
 use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::framebuffer::FrameBuffer;
-use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap, RenderBuffers};
+use quadshade_harness::render::{
+    prepare, render_frame, render_strips_with, HostStorage, ProbeMap, RenderBuffers, HOST_ACTIVE,
+};
 use quadshade_harness::scenes::{built_in, Scene};
 
 fn all_modes() -> Vec<ShadingMode> {
@@ -101,18 +103,61 @@ fn gray_and_rgb888_targets_work_too() {
     }
 }
 
+/// A frame in strips of `rows` rows with `active` slots.
+fn strips(
+    frame: &mut Frame<'_, '_>,
+    mode: ShadingMode,
+    rows: u32,
+    active: usize,
+) -> (Vec<Option<(Intensity, u32)>>, RenderStats) {
+    let mut out = Vec::new();
+    let stats = render_strips_with(frame, mode, &ProbeMap, (rows, active), |s| {
+        out.extend_from_slice(s)
+    });
+    (out, stats)
+}
+
 #[test]
-fn strips_equal_a_single_pass_bit_for_bit() {
+fn every_strip_height_gives_the_same_bits() {
     for name in ["icosphere-2", "torus", "bunny"] {
         let scene = built_in(name).unwrap();
         let camera = scene.camera(160, 120);
         let mut storage = HostStorage::for_scene(&scene);
         let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
         for mode in all_modes() {
-            let (one, _) = render_frame(&mut frame, mode, &ProbeMap, 120);
-            let (strips, _) = render_frame(&mut frame, mode, &ProbeMap, 7);
-            assert!(one == strips, "{name} {mode:?}");
+            let (one, whole) = strips(&mut frame, mode, 120, HOST_ACTIVE);
             assert!(one.iter().any(Option::is_some));
+            for rows in [1, 2, 7, 16] {
+                let (picture, stats) = strips(&mut frame, mode, rows, HOST_ACTIVE);
+                assert!(one == picture, "{name} {mode} rows {rows}");
+                // One setup per surface per frame, whatever the strips.
+                assert_eq!(stats.resetups, 0, "{name} {mode} rows {rows}");
+                assert_eq!(stats.setups, whole.setups, "{name} {mode} rows {rows}");
+                assert_eq!(stats.pixels, whole.pixels, "{name} {mode} rows {rows}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_short_active_list_gives_the_same_picture_and_counts_its_setups() {
+    let scene = built_in("bunny").unwrap();
+    let camera = scene.camera(160, 120);
+    let mut storage = HostStorage::for_scene(&scene);
+    let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
+    for mode in all_modes() {
+        let (want, full) = strips(&mut frame, mode, 4, HOST_ACTIVE);
+        assert_eq!(full.resetups, 0);
+        for active in [0, 1, 3, 8] {
+            let (picture, stats) = strips(&mut frame, mode, 4, active);
+            assert!(want == picture, "{mode} with {active} slots");
+            assert!(stats.resetups > 0, "{mode} with {active} slots");
+            assert_eq!(
+                stats.setups,
+                full.setups + stats.resetups,
+                "{mode} with {active} slots"
+            );
+            assert_eq!(stats.pixels, full.pixels, "{mode} with {active} slots");
         }
     }
 }

@@ -202,3 +202,234 @@ fn ties_on_pixel_centres_follow_the_top_left_rule() {
         }
     }
 }
+
+/// A xorshift stream for the deterministic meshes below.
+struct Stream(u64);
+
+impl Stream {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    /// Uniform in `lo..hi`.
+    fn range(&mut self, lo: i32, hi: i32) -> i32 {
+        lo + (self.next() % (hi - lo) as u64) as i32
+    }
+}
+
+/// Hit counts by the renderer's own path: the walker at the first row,
+/// stepped row by row.
+fn walked_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
+    let mut counts = vec![0u8; (w * h) as usize];
+    for t in tris {
+        let Ok(s) = Setup::new(&GridTriangle::new(*t), w, h, Cull::None) else {
+            continue;
+        };
+        let mut walker = s.walker_at(s.y_first);
+        while !walker.is_done() {
+            if let Some((a, b)) = walker.span() {
+                let y = walker.row();
+                assert!(
+                    a >= 0 && b < w as i32 && y >= 0 && y < h as i32,
+                    "span outside"
+                );
+                for x in a..=b {
+                    counts[(y as u32 * w + x as u32) as usize] += 1;
+                }
+            }
+            walker.advance();
+        }
+    }
+    counts
+}
+
+/// The f64 counts, each triangle over its bounding box in the target only.
+fn boxed_reference_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
+    let px = |p: SubpixelPoint| [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
+    let mut counts = vec![0u8; (w * h) as usize];
+    for t in tris {
+        let p = t.map(px);
+        let lo = |k: usize| p.iter().map(|q| q[k]).fold(f64::INFINITY, f64::min);
+        let hi = |k: usize| p.iter().map(|q| q[k]).fold(f64::NEG_INFINITY, f64::max);
+        let x0 = (lo(0).floor() as i64).clamp(0, i64::from(w)) as u32;
+        let x1 = (hi(0).ceil() as i64 + 1).clamp(0, i64::from(w)) as u32;
+        let y0 = (lo(1).floor() as i64).clamp(0, i64::from(h)) as u32;
+        let y1 = (hi(1).ceil() as i64 + 1).clamp(0, i64::from(h)) as u32;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                if covers(&p, [f64::from(x) + 0.5, f64::from(y) + 0.5]) {
+                    counts[(y * w + x) as usize] += 1;
+                }
+            }
+        }
+    }
+    counts
+}
+
+/// A jittered grid of `cell`-px quads from `(x0, y0)` px, and the
+/// rectangle it tiles (sub-pixel units).
+fn random_grid(
+    s: &mut Stream,
+    cell: i32,
+    (x0, y0): (i32, i32),
+) -> (Vec<[SubpixelPoint; 3]>, [i32; 4]) {
+    let (cols, rows) = (s.range(2, 6) as usize, s.range(2, 6) as usize);
+    let jitter = cell * SUBPIXEL_ONE / 7;
+    let mut pts = Vec::new();
+    for j in 0..=rows {
+        for i in 0..=cols {
+            let inner = i > 0 && i < cols && j > 0 && j < rows;
+            let d = |s: &mut Stream| {
+                if inner && jitter > 0 {
+                    s.range(-jitter, jitter + 1)
+                } else {
+                    0
+                }
+            };
+            let (dx, dy) = (d(s), d(s));
+            pts.push(SubpixelPoint::new(
+                sub(x0 + i as i32 * cell) + dx,
+                sub(y0 + j as i32 * cell) + dy,
+            ));
+        }
+    }
+    let at = |i: usize, j: usize| pts[j * (cols + 1) + i];
+    let mut tris = Vec::new();
+    for j in 0..rows {
+        for i in 0..cols {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+            if s.next() & 1 == 0 {
+                tris.extend([[a, b, c], [a, c, d]]);
+            } else {
+                tris.extend([[a, b, d], [b, c, d]]);
+            }
+        }
+    }
+    let rect = [
+        sub(x0),
+        sub(y0),
+        sub(x0 + cols as i32 * cell),
+        sub(y0 + rows as i32 * cell),
+    ];
+    (tris, rect)
+}
+
+/// A fan of 4 to 16 triangles of radius up to `radius` px around a
+/// sub-pixel centre, in either winding.
+fn random_fan(s: &mut Stream, radius: i32, centre: (i32, i32)) -> Vec<[SubpixelPoint; 3]> {
+    let m = s.range(4, 17);
+    let c = SubpixelPoint::new(centre.0, centre.1);
+    let rim: Vec<SubpixelPoint> = (0..m)
+        .map(|k| {
+            let a = (f64::from(k) + f64::from(s.range(0, 800)) / 1000.0) / f64::from(m)
+                * std::f64::consts::TAU;
+            let r = f64::from(s.range(256, radius * 256 + 257));
+            SubpixelPoint::new(
+                centre.0 + (r * a.cos()) as i32,
+                centre.1 + (r * a.sin()) as i32,
+            )
+        })
+        .collect();
+    let reverse = s.next() & 1 == 0;
+    (0..rim.len())
+        .map(|k| {
+            let (a, b) = (rim[k], rim[(k + 1) % rim.len()]);
+            if reverse {
+                [c, b, a]
+            } else {
+                [c, a, b]
+            }
+        })
+        .collect()
+}
+
+/// A strip of triangles between two x-monotone chains, each sharing two
+/// edges with its neighbours.
+fn random_strip(s: &mut Stream, step: i32, (x0, y0): (i32, i32)) -> Vec<[SubpixelPoint; 3]> {
+    let n = s.range(3, 12) as usize;
+    let mut top = Vec::new();
+    let mut bottom = Vec::new();
+    let (mut xt, mut xb) = (sub(x0), sub(x0) + s.range(0, step * 256));
+    for _ in 0..=n {
+        top.push(SubpixelPoint::new(xt, sub(y0) + s.range(0, step * 128)));
+        bottom.push(SubpixelPoint::new(
+            xb,
+            sub(y0) + step * 256 + s.range(0, step * 128),
+        ));
+        xt += s.range(64, step * 256 + 64);
+        xb += s.range(64, step * 256 + 64);
+    }
+    let mut tris = Vec::new();
+    for k in 0..n {
+        tris.push([top[k], bottom[k], top[k + 1]]);
+        tris.push([top[k + 1], bottom[k], bottom[k + 1]]);
+    }
+    tris
+}
+
+/// 10,000 meshes in release builds (1,000 in debug ones): grids, fans and
+/// strips of shared edges from 1 to 400 px, so edges of both walker widths
+/// (`i32` under 112 px, `i64` above) meet, partly outside a 160 x 120
+/// target. The walked coverage equals the f64 top-left coverage pixel for
+/// pixel; grids cover their inside exactly once and fans nothing twice.
+#[test]
+fn ten_thousand_meshes_are_watertight_against_f64() {
+    let (w, h) = (160u32, 120u32);
+    let meshes = if cfg!(debug_assertions) {
+        1_000
+    } else {
+        10_000
+    };
+    let mut s = Stream(0x9e37_79b9_7f4a_7c15);
+    let (mut wide, mut narrow) = (0u32, 0u32);
+    for n in 0..meshes {
+        let scale = [2, 8, 30, 120, 400][n % 5];
+        let at = (s.range(-scale, 160), s.range(-scale, 120));
+        let (tris, rect) = match n / 5 % 3 {
+            0 => {
+                let (t, r) = random_grid(&mut s, (scale / 3).max(1), at);
+                (t, Some(r))
+            }
+            1 => {
+                let centre = (sub(at.0) + s.range(0, 256), sub(at.1) + s.range(0, 256));
+                (random_fan(&mut s, scale, centre), None)
+            }
+            _ => (random_strip(&mut s, (scale / 4).max(1), at), None),
+        };
+        for t in &tris {
+            if let Ok(setup) = Setup::new(&GridTriangle::new(*t), w, h, Cull::None) {
+                if setup.is_narrow() {
+                    narrow += 1;
+                } else {
+                    wide += 1;
+                }
+            }
+        }
+        let core = walked_counts(&tris, w, h);
+        assert_eq!(
+            core,
+            boxed_reference_counts(&tris, w, h),
+            "mesh {n}: {tris:?}"
+        );
+        if n / 5 % 3 == 1 {
+            assert!(core.iter().all(|&c| c <= 1), "fan {n} overlaps");
+        }
+        if let Some(r) = rect {
+            for y in 0..h as i32 {
+                for x in 0..w as i32 {
+                    let (sx, sy) = (x * 256 + 128, y * 256 + 128);
+                    let c = core[(y as u32 * w + x as u32) as usize];
+                    let inside = sx > r[0] && sx < r[2] && sy > r[1] && sy < r[3];
+                    assert!(
+                        c <= 1 && (!inside || c == 1),
+                        "grid {n}: ({x},{y}) hit {c} times"
+                    );
+                }
+            }
+        }
+    }
+    // Both walker widths were exercised.
+    assert!(wide > 100 && narrow > 1000, "{wide} wide, {narrow} narrow");
+}

@@ -19,8 +19,10 @@
 //!
 //! Per vertex: the three rows (nine 32 x 16-bit products, two `muls` each
 //! on ARMv6-M), one reciprocal of `Wc` ([`crate::num::reciprocal`]), and
-//! two products for the position, rounded to 1/256 px. Depth is `1 / Wc`, affine on screen, mapped to
-//! Q15.15 in `0 ..= 32767 << 15` over the box's range of `Wc` (0 nearest).
+//! two products for the position, rounded to 1/256 px. Depth is
+//! `(Wc - Wc_min) / Wc`, affine on screen (it is `1 - Wc_min (1 / Wc)`),
+//! from the same reciprocal in two more products, mapped to Q15.15 in
+//! `0 ..= 32767 << 15` over the box's range of `Wc` (0 nearest).
 //! A vertex nearer than the near plane (or behind the camera) or beyond the
 //! guard band is invalid; its triangles are dropped.
 //!
@@ -29,7 +31,7 @@
 
 use crate::camera::Camera;
 use crate::mesh::{Bounds, INVALID_POSITION, PACKED_ONE};
-use crate::num::{mul_32x16, mul_full_u, reciprocal, Scaled};
+use crate::num::{leading_zeros_u64, mul_32x16, mul_full_u, reciprocal, Scaled};
 use crate::point::{SubpixelPoint, GUARD_BAND_PX, SUBPIXEL_BITS};
 use crate::vector::Vec3q;
 
@@ -98,11 +100,23 @@ impl Row {
 /// truncated (relative error under 2^-31).
 fn top32(x: i64) -> (u32, i32) {
     let mag = x.unsigned_abs();
-    let lz = mag.leading_zeros() as i32;
+    let lz = leading_zeros_u64(mag) as i32;
     if lz >= 32 {
         (mag as u32, 0)
     } else {
         ((mag >> (32 - lz)) as u32, 32 - lz)
+    }
+}
+
+/// `x / 2^s` truncated, for any `s` (a left shift below 0, saturated).
+fn shift_down(x: u64, s: i32) -> u64 {
+    match s {
+        64.. => 0,
+        0.. => x >> s,
+        _ => x
+            .checked_shl((-s) as u32)
+            .filter(|y| y >> (-s) == x)
+            .unwrap_or(u64::MAX),
     }
 }
 
@@ -229,12 +243,24 @@ impl Projection {
             (p <= limit).then(|| if v < 0 { -(p as i32) } else { p as i32 })
         };
         let position = SubpixelPoint::new(snap(xr.at(q), xr)?, snap(yr.at(q), yr)?);
-        let inverse =
-            Scaled::from_i64(i64::from(r.mantissa >> 1)).times_pow2(1 - r.shift as i32 - we);
-        let depth = (Scaled::from_i64(wc - self.w_floor) * inverse * self.depth_scale)
-            .to_i64(0)
-            .unwrap_or(i64::MAX)
-            .clamp(0, i64::from(DEPTH_LIMIT - 1)) as i32;
+        // (Wc - floor) / Wc in [0, 1) as Q0.31 from the same reciprocal,
+        // then times the depth scale: two 32 x 32 products.
+        let (tm, te) = top32(wc - self.w_floor);
+        let fraction = mul_full_u(tm, r.mantissa);
+        let down = r.shift as i32 + we - te - 31;
+        let fraction = if down >= 64 {
+            0
+        } else if down > 0 {
+            (fraction >> down).min(i32::MAX as u64)
+        } else {
+            i32::MAX as u64
+        };
+        let Scaled { mantissa, exponent } = self.depth_scale;
+        let depth = shift_down(
+            mul_full_u(fraction as u32, mantissa.unsigned_abs()),
+            31 - exponent,
+        )
+        .min(DEPTH_LIMIT as u64 - 1) as i32;
         Some(ProjectedVertex { position, depth })
     }
 

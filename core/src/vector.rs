@@ -72,7 +72,7 @@ impl Vec3q {
         }
         // Scale so the largest component is in [2^29, 2^30): the direction
         // is unchanged, 29+ bits are kept, nothing overflows below.
-        let lz = max.leading_zeros();
+        let lz = crate::num::leading_zeros(max);
         // |c| < 2^30 after the shift: every component fits `i32`.
         let c = self.0.map(|c| {
             if lz >= 2 {

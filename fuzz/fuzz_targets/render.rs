@@ -1,8 +1,9 @@
 //! The whole render path on arbitrary meshes (any f32, any index, any
-//! size): no panic (every strip and target write is bounds-checked), and
-//! no overdraw or gap from subdivision: the triangle that owns each pixel
-//! is the same in every mode, so adaptive's pieces cover exactly what
-//! their triangle covers.
+//! size, any strip height and active list): no panic (every strip and
+//! target write is bounds-checked), and no overdraw or gap from
+//! subdivision: the triangle that owns each pixel is the same in every
+//! mode and with any active list, so adaptive's pieces cover exactly what
+//! their triangle covers and re-setups change nothing.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -43,21 +44,27 @@ impl Bytes<'_> {
     }
 }
 
-fn owners(frame: &Frame<'_, '_>, mode: ShadingMode, rows: u32) -> Vec<u32> {
+fn owners(frame: &mut Frame<'_, '_>, mode: ShadingMode, rows: u32, active: usize) -> Vec<u32> {
     let (w, h) = (frame.width(), frame.height());
+    let nt = frame.mesh().triangles().len();
     let mut colour = vec![0u32; (w * rows) as usize];
-    let mut depth = vec![0u16; (w * rows) as usize];
+    let mut depth = vec![0u32; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut plans = vec![0u8; frame.mesh().triangles().len()];
+    let (mut bins, mut heads) = (vec![0u16; nt], vec![0u16; h as usize]);
+    let mut slots = vec![ActiveSlot::EMPTY; active];
+    let mut plans = vec![0u8; nt];
     let style = Style {
         mode,
         cull: Cull::None,
         palette: &Owner,
     };
     let storage = RenderStorage {
+        bins: &mut bins,
+        heads: &mut heads,
+        active: &mut slots,
         plans: Some(&mut plans),
     };
-    let mut renderer = FrameRenderer::new::<()>(frame, style, storage).expect("plans fit");
+    let mut renderer = FrameRenderer::new::<()>(frame, style, storage, ()).expect("storage fits");
     let mut out = Vec::with_capacity((w * h) as usize);
     let mut buf = StripBuffers {
         colour: &mut colour,
@@ -69,7 +76,7 @@ fn owners(frame: &Frame<'_, '_>, mode: ShadingMode, rows: u32) -> Vec<u32> {
     }
     assert_eq!(out.len(), (w * h) as usize);
     let stats = renderer.stats();
-    assert!(stats.pixels <= u64::from(w * h) * frame.mesh().triangles().len() as u64 * 4);
+    assert!(stats.pixels <= u64::from(w * h) * nt as u64 * 4);
     out
 }
 
@@ -80,6 +87,7 @@ fuzz_target!(|data: &[u8]| {
         1 + u32::from(b.u8() % 48),
         1 + u32::from(b.u8() % 8),
     );
+    let active = usize::from(b.u8() % 6);
     let nv = 3 + usize::from(b.u8() % 10);
     let positions: Vec<[f32; 3]> = (0..nv)
         .map(|_| [b.small_f32(), b.small_f32(), b.small_f32() - 0.5])
@@ -92,7 +100,14 @@ fuzz_target!(|data: &[u8]| {
         .map(|_| [b.u8(), b.u8(), b.u8()].map(|i| u16::from(i) % nv as u16))
         .collect();
     let shininess = [0.0, 1.0, 20.0, 200.0, 10_000.0][usize::from(b.u8() % 5)];
-    let Ok(mesh) = Mesh::new(&positions, &normals, &triangles) else {
+    let (mut packed, mut packed_normals) = (vec![[0i16; 3]; nv], vec![[0i16; 3]; nv]);
+    let Ok(bounds) = pack_positions(&positions, &mut packed) else {
+        return;
+    };
+    if pack_normals(&normals, &mut packed_normals).is_err() {
+        return;
+    }
+    let Ok(mesh) = Mesh::new(&packed, &packed_normals, &triangles, bounds) else {
         return;
     };
     let Ok(material) = Material::new(0.1, 0.6, 0.3, shininess, [255; 3]) else {
@@ -114,7 +129,7 @@ fuzz_target!(|data: &[u8]| {
         edges: None,
     };
     let light = [b.small_f32(), b.small_f32(), b.small_f32()];
-    let Ok(frame) = Frame::prepare(
+    let Ok(mut frame) = Frame::prepare(
         mesh,
         &camera,
         light,
@@ -124,15 +139,20 @@ fuzz_target!(|data: &[u8]| {
     ) else {
         return;
     };
-    let reference = owners(&frame, ShadingMode::Gouraud, rows);
+    let reference = owners(&mut frame, ShadingMode::Gouraud, rows, 64);
     for mode in [
         ShadingMode::Flat,
+        ShadingMode::Gouraud,
         ShadingMode::Phong,
         ShadingMode::ADAPTIVE,
         ShadingMode::Quadric(SpanMethod::ForwardDifference),
         ShadingMode::Quadric(SpanMethod::SegmentsAuto),
         ShadingMode::Quadric(SpanMethod::Wide),
     ] {
-        assert_eq!(owners(&frame, mode, rows), reference, "{mode:?}");
+        assert_eq!(
+            owners(&mut frame, mode, rows, active),
+            reference,
+            "{mode:?}"
+        );
     }
 });

@@ -214,8 +214,7 @@ fn run(cli: Cli) -> Result<(), String> {
             if let Some(other) = same_as {
                 let text = std::fs::read_to_string(&other).map_err(|e| format!("{other}: {e}"))?;
                 let theirs = firmware_check::parse(&text, &other)?;
-                let (table, differ) =
-                    firmware_check::same_counts(&parsed, &theirs, (&log, &other));
+                let (table, differ) = firmware_check::same_counts(&parsed, &theirs, (&log, &other));
                 print!("\n{table}");
                 if differ > 0 {
                     return Err(format!(

@@ -7,10 +7,12 @@
 //! low 32 bits), the products are built from 16-bit halves instead of a
 //! library call; the result is the same integer.
 
+mod clz;
 mod product;
 mod reciprocal;
 mod scaled;
 
+pub use clz::{leading_zeros, leading_zeros_u64};
 pub use product::{mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;

@@ -56,7 +56,7 @@ pub fn reciprocal(x: u32) -> Option<Reciprocal> {
     if x == 0 {
         return None;
     }
-    let lz = x.leading_zeros();
+    let lz = super::leading_zeros(x);
     let xn = x << lz;
     let m = u64::from(SEED[((xn >> 24) & 0x7f) as usize]);
     let m = newton(xn, newton(xn, m));

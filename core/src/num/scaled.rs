@@ -33,7 +33,7 @@ impl Scaled {
         // Magnitude in [2^30, 2^31): 33 leading zeros in 64 bits. The
         // magnitude is truncated, so both signs round towards zero.
         let mag = x.unsigned_abs();
-        let shift = 33 - mag.leading_zeros() as i32;
+        let shift = 33 - super::leading_zeros_u64(mag) as i32;
         let m = if shift >= 0 {
             mag >> shift
         } else {

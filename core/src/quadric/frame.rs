@@ -20,7 +20,7 @@
 //! local origin pixel is done in [`super::fit`] and [`super::plane`].
 
 use super::surface::FitError;
-use crate::num::{mul_full, mul_full_u, reciprocal, Scaled};
+use crate::num::{leading_zeros_u64, mul_full, mul_full_u, reciprocal, Scaled};
 use crate::point::GridTriangle;
 
 /// Largest edge or corner offset, in grid units, for which every fit
@@ -81,7 +81,7 @@ impl FitFrame {
         }
         // |det| < 2^63: its top 32 bits, truncated, then their reciprocal.
         let magnitude = det.unsigned_abs();
-        let lz = magnitude.leading_zeros();
+        let lz = leading_zeros_u64(magnitude);
         let top = ((magnitude << lz) >> 32) as u32;
         let r = reciprocal(top).ok_or(FitError::ZeroArea)?;
         // 1/|det| = 1 / (top 2^(32 - lz)) = mantissa 2^-(shift + 32 - lz).
@@ -150,7 +150,7 @@ fn top32(x: i64) -> (u32, i32) {
 /// `x` as a 32-bit mantissa and its power of two, truncated (relative
 /// error under 2^-31).
 fn top32_u(x: u64) -> (u32, i32) {
-    let lz = x.leading_zeros() as i32;
+    let lz = leading_zeros_u64(x) as i32;
     if lz >= 32 {
         (x as u32, 0)
     } else {

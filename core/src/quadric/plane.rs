@@ -11,7 +11,7 @@
 
 use super::frame::FitFrame;
 use super::surface::FitError;
-use crate::num::mul_full;
+use crate::num::{mul_32x16, mul_full};
 use crate::point::GridTriangle;
 
 /// Largest value magnitude a plane fit accepts (exclusive).
@@ -59,10 +59,19 @@ impl Plane {
         let ([e1x, e1y], [e2x, e2y]) = (f.e1, f.e2);
         let g = f.bits as i32;
         let rate = |n: i64| f.divide(n, g, 1).ok_or(FitError::OutOfRange);
-        let d = rate(mul_full(dv1, e2y) - mul_full(dv2, e1y))?;
-        let e = rate(mul_full(dv2, e1x) - mul_full(dv1, e2x))?;
+        // Edges and offsets under 2^15 (the exact frame) are 16-bit
+        // factors: two 32-bit products each on ARMv6-M instead of four.
+        let mul = |a: i32, b: i32| {
+            if f.exact {
+                mul_32x16(a, b as i16)
+            } else {
+                mul_full(a, b)
+            }
+        };
+        let d = rate(mul(dv1, e2y) - mul(dv2, e1y))?;
+        let e = rate(mul(dv2, e1x) - mul(dv1, e2x))?;
         // (D p0x + E p0y) / 2^g, rounded half up: under 2^60 before the shift.
-        let shift = mul_full(d, f.p0[0]) + mul_full(e, f.p0[1]);
+        let shift = mul(d, f.p0[0]) + mul(e, f.p0[1]);
         let moved = (shift + (1 << (g - 1))) >> g;
         let f = i64::from(values[0]) - moved;
         Ok(Plane {
