@@ -13,28 +13,63 @@ use quadshade_harness::scenes;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-/// One frame of a board: a built-in scene at a size.
+/// One frame of a board: a built-in scene at a size, drawn in strips of
+/// `rows` rows with `active` slots in the active list.
+#[derive(Clone, Copy)]
 struct Shot {
     scene: &'static str,
     size: (u32, u32),
+    rows: u32,
+    active: usize,
 }
 
 struct Board {
     memory: &'static str,
     shots: &'static [Shot],
-    strip_rows: u32,
-    active: usize,
     ram_bytes: usize,
 }
 
+/// The micro:bit's frames: what its 16 KiB hold.
 const SMALL: [Shot; 2] = [
     Shot {
         scene: "icosphere-1",
         size: (128, 128),
+        rows: 2,
+        active: 6,
     },
     Shot {
         scene: "icosphere-2",
         size: (128, 128),
+        rows: 2,
+        active: 6,
+    },
+];
+
+/// The AN386's frames.
+const LARGE: [Shot; 4] = [
+    Shot {
+        scene: "icosphere-2",
+        size: (240, 240),
+        rows: 16,
+        active: 128,
+    },
+    Shot {
+        scene: "icosphere-3",
+        size: (240, 240),
+        rows: 16,
+        active: 128,
+    },
+    Shot {
+        scene: "torus",
+        size: (240, 240),
+        rows: 16,
+        active: 128,
+    },
+    Shot {
+        scene: "bunny",
+        size: (240, 240),
+        rows: 16,
+        active: 128,
     },
 ];
 
@@ -44,55 +79,22 @@ fn board(target: &str, an385: bool) -> Board {
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
             shots: &SMALL,
-            strip_rows: 2,
-            active: 6,
             ram_bytes: 16 << 10,
         }
     } else if target.starts_with("thumbv6m") {
         // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
-        // icosphere-2 at 128x128 as on the micro:bit, with the same strips
-        // and active list, so the two counts can be compared; the bunny
-        // at 240x240 with taller strips.
+        // icosphere-2 as on the micro:bit (the counts must match), the
+        // bunny as on the AN386.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
-            shots: &[
-                Shot {
-                    scene: "icosphere-2",
-                    size: (128, 128),
-                },
-                Shot {
-                    scene: "bunny",
-                    size: (240, 240),
-                },
-            ],
-            strip_rows: 2,
-            active: 6,
+            shots: &[SMALL[1], LARGE[3]],
             ram_bytes: 4 << 20,
         }
     } else {
         // MPS2 AN386 (Cortex-M4F): 4 MiB code SRAM, 4 MiB data SRAM.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
-            shots: &[
-                Shot {
-                    scene: "icosphere-2",
-                    size: (240, 240),
-                },
-                Shot {
-                    scene: "icosphere-3",
-                    size: (240, 240),
-                },
-                Shot {
-                    scene: "torus",
-                    size: (240, 240),
-                },
-                Shot {
-                    scene: "bunny",
-                    size: (240, 240),
-                },
-            ],
-            strip_rows: 16,
-            active: 128,
+            shots: &LARGE,
             ram_bytes: 4 << 20,
         }
     }
@@ -120,6 +122,7 @@ fn main() {
 
     let mut src = String::new();
     let (mut max_v, mut max_e, mut max_t, mut max_w, mut max_h) = (0, 0, 0, 0, 0);
+    let (mut max_rows, mut max_active) = (0, 0);
     let mut list = String::new();
     for (k, shot) in b.shots.iter().enumerate() {
         let s = scenes::built_in(shot.scene).expect("a built-in scene");
@@ -129,6 +132,8 @@ fn main() {
         max_t = max_t.max(m.triangles.len());
         max_w = max_w.max(shot.size.0);
         max_h = max_h.max(shot.size.1);
+        max_rows = max_rows.max(shot.rows);
+        max_active = max_active.max(shot.active);
         let join = |items: Vec<String>| items.join(", ");
         let arrays = [
             ("POSITIONS", "[i16; 3]", &m.packed_positions),
@@ -158,12 +163,14 @@ fn main() {
         let [ka, kd, ks, n] = s.coefficients;
         let _ = writeln!(
             list,
-            "    SceneData {{ name: {:?}, width: {}, height: {}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, \
+            "    SceneData {{ name: {:?}, width: {}, height: {}, rows: {}, active: {}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, \
              triangles: &TRIANGLES_{k}, edge_map: &EDGE_MAP_{k}, edges: {}, centre: {}, half: {}, eye: {}, target: {}, \
              up: {}, fov_y: {}, near: {}, far: {}, light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
             shot.scene,
             shot.size.0,
             shot.size.1,
+            shot.rows,
+            shot.active,
             m.edges,
             v3(m.packing.centre),
             v3(m.packing.half),
@@ -198,8 +205,8 @@ fn main() {
         src,
         "pub const MAX_WIDTH: u32 = {max_w};\npub const MAX_HEIGHT: u32 = {max_h};"
     );
-    let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {};", b.strip_rows);
-    let _ = writeln!(src, "pub const ACTIVE: usize = {};", b.active);
+    let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {max_rows};");
+    let _ = writeln!(src, "pub const ACTIVE: usize = {max_active};");
     let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);
     let _ = writeln!(
         src,

@@ -143,7 +143,7 @@ impl<'m, 's> Frame<'m, 's> {
     ///
     /// # Errors
     /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn prepare(
         mesh: Mesh<'m>,
         camera: &Camera,

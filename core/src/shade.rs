@@ -263,12 +263,12 @@ impl ShadedTriangle {
     /// `window`. `midpoints` is asked only by quadrics, so the others never
     /// light one.
     ///
-    /// Out of line, so that its frame is paid for only here (the M0's
-    /// 16 KiB count).
+    /// Out of line on ARMv6-M, so that its frame is paid for only here
+    /// (the M0's 16 KiB count).
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn new(
         nodes: &TriangleNodes,
         midpoints: impl FnOnce() -> [Intensity; 3],
@@ -306,7 +306,7 @@ impl ShadedTriangle {
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn piece(
         corners: &Corners,
         midpoints: impl FnOnce() -> [Intensity; 3],

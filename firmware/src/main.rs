@@ -28,6 +28,10 @@ pub struct SceneData {
     name: &'static str,
     width: u32,
     height: u32,
+    /// Rows per strip.
+    rows: u32,
+    /// Slots of the active list.
+    active: usize,
     positions: &'static [[i16; 3]],
     normals: &'static [[i16; 3]],
     triangles: &'static [[u16; 3]],
@@ -408,6 +412,17 @@ fn main() -> ! {
         calibration
     );
 
+    // Bytes of caller storage per item, as this target lays them out.
+    hprintln!(
+        "memory vertex={} edge={} triangle={} active={} strip_px={} row_px={}",
+        core::mem::size_of::<VertexNode>(),
+        core::mem::size_of::<Intensity>(),
+        // bin link, plan byte
+        core::mem::size_of::<u16>() + core::mem::size_of::<u8>(),
+        core::mem::size_of::<ActiveSlot>(),
+        core::mem::size_of::<Rgb565>() + core::mem::size_of::<u32>(),
+        core::mem::size_of::<Intensity>(),
+    );
     // SAFETY: the only reference to STORAGE, taken once, before any use.
     #[allow(unsafe_code)]
     let s = unsafe { &mut *core::ptr::addr_of_mut!(STORAGE) };
@@ -474,7 +489,7 @@ fn render_frame(
         Frame::prepare(mesh, camera, scene.light, model, material, storage).expect("valid frame");
     let t1 = now();
     let mut target = HashTarget::new(w, h);
-    let strip = (w * STRIP_ROWS) as usize;
+    let strip = (w * scene.rows) as usize;
     let buffers = StripBuffers {
         colour: &mut s.colour[..strip],
         depth: &mut s.depth[..strip],
@@ -483,7 +498,7 @@ fn render_frame(
     let render = RenderStorage {
         bins: &mut s.bins[..nt],
         heads: &mut s.heads[..h as usize],
-        active: &mut s.active,
+        active: &mut s.active[..scene.active],
         plans: Some(&mut s.plans[..nt]),
     };
     let style = Style {
@@ -521,7 +536,7 @@ fn print_frame(scene: &SceneData, mode: ShadingMode, f: &FrameLine) {
     let p = &f.phases;
     hprintln!(
         "frame scene={} mode={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={}",
-        scene.name, mode, scene.width, scene.height, STRIP_ROWS, ACTIVE, f.hash, f.prepare, f.draw, f.stats.pixels,
+        scene.name, mode, scene.width, scene.height, scene.rows, scene.active, f.hash, f.prepare, f.draw, f.stats.pixels,
         f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare, p[1], p[2], p[3], p[4]
     );
 }

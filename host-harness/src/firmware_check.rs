@@ -87,6 +87,9 @@ pub struct Log {
     pub parts: Vec<PartLine>,
     /// Bytes of stack the firmware never touched, when it says.
     pub stack_free: Option<u64>,
+    /// Bytes of storage per item on the target, when it says: vertex,
+    /// edge, triangle, active slot, strip pixel, row pixel.
+    pub memory: Option<[u64; 6]>,
 }
 
 fn fields(line: &str) -> HashMap<&str, &str> {
@@ -105,6 +108,7 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
     let mut spans = Vec::new();
     let mut parts = Vec::new();
     let mut stack_free = None;
+    let mut memory = None;
     let mut done = false;
     for (n, line) in text.lines().enumerate() {
         let at = |what: &str| format!("{name}:{}: {what}", n + 1);
@@ -146,6 +150,15 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                 reps: num("reps")?,
                 ticks: num("ticks")?,
             });
+        } else if line.starts_with("memory ") {
+            memory = Some([
+                num("vertex")?,
+                num("edge")?,
+                num("triangle")?,
+                num("active")?,
+                num("strip_px")?,
+                num("row_px")?,
+            ]);
         } else if line.starts_with("stack ") {
             stack_free = Some(num("never-used")?);
         } else if line.starts_with("span ") {
@@ -174,6 +187,7 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
         spans,
         parts,
         stack_free,
+        memory,
     })
 }
 
@@ -311,6 +325,38 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
             );
         }
     }
+    if let Some([v, e, t, a, s, r]) = log.memory {
+        let _ = writeln!(
+            out,
+            "\n{machine}: storage bytes: {v} per vertex, {e} per edge, {t} per triangle, \
+             {a} per active slot, {s} per strip pixel, {r} per pixel of the row"
+        );
+        for f in &log.frames {
+            if f.mode != "forward-diff" {
+                continue;
+            }
+            let Ok(scene) = scenes::built_in(&f.scene) else {
+                continue;
+            };
+            let m = &scene.mesh;
+            let bytes = m.positions.len() as u64 * v
+                + m.edges as u64 * e
+                + m.triangles.len() as u64 * t
+                + u64::from(f.size.1) * 2
+                + f.active * a
+                + u64::from(f.size.0) * (u64::from(f.rows) * s + r);
+            let _ = writeln!(
+                out,
+                "  {} {}x{}, {} rows, {} slots: {bytes} bytes ({:.1} KiB)",
+                f.scene,
+                f.size.0,
+                f.size.1,
+                f.rows,
+                f.active,
+                bytes as f64 / 1024.0
+            );
+        }
+    }
     if let Some(free) = log.stack_free {
         let _ = writeln!(out, "\n{machine}: {free} bytes of stack never used");
     }
@@ -325,8 +371,8 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
 #[must_use]
 pub fn same_counts(a: &Log, b: &Log, names: (&str, &str)) -> (String, usize) {
     let mut out = format!(
-        "instructions per frame, {} against {}\n{:<12} {:<13} {:>8} {:>12} {:>12} {:>8}\n",
-        names.0, names.1, "scene", "mode", "size", names.0, names.1, "diff"
+        "instructions per frame, {} (a) against {} (b)\n{:<12} {:<13} {:>8} {:>12} {:>12} {:>8}\n",
+        names.0, names.1, "scene", "mode", "size", "a", "b", "b - a"
     );
     let (mut differ, mut shared) = (0, 0);
     // prepare and draw: two intervals, each within a tick of either clock.

@@ -214,7 +214,13 @@ fn run(cli: Cli) -> Result<(), String> {
             if let Some(other) = same_as {
                 let text = std::fs::read_to_string(&other).map_err(|e| format!("{other}: {e}"))?;
                 let theirs = firmware_check::parse(&text, &other)?;
-                let (table, differ) = firmware_check::same_counts(&parsed, &theirs, (&log, &other));
+                let stem = |p: &str| {
+                    std::path::Path::new(p)
+                        .file_stem()
+                        .map_or(p.to_string(), |s| s.to_string_lossy().into_owned())
+                };
+                let (table, differ) =
+                    firmware_check::same_counts(&parsed, &theirs, (&stem(&log), &stem(&other)));
                 print!("\n{table}");
                 if differ > 0 {
                     return Err(format!(

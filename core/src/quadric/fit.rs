@@ -247,11 +247,12 @@ impl Quadric {
     /// [`Quadric::fit`] in a frame already made (shared with the
     /// triangle's other surfaces).
     ///
-    /// Out of line: its frame is paid for only by the quadric surfaces.
+    /// Out of line on ARMv6-M: its frame is paid for only by the quadric
+    /// surfaces.
     ///
     /// # Errors
     /// As [`Quadric::fit`].
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn fit_in(frame: &FitFrame, nodes: &Nodes) -> Result<Quadric, FitError> {
         if frame.exact {
             return exact_fit(frame, &Local::of(nodes)?).ok_or(FitError::OutOfRange);
@@ -290,7 +291,7 @@ impl Quadric {
     ///
     /// # Errors
     /// As [`Quadric::fit_wide`].
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn fit_wide_in(frame: &FitFrame, nodes: &Nodes) -> Result<WideQuadric, FitError> {
         let c = origin_coefficients(frame, nodes)?;
         let wide = |x: Scaled| x.to_i64(WIDE_EXTRA as i32).ok_or(FitError::OutOfRange);

@@ -60,9 +60,10 @@ impl Plane {
         let g = f.bits as i32;
         let rate = |n: i64| f.divide(n, g, 1).ok_or(FitError::OutOfRange);
         // Edges and offsets under 2^15 (the exact frame) are 16-bit
-        // factors: two 32-bit products each on ARMv6-M instead of four.
+        // factors: two 32-bit products each on ARMv6-M instead of four
+        // (elsewhere one instruction either way). The same products.
         let mul = |a: i32, b: i32| {
-            if f.exact {
+            if cfg!(thumb_v6m) && f.exact {
                 mul_32x16(a, b as i16)
             } else {
                 mul_full(a, b)

@@ -218,7 +218,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// # Errors
     /// [`RenderError::StorageTooSmall`] when the bins, the row heads or the
     /// plans are shorter than the mesh and the target need.
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn new<E>(
         frame: &'f mut Frame<'m, 's>,
         style: Style<'p, M>,
@@ -238,6 +238,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             p.fill(adaptive::plan::UNDECIDED);
             p
         });
+        clock.enter(Phase::Lighting);
         frame.begin_render();
         let mut stats = RenderStats::default();
 
@@ -307,7 +308,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// (cleared first); `None` when the frame is done or `buf` holds no
     /// row. The intensity-to-colour table keeps the per-pixel work of the
     /// quadric path free of multiplies for any colour type.
-    #[inline(never)]
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
         let (width, height) = (self.frame.width(), self.frame.height());
         let y0 = self.next_row;
@@ -369,9 +370,9 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// else it is drawn for this strip alone and the triangle is binned
     /// again at the next strip's first row.
     ///
-    /// Out of line, so its frame is not added to its caller's (the M0's
-    /// 16 KiB count).
-    #[inline(never)]
+    /// Out of line on ARMv6-M, so its frame is not added to its caller's
+    /// (the M0's 16 KiB count).
+    #[cfg_attr(thumb_v6m, inline(never))]
     fn admit(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
         let FrameRenderer {
             frame,
