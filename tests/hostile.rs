@@ -312,7 +312,7 @@ fn buffers_too_small_are_an_error() {
     );
     // Bins, row heads or plans shorter than the mesh and the target.
     let (mut bins, mut short_heads, mut heads) = ([0u16; 1], [0u16; 31], [0u16; 32]);
-    let (mut no_bins, mut short_plans) = ([0u16; 0], [0u8; 0]);
+    let (mut no_bins, mut short_plans) = ([0u16; 0], [0u16; 0]);
     let (mut more_bins, mut more_heads) = ([0u16; 1], [0u16; 32]);
     for (bins, heads, plans) in [
         (&mut bins[..], &mut short_heads[..], None),

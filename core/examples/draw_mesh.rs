@@ -116,7 +116,7 @@ fn main() {
     // The render: triangles binned by first row, an active list, plans.
     let (mut bins, mut heads) = ([0u16; TRIANGLES.len()], [0u16; 240]);
     let mut active = [ActiveSlot::EMPTY; 8];
-    let mut plans = [0u8; TRIANGLES.len()];
+    let mut plans = [0u16; TRIANGLES.len()];
     let storage = RenderStorage {
         bins: &mut bins,
         heads: &mut heads,

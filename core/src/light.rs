@@ -105,6 +105,18 @@ impl Material {
     pub const fn shininess(&self) -> u16 {
         self.shininess
     }
+
+    /// The diffuse coefficient, Q4.28.
+    #[must_use]
+    pub const fn kd(&self) -> i32 {
+        self.kd
+    }
+
+    /// The specular coefficient, Q4.28.
+    #[must_use]
+    pub const fn ks(&self) -> i32 {
+        self.ks
+    }
 }
 
 /// `c^n` for `c` in [0, 1] Q4.28, by repeated squaring.
@@ -158,6 +170,18 @@ impl Lighting {
     #[must_use]
     pub const fn material(&self) -> &Material {
         &self.material
+    }
+
+    /// The unit light direction and half vector, screen frame.
+    #[must_use]
+    pub const fn directions(&self) -> (Vec3q, Vec3q) {
+        (self.light, self.half)
+    }
+
+    /// The reflection model.
+    #[must_use]
+    pub const fn model(&self) -> ReflectionModel {
+        self.model
     }
 
     /// Formula (1) at the unit normal `n`. A zero normal (no direction)

@@ -100,16 +100,6 @@ impl ShadingMode {
         }
     }
 
-    /// The most surfaces one triangle is drawn with: 4 when adaptive
-    /// shading may split it, else 1.
-    #[must_use]
-    pub const fn max_pieces(self) -> usize {
-        match self.rule() {
-            SurfaceRule::Fixed(_) => 1,
-            SurfaceRule::Adaptive { .. } => 4,
-        }
-    }
-
     /// Parses a name of the table in the module docs.
     ///
     /// # Errors

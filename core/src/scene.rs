@@ -296,6 +296,27 @@ impl<'m, 's> Frame<'m, 's> {
         })
     }
 
+    /// The three midpoint intensities of triangle `t` (edges 01, 12, 20),
+    /// each lit once per render: those of the cache lit now if they are
+    /// not yet (without a cache, lit now).
+    pub fn lit_midpoints(&mut self, t: usize, nodes: &TriangleNodes) -> [Intensity; 3] {
+        let lighting = self.lighting;
+        let Some((map, mid)) = &mut self.edges else {
+            return [0, 1, 2]
+                .map(|k| lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]));
+        };
+        let Some(edges) = map.get(t) else {
+            return [Intensity::ZERO; 3];
+        };
+        [0, 1, 2].map(|k| {
+            let slot = &mut mid[edges[k] as usize];
+            if *slot == UNLIT {
+                *slot = lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]);
+            }
+            *slot
+        })
+    }
+
     /// The three midpoint intensities of triangle `t` (edges 01, 12, 20):
     /// from the cache (lit by [`Frame::light_midpoints`]), or lit now when
     /// there is no edge map.

@@ -3,6 +3,7 @@
 
 use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
+use quadshade::Intensity;
 
 /// The name of a mode.
 #[must_use]
@@ -29,8 +30,15 @@ pub fn report_modes(ks: &[u8]) -> Vec<ShadingMode> {
     for &k in ks {
         m.push(ShadingMode::Quadric(SpanMethod::Bisection { k }));
     }
+    m.extend(ADAPTIVE_DIAL.map(|b| ShadingMode::Adaptive {
+        budget: Intensity::from_bits((b * 65536.0) as i32),
+    }));
     m
 }
+
+/// The budgets of the report's speed-accuracy dial, LSB (`adaptive-B`;
+/// plain `adaptive` is budget 1).
+pub const ADAPTIVE_DIAL: [f64; 4] = [0.25, 0.5, 2.0, 4.0];
 
 #[cfg(test)]
 mod tests {

@@ -54,7 +54,7 @@ pub struct RenderBuffers {
     bins: Vec<u16>,
     heads: Vec<u16>,
     active: Vec<ActiveSlot>,
-    plans: Vec<u8>,
+    plans: Vec<u16>,
 }
 
 impl RenderBuffers {

@@ -50,7 +50,7 @@ pub struct MethodResult {
 }
 
 /// What adaptive shading chose on a frame, every strip counted.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Serialize)]
 pub struct AdaptiveChoices {
     /// Surfaces drawn by Gouraud.
     pub gouraud: u32,
@@ -58,17 +58,34 @@ pub struct AdaptiveChoices {
     pub quadric: u32,
     /// Surfaces drawn by per-pixel Phong.
     pub phong: u32,
-    /// Triangles split at their edge midpoints.
-    pub splits: u32,
+    /// Splits of whole triangles, then of their children.
+    pub splits: Vec<u32>,
+    /// Pieces decided by the proven bound.
+    pub bounded: u32,
+    /// Pieces decided by sampling.
+    pub sampled: u32,
+    /// Pieces too small to sample, given Phong.
+    pub small: u32,
+    /// True lightings the decisions made.
+    pub lightings: u32,
+    /// Those lightings per drawn triangle.
+    pub lightings_per_triangle: f64,
 }
 
-impl From<AdaptiveCounts> for AdaptiveChoices {
-    fn from(c: AdaptiveCounts) -> AdaptiveChoices {
+impl AdaptiveChoices {
+    /// The counts of a render that drew `triangles` whole triangles.
+    #[must_use]
+    pub fn of(c: AdaptiveCounts, triangles: u32) -> AdaptiveChoices {
         AdaptiveChoices {
             gouraud: c.gouraud,
             quadric: c.quadric,
             phong: c.phong,
-            splits: c.splits,
+            splits: c.splits.to_vec(),
+            bounded: c.bounded,
+            sampled: c.sampled,
+            small: c.small,
+            lightings: c.lightings,
+            lightings_per_triangle: f64::from(c.lightings) / f64::from(triangles.max(1)),
         }
     }
 }
@@ -211,8 +228,10 @@ pub fn run_scene(
             ns_per_px: time_frames(scene, mode, opts, covered)?,
             fallbacks: stats.fallbacks,
             guarded_spans: stats.guarded_spans,
-            adaptive_choices: matches!(mode, ShadingMode::Adaptive { .. })
-                .then(|| stats.adaptive.into()),
+            adaptive_choices: matches!(mode, ShadingMode::Adaptive { .. }).then(|| {
+                let drawn = frame.mesh().triangles().len() as u32 - stats.rejected;
+                AdaptiveChoices::of(stats.adaptive, drawn)
+            }),
             coverage_differs: None,
         });
     }

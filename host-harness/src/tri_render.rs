@@ -5,7 +5,7 @@
 
 use crate::reference::{Model, ScreenTri};
 use crate::trifile::TriFile;
-use quadshade::adaptive::Window;
+use quadshade::adaptive::{AdaptiveCounts, Window};
 use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
 use quadshade::raster::Cull;
@@ -81,7 +81,7 @@ pub fn render(
         let Some((nodes, mid)) = core_nodes(t, &lighting) else {
             continue;
         };
-        let mut draw = |s: &mut ShadedTriangle, _| {
+        let mut draw = |s: &mut ShadedTriangle, _, _| {
             while !s.is_done() {
                 let py = s.row();
                 if let Some(r) = s.shade_row(&lighting, &mut row) {
@@ -100,7 +100,16 @@ pub fn render(
             rows: (0, height as i32 - 1),
         };
         // A triangle with no pixels draws nothing.
-        let _ = shade_triangle(&nodes, || mid, &lighting, mode, window, None, &mut draw);
+        let mut counts = AdaptiveCounts::default();
+        let _ = shade_triangle(
+            &nodes,
+            || mid,
+            &lighting,
+            mode,
+            window,
+            (None, &mut counts),
+            &mut draw,
+        );
     }
     Ok((pixels, owner))
 }

@@ -1,37 +1,39 @@
-//! The estimate: which surface a triangle (or a piece of one) needs to
-//! stay within the budget, from the true lighting sampled at 13 points.
+//! The decision: which surface a triangle (or a piece of one) needs to
+//! stay within the budget.
 //!
-//! The 13 points are the centroid, the three points with one barycentric
-//! weight 1/2, the three at (2/3, 1/6, 1/6), and the six edge points at
-//! 1/4 and 3/4. There the six-node quadric has closed forms in the nodes
-//! with small integer weights, e.g. at `w = (1/2, 1/4, 1/4)`:
+//! First the proven bound of [`super::bound`], from the corner normals
+//! alone (no lighting): with `a` the [`allowance`](super::bound::allowance)
+//! of the budget,
+//! - Gouraud when the plane's bound is within `a`;
+//! - the quadric when its bound is (at every size: a small curved
+//!   triangle gets the paper's surface).
+//!
+//! Where the lighting has a kink the corners reveal (a terminator inside,
+//! or a highlight's edge on an exponent under 3), no sample is trusted:
+//! the piece splits when it covers at least [`SPLIT_MIN_PX`] pixels, and
+//! takes Phong otherwise. Where it is smooth but no bound holds (the Phong
+//! reflection model, normals spread wide) or the bound does not settle
+//! the piece, the true
+//! lighting is sampled at 13 points, the centroid, the three points with
+//! one barycentric weight 1/2, the three at (2/3, 1/6, 1/6), and the six
+//! edge points at 1/4 and 3/4. There the six-node quadric has closed forms
+//! in the nodes with small integer weights, e.g. at `w = (1/2, 1/4, 1/4)`:
 //! `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`; Gouraud's value is the
-//! weighted mean of the vertices.
+//! weighted mean of the vertices. With `e_g`, `e_q` the largest sampled
+//! errors and `a / 2` the acceptance (the other half kept for what falls
+//! between the samples): Gouraud when `e_g <= a / 2`, the quadric when
+//! `e_q <= a / 2`, a split when neither holds and the piece covers at
+//! least [`SPLIT_MIN_PX`] pixels (its children's normals spread half as
+//! much, so their bounds are a quarter and an eighth), per-pixel Phong
+//! otherwise. The samples are a heuristic, not a
+//! bound; the property test and the report measure how well they hold.
+//! A piece under [`ESTIMATE_MIN_PX`] pixels is not sampled (its per-pixel
+//! Phong costs fewer lightings than the samples): Phong.
 //!
-//! The decision, with `e_g` and `e_q` the largest sampled errors of Gouraud
-//! and the quadric, `b` the budget and `a = (b - 1/2) / 2` the acceptance
-//! ([`acceptance`]: the output's rounding takes 1/2 LSB of the budget, and
-//! half of the rest is kept for what falls between the samples):
-//! - Gouraud when `e_g <= a` (the curvature changes no output LSB that
-//!   the budget cares about; cheapest per pixel and at setup);
-//! - the quadric when `e_q <= a`;
-//! - a split at the edge midpoints when neither holds, the piece covers at
-//!   least [`SPLIT_MIN_PX`] pixels and the depth allows it: four children
-//!   whose corners are lit already;
-//! - per-pixel Phong otherwise (a highlight or a terminator that no
-//!   quadric follows on a piece too small to be worth splitting).
-//!
-//! A piece smaller than [`ESTIMATE_MIN_PX`] pixels is not sampled: its
-//! per-pixel Phong costs fewer lightings than the 13 samples would. It
-//! takes Gouraud when the fit's own numbers prove the quadric within
-//! `a` of the plane everywhere (`|Q - G| = |2 sum M_ij w_i w_j| <=
-//! 2 max |M_ij| / 3` with `M_ij = 2 I_ij - I_i - I_j`, the midpoint
-//! deviations of [`crate::quadric`]) and Phong otherwise.
-//!
-//! The margin leaves room for what the samples cannot see; the estimate
-//! is a heuristic, not a bound, and the report and the stress tests
-//! measure how well it holds.
+//! The midpoints are asked for only when a sampled piece needs the
+//! quadric's closed forms; the bound needs none.
 
+use super::bound::Regularity;
 use super::choice::Choice;
 use crate::intensity::Intensity;
 
@@ -46,18 +48,13 @@ pub enum Decision {
 
 /// Pieces below this many pixels are not sampled: 13 sampled lightings
 /// and a six-node fit cost about what per-pixel Phong spends on this many
-/// pixels (on the host, about 100 instructions per Phong pixel; the
-/// sweep is in `docs/measurements.md`).
+/// pixels.
 pub const ESTIMATE_MIN_PX: i64 = 24;
 
 /// Pieces below this many pixels go to Phong rather than split: a split
-/// lights no new node (they are samples already) but samples four
-/// children once per frame (4 x 13 lightings) and sets up four surfaces
-/// in every strip it touches. Measured (`docs/measurements.md`,
-/// "Adaptive shading"): 512
-/// splits where it pays on the host's 16-row strips and leaves the M0's
-/// 2-row strips, where it does not, unsplit.
-pub const SPLIT_MIN_PX: i64 = 512;
+/// sets up four surfaces where one would do, about the cost of per-pixel
+/// Phong over this many pixels.
+pub const SPLIT_MIN_PX: i64 = 256;
 
 /// Barycentric sample points, in 1/12 (so every weight is a whole number):
 /// the centroid, the three points with one weight 1/2, the three at
@@ -107,87 +104,115 @@ fn linear_at(v: &[Intensity; 3], w: [i64; 3]) -> i64 {
 pub struct Candidate {
     /// Its vertex intensities.
     pub vertex: [Intensity; 3],
-    /// Its edge midpoint intensities (edges 01, 12, 20).
-    pub midpoint: [Intensity; 3],
+    /// How regular its lighting is, and the proven bound where one holds.
+    pub regularity: Regularity,
+    /// What the budget leaves the surface over this piece, raw
+    /// ([`super::bound::allowance`]).
+    pub allowance: i64,
     /// Its area in whole pixels (rounded down).
     pub area_px: i64,
     /// Whether a split is still allowed (the depth bound).
     pub may_split: bool,
 }
 
-/// The fit's own bound on how far the quadric strays from the plane
-/// through the vertices: `2 max |M_ij| / 3`, raw Q16.16, rounded up.
-fn curvature_bound(c: &Candidate) -> i64 {
-    let m = (0..3)
-        .map(|k| {
-            let (a, b) = (c.vertex[k].to_bits(), c.vertex[(k + 1) % 3].to_bits());
-            (2 * i64::from(c.midpoint[k].to_bits()) - i64::from(a) - i64::from(b)).abs()
-        })
-        .max()
-        .unwrap_or(0);
-    (2 * m + 2) / 3
+/// How a decision was reached.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Basis {
+    /// The proven bound (or a budget only Phong meets): no lighting.
+    Bound,
+    /// The 13 samples.
+    Samples,
+    /// Too small to sample and not proven: Phong.
+    Small,
 }
 
-/// The largest sampled error a surface may show, raw Q16.16: half of
-/// what the budget leaves after the output's own rounding (1/2 LSB), the
-/// other half kept for what falls between the samples.
-#[must_use]
-pub const fn acceptance(budget: Intensity) -> i64 {
-    let rest = budget.to_bits() as i64 - (1 << 15);
-    if rest > 0 {
-        rest / 2
-    } else {
-        0
-    }
-}
-
-/// The decision and the lightings it sampled.
+/// The decision and what it cost.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Estimate {
     /// What the piece gets.
     pub decision: Decision,
-    /// The true lighting at each of the sample points (zero where a small
-    /// piece was not sampled). The six edge points at 1/4 and 3/4 and the
-    /// three points with one weight 1/2 are exactly the edge midpoints of
-    /// the four children of a split, so a split lights nothing new.
+    /// How it was decided.
+    pub basis: Basis,
+    /// The true lighting at each of the sample points (zero unless
+    /// sampled). The six edge points at 1/4 and 3/4 and the three points
+    /// with one weight 1/2 are exactly the edge midpoints of the four
+    /// children of a split, so a sampled split lights nothing new.
     pub samples: [Intensity; 13],
+    /// The midpoints, when the samples asked for them.
+    pub midpoint: Option<[Intensity; 3]>,
 }
 
-/// Chooses the surface of a piece for the error `budget`; `truth(w)` is
-/// the true lighting at the piece's barycentric `w / 12`.
+impl Estimate {
+    /// True lightings the decision made.
+    #[must_use]
+    pub const fn lightings(&self) -> u32 {
+        match self.basis {
+            Basis::Samples => SAMPLES.len() as u32,
+            _ => 0,
+        }
+    }
+}
+
+/// Chooses the surface of a piece for its allowance; `midpoints` gives its
+/// edge midpoint intensities (asked only when sampled) and `truth(w)` the
+/// true lighting at its barycentric `w / 12`.
 #[must_use]
 #[inline(never)]
-pub fn choose(c: &Candidate, budget: Intensity, truth: impl Fn([i64; 3]) -> Intensity) -> Estimate {
-    let accept = acceptance(budget);
-    let mut samples = [Intensity::ZERO; 13];
-    if c.area_px < ESTIMATE_MIN_PX {
-        let choice = if curvature_bound(c) <= accept {
-            Choice::Gouraud
-        } else {
-            Choice::Phong
-        };
-        return Estimate {
-            decision: Decision::Surface(choice),
-            samples,
-        };
+pub fn choose(
+    c: &Candidate,
+    midpoints: impl FnOnce() -> [Intensity; 3],
+    truth: impl Fn([i64; 3]) -> Intensity,
+) -> Estimate {
+    let decided = |decision, basis| Estimate {
+        decision,
+        basis,
+        samples: [Intensity::ZERO; 13],
+        midpoint: None,
+    };
+    let split_pays = c.may_split && c.area_px >= SPLIT_MIN_PX;
+    if c.allowance <= 0 {
+        return decided(Decision::Surface(Choice::Phong), Basis::Bound);
     }
+    match c.regularity {
+        Regularity::Bounded(b) if b.gouraud <= c.allowance => {
+            return decided(Decision::Surface(Choice::Gouraud), Basis::Bound);
+        }
+        Regularity::Bounded(b) if b.quadric <= c.allowance => {
+            return decided(Decision::Surface(Choice::Quadric), Basis::Bound);
+        }
+        // A kink no sample is sure to see: split it off, or Phong.
+        Regularity::Kinked if split_pays => return decided(Decision::Split, Basis::Bound),
+        Regularity::Kinked => return decided(Decision::Surface(Choice::Phong), Basis::Bound),
+        _ => {}
+    }
+    if c.area_px < ESTIMATE_MIN_PX {
+        return decided(Decision::Surface(Choice::Phong), Basis::Small);
+    }
+    let accept = c.allowance / 2;
+    let midpoint = midpoints();
+    let mut samples = [Intensity::ZERO; 13];
     let (mut e_g, mut e_q) = (0i64, 0i64);
     for (w, slot) in SAMPLES.into_iter().zip(&mut samples) {
         *slot = truth(w);
         let t = i64::from(slot.to_bits());
         e_g = e_g.max((t - linear_at(&c.vertex, w)).abs());
-        e_q = e_q.max((t - quadric_at(&c.vertex, &c.midpoint, w)).abs());
+        e_q = e_q.max((t - quadric_at(&c.vertex, &midpoint, w)).abs());
     }
     let decision = if e_g <= accept {
         Decision::Surface(Choice::Gouraud)
     } else if e_q <= accept {
         Decision::Surface(Choice::Quadric)
-    } else if c.may_split && c.area_px >= SPLIT_MIN_PX {
+    } else if split_pays {
         Decision::Split
     } else {
         Decision::Surface(Choice::Phong)
     };
-    Estimate { decision, samples }
+    Estimate {
+        decision,
+        basis: Basis::Samples,
+        samples,
+        midpoint: Some(midpoint),
+    }
 }
 
 #[cfg(test)]
@@ -211,32 +236,7 @@ mod tests {
     }
 
     #[test]
-    fn the_curvature_bound_holds_at_every_sample() {
-        let l = |x: i16| Intensity::from_lsb(x);
-        let c = Candidate {
-            vertex: [l(8), l(16), l(32)],
-            midpoint: [l(40), l(14), l(24)],
-            area_px: 100,
-            may_split: false,
-        };
-        let bound = curvature_bound(&c);
-        for w in SAMPLES {
-            let gap = (quadric_at(&c.vertex, &c.midpoint, w) - linear_at(&c.vertex, w)).abs();
-            assert!(gap <= bound, "{w:?}: {gap} > {bound}");
-        }
-        // The centroid of equal deviations reaches the bound.
-        let even = Candidate {
-            midpoint: [l(20), l(20), l(20)],
-            vertex: [l(10); 3],
-            ..c
-        };
-        let centre = quadric_at(&even.vertex, &even.midpoint, [4, 4, 4])
-            - linear_at(&even.vertex, [4, 4, 4]);
-        assert!((curvature_bound(&even) - centre).abs() <= 1);
-    }
-
-    #[test]
-    fn a_highlight_splits_when_large_and_goes_to_phong_when_small() {
+    fn a_highlight_samples_and_splits_when_large_and_goes_to_phong_when_small() {
         let lighting = Lighting::new(
             Vec3q([0, 0, VEC_ONE]),
             ReflectionModel::Blinn,
@@ -249,25 +249,74 @@ mod tests {
         let n = [[t, 0, VEC_ONE], [-t, t, VEC_ONE], [-t, -t, VEC_ONE]]
             .map(|c| Vec3q(c).normalised().unwrap());
         let lit = |w: [i64; 3], s: u32| lighting.intensity(blend(&n, w, s));
+        let mids = || [[1, 1, 0], [0, 1, 1], [1, 0, 1]].map(|w| lit(w, 1));
+        let regularity = crate::adaptive::bound::regularity(&n, &lighting);
         let c = Candidate {
             vertex: [0, 1, 2].map(|k| lit([0, 1, 2].map(|j| i64::from(j == k)), 0)),
-            midpoint: [[1, 1, 0], [0, 1, 1], [1, 0, 1]].map(|w| lit(w, 1)),
+            regularity,
+            allowance: Intensity::from_lsb(1).to_bits().into(),
             area_px: 10_000,
             may_split: true,
         };
         let truth = |w| lit(w, 4);
-        let budget = Intensity::from_lsb(1);
-        let chosen = |c: &Candidate, b| choose(c, b, truth).decision;
-        assert_eq!(chosen(&c, budget), Decision::Split);
+        let chosen = |c: &Candidate| choose(c, mids, truth);
+        let e = chosen(&c);
+        assert_eq!(e.decision, Decision::Split);
         let deep = Candidate {
             may_split: false,
             ..c
         };
         let phong = Decision::Surface(Choice::Phong);
-        assert_eq!(chosen(&deep, budget), phong);
-        let small = Candidate { area_px: 20, ..c };
-        assert_eq!(chosen(&small, budget), phong);
-        // A generous budget takes the quadric or the plane.
-        assert_ne!(chosen(&c, Intensity::from_lsb(1000)), Decision::Split);
+        assert_eq!(chosen(&deep).decision, phong);
+        assert_eq!(chosen(&deep).basis, Basis::Samples);
+        let small = Candidate {
+            area_px: 20,
+            ..deep
+        };
+        assert_eq!(chosen(&small).decision, phong);
+        assert_eq!(chosen(&small).basis, Basis::Small);
+        // A generous allowance takes the quadric or the plane.
+        let generous = Candidate {
+            allowance: 1 << 30,
+            ..c
+        };
+        assert_ne!(chosen(&generous).decision, Decision::Split);
+        // No allowance: Phong, without sampling.
+        let none = Candidate { allowance: 0, ..c };
+        assert_eq!(chosen(&none).decision, phong);
+        assert_eq!(chosen(&none).lightings(), 0);
+    }
+
+    #[test]
+    fn a_dull_smooth_triangle_is_proven_without_lighting() {
+        let lighting = Lighting::new(
+            Vec3q([VEC_ONE / 2, -VEC_ONE / 3, VEC_ONE]),
+            ReflectionModel::Blinn,
+            Material::new(0.1, 0.7, 0.2, 40.0, [255; 3]).unwrap(),
+        )
+        .unwrap();
+        // Normals within a few degrees, facing away from the highlight.
+        let s = VEC_ONE / 40;
+        let n = [
+            [-VEC_ONE / 2, s, VEC_ONE],
+            [-VEC_ONE / 2 + s, 0, VEC_ONE],
+            [-VEC_ONE / 2, -s, VEC_ONE],
+        ]
+        .map(|c| Vec3q(c).normalised().unwrap());
+        let b = crate::adaptive::bound::bound(&n, &lighting).expect("lit everywhere, no highlight");
+        let c = Candidate {
+            vertex: n.map(|v| lighting.intensity(v)),
+            regularity: Regularity::Bounded(b),
+            allowance: crate::adaptive::bound::allowance(Intensity::from_lsb(1), (30, 30)),
+            area_px: 400,
+            may_split: true,
+        };
+        let e = choose(
+            &c,
+            || panic!("the bound needs no midpoint"),
+            |_| panic!("nor any lighting"),
+        );
+        assert_eq!(e.basis, Basis::Bound);
+        assert_ne!(e.decision, Decision::Surface(Choice::Phong));
     }
 }

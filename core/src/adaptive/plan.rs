@@ -1,23 +1,38 @@
-//! A whole triangle's plan, kept in one byte across strips: its surface,
-//! or a split and the surface of each of its four children.
+//! A whole triangle's plan, kept in 16 bits across strips: its surface,
+//! or a split and, for each of its four children, a surface or one more
+//! split (whose own children are chosen again where they are drawn).
 
 use super::choice::Choice;
 
-/// A whole triangle's decision: one surface, or a split and the surface
-/// of each child.
+/// What a child of a split gets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Child {
+    /// One surface.
+    Surface(Choice),
+    /// A split of its own (the deepest level: its children get surfaces).
+    Split,
+}
+
+/// A whole triangle's decision: one surface, or a split and what each
+/// child gets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Plan {
     /// The whole triangle gets one surface.
     Whole(Choice),
     /// Split at the edge midpoints; child `i` (in the order of
-    /// [`super::split::Piece::split`]) gets surface `i`.
-    Split([Choice; 4]),
+    /// [`super::split::Piece::split`]) gets `i`.
+    Split([Child; 4]),
 }
 
-/// The surfaces a leaf can get, by their code.
-const LEAF: [Choice; 3] = [Choice::Gouraud, Choice::Quadric, Choice::Phong];
+/// The children's codes.
+const CHILD: [Child; 4] = [
+    Child::Surface(Choice::Gouraud),
+    Child::Surface(Choice::Quadric),
+    Child::Surface(Choice::Phong),
+    Child::Split,
+];
 
-const fn leaf_code(c: Choice) -> u8 {
+const fn choice_code(c: Choice) -> u16 {
     match c {
         Choice::Gouraud => 0,
         Choice::Quadric => 1,
@@ -25,36 +40,61 @@ const fn leaf_code(c: Choice) -> u8 {
     }
 }
 
-/// The byte of a triangle whose plan is not made yet.
-pub const UNDECIDED: u8 = 0;
+const fn child_code(c: Child) -> u16 {
+    match c {
+        Child::Surface(s) => choice_code(s),
+        Child::Split => 3,
+    }
+}
+
+/// The plan of a triangle not planned yet.
+pub const UNDECIDED: u16 = 0;
 
 impl Plan {
-    /// One byte: [`UNDECIDED`] is 0; `1 + c` the whole gets `LEAF[c]`;
-    /// `4 + sum c_i 3^i` a split whose child `i` gets `LEAF[c_i]` (at most
-    /// 84).
+    /// 16 bits: [`UNDECIDED`] is 0; `1 + c` the whole gets surface `c`
+    /// (Gouraud, quadric, Phong); `4 + sum c_i 4^i` a split whose child `i`
+    /// gets code `c_i` (a surface, or 3 for a split), at most 259.
     #[must_use]
-    pub fn encode(self) -> u8 {
+    pub fn encode(self) -> u16 {
         match self {
-            Plan::Whole(c) => 1 + leaf_code(c),
-            Plan::Split(c) => 4 + c.iter().rev().fold(0, |acc, &x| 3 * acc + leaf_code(x)),
+            Plan::Whole(c) => 1 + choice_code(c),
+            Plan::Split(c) => 4 + c.iter().rev().fold(0, |acc, &x| 4 * acc + child_code(x)),
         }
     }
 
-    /// The plan of a byte; `None` for [`UNDECIDED`] and for bytes no plan
+    /// The plan of a code; `None` for [`UNDECIDED`] and for codes no plan
     /// encodes to.
     #[must_use]
-    pub fn decode(byte: u8) -> Option<Plan> {
-        match byte {
-            1..=3 => Some(Plan::Whole(LEAF[usize::from(byte - 1)])),
-            4..=84 => {
-                let mut code = byte - 4;
+    pub fn decode(code: u16) -> Option<Plan> {
+        match code {
+            1..=3 => match CHILD[usize::from(code - 1)] {
+                Child::Surface(c) => Some(Plan::Whole(c)),
+                Child::Split => None,
+            },
+            4..=259 => {
+                let mut rest = code - 4;
                 Some(Plan::Split([0; 4].map(|_| {
-                    let c = LEAF[usize::from(code % 3)];
-                    code /= 3;
+                    let c = CHILD[usize::from(rest % 4)];
+                    rest /= 4;
                     c
                 })))
             }
             _ => None,
+        }
+    }
+
+    /// How many surfaces the plan draws at most.
+    #[must_use]
+    pub fn surfaces(self) -> usize {
+        match self {
+            Plan::Whole(_) => 1,
+            Plan::Split(c) => c
+                .iter()
+                .map(|k| match k {
+                    Child::Surface(_) => 1,
+                    Child::Split => 4,
+                })
+                .sum(),
         }
     }
 }
@@ -64,20 +104,19 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_plan_survives_its_byte() {
+    fn every_plan_survives_its_code() {
         assert_eq!(Plan::decode(UNDECIDED), None);
-        for a in LEAF {
-            assert_eq!(Plan::decode(Plan::Whole(a).encode()), Some(Plan::Whole(a)));
-            for b in LEAF {
-                for c in LEAF {
-                    let p = Plan::Split([a, b, c, a]);
-                    assert_eq!(Plan::decode(p.encode()), Some(p));
-                    let p = Plan::Split([c, a, b, b]);
-                    assert_eq!(Plan::decode(p.encode()), Some(p));
-                }
-            }
+        for c in [Choice::Gouraud, Choice::Quadric, Choice::Phong] {
+            let p = Plan::Whole(c);
+            assert_eq!(Plan::decode(p.encode()), Some(p));
         }
-        assert_eq!(Plan::Split([Choice::Phong; 4]).encode(), 84);
-        assert_eq!(Plan::decode(85), None);
+        for code in 0..256u16 {
+            let kids = [0, 1, 2, 3].map(|i| CHILD[usize::from(code >> (2 * i) & 3)]);
+            let p = Plan::Split(kids);
+            assert_eq!(Plan::decode(p.encode()), Some(p), "{kids:?}");
+        }
+        assert_eq!(Plan::Split([Child::Split; 4]).encode(), 259);
+        assert_eq!(Plan::Split([Child::Split; 4]).surfaces(), 16);
+        assert_eq!(Plan::decode(260), None);
     }
 }

@@ -7,9 +7,10 @@
 //! nodes), so each child has its three corners for free; its own three
 //! edge midpoints are points the parent's estimate sampled already (the
 //! edge points at 1/4 and 3/4 and the points with one weight 1/2), so a
-//! split lights nothing new. Each child is then chosen for (Gouraud,
-//! quadric or Phong; [`MAX_LEVEL`] is one split deep) and the whole plan
-//! is kept in one byte per triangle across strips. No heap.
+//! sampled split lights nothing new. Each child is then chosen for
+//! (Gouraud, quadric, Phong, or one more split: [`MAX_LEVEL`] is two deep)
+//! and the first level's plan is kept in the plan storage across strips.
+//! No heap.
 //!
 //! Coverage does not change. Each split doubles the sub-pixel grid (level
 //! `L` is in `1 / (256 * 2^L)` px), so every midpoint is exact. The top-left
@@ -26,6 +27,7 @@
 //! normals with the node's exact barycentric weights, as per-pixel Phong
 //! interpolates them, so a piece's samples see the same truth as its parent.
 
+use super::bound::{allowance, regularity, Regularity};
 use super::estimate::{Candidate, SAMPLES, SAMPLE_DENOMINATOR};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
@@ -33,10 +35,10 @@ use crate::point::{Grid, GridTriangle, SubpixelPoint};
 use crate::shade::Corners;
 use crate::vector::Vec3q;
 
-/// Deepest split the adaptive mode makes: one, so a triangle's whole plan
-/// (its surface, or four children's) fits the byte that keeps it across
-/// strips. [`Piece::split`] itself works down to the finest [`Grid`].
-pub const MAX_LEVEL: u32 = 1;
+/// Deepest split the adaptive mode makes: two, so a triangle is drawn
+/// with at most 16 surfaces. [`Piece::split`] itself works down to the
+/// finest [`Grid`].
+pub const MAX_LEVEL: u32 = 2;
 
 const _: () = assert!(MAX_LEVEL <= Grid::MAX_EXTRA_BITS);
 
@@ -133,11 +135,38 @@ impl Piece {
         )
     }
 
-    /// What the choice needs to know.
-    pub(crate) fn candidate(&self, may_split: bool) -> Candidate {
+    /// The bounding box's width and height in pixels, rounded up.
+    #[must_use]
+    pub fn extent_px(&self) -> (i64, i64) {
+        let bits = self.position.grid.bits();
+        let c = &self.position.corners;
+        let span = |a: [i32; 3]| {
+            let (lo, hi) = (a[0].min(a[1]).min(a[2]), a[0].max(a[1]).max(a[2]));
+            ((i64::from(hi) - i64::from(lo)) >> bits) + 1
+        };
+        (span(c.map(|p| p.x)), span(c.map(|p| p.y)))
+    }
+
+    /// What the choice needs to know: the proven bound from the piece's
+    /// normals (the whole triangle's `n` blended to its corners), the
+    /// budget's allowance over its size, its area, whether it may split.
+    pub(crate) fn candidate(
+        &self,
+        n: &[Vec3q; 3],
+        lighting: &Lighting,
+        budget: Intensity,
+        may_split: bool,
+    ) -> Candidate {
+        let allowance = allowance(budget, self.extent_px());
         Candidate {
             vertex: self.vertex,
-            midpoint: self.midpoint,
+            // Without an allowance nothing but Phong is chosen.
+            regularity: if allowance > 0 {
+                regularity(&self.normals(n), lighting)
+            } else {
+                Regularity::Smooth
+            },
+            allowance,
             area_px: self.area_px(),
             may_split: may_split && self.level() < MAX_LEVEL,
         }
@@ -367,9 +396,11 @@ mod tests {
         // lights nothing and gives the same children.
         let candidate = Candidate {
             area_px: 128,
-            ..top.candidate(true)
+            regularity: Regularity::Smooth,
+            allowance: 1,
+            ..top.candidate(&n, &lighting, Intensity::ZERO, true)
         };
-        let estimate = choose(&candidate, Intensity::ZERO, |w| top.truth(&n, &lighting, w));
+        let estimate = choose(&candidate, || top.midpoint, |w| top.truth(&n, &lighting, w));
         assert_eq!(
             top.split(&n, &lighting, Some(&estimate.samples)),
             Some(kids)

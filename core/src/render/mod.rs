@@ -37,6 +37,7 @@ mod phase;
 pub use colour::ColourMap;
 pub use phase::{Phase, PhaseClock};
 
+pub use crate::adaptive::AdaptiveCounts;
 use crate::adaptive::{self, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
@@ -103,33 +104,10 @@ pub struct RenderStorage<'r> {
     /// The active list: triangles set up and not finished. Any length
     /// works, 0 included; too short costs setups, never a wrong picture.
     pub active: &'r mut [ActiveSlot],
-    /// One byte per triangle: adaptive shading keeps each triangle's plan
+    /// One per triangle: adaptive shading keeps each triangle's plan
     /// here, so a triangle set up again (a full active list) is not
-    /// estimated again. `None` estimates it again (the same picture).
-    pub plans: Option<&'r mut [u8]>,
-}
-
-/// The surfaces adaptive shading chose, every setup counted.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct AdaptiveCounts {
-    /// Surfaces drawn by Gouraud.
-    pub gouraud: u32,
-    /// Surfaces drawn by the quadric.
-    pub quadric: u32,
-    /// Surfaces drawn by per-pixel Phong.
-    pub phong: u32,
-    /// Triangles split at their edge midpoints.
-    pub splits: u32,
-}
-
-impl AdaptiveCounts {
-    fn count(&mut self, choice: Choice) {
-        match choice {
-            Choice::Gouraud => self.gouraud += 1,
-            Choice::Quadric => self.quadric += 1,
-            Choice::Phong => self.phong += 1,
-        }
-    }
+    /// decided again. `None` decides it again (the same picture).
+    pub plans: Option<&'r mut [u16]>,
 }
 
 /// What a render did, for reports and tests.
@@ -153,6 +131,21 @@ pub struct RenderStats {
     pub pixels: u64,
     /// Adaptive mode: what it chose.
     pub adaptive: AdaptiveCounts,
+}
+
+impl RenderStats {
+    /// Adds what `drawn` counted of the setups and spans (and adaptive
+    /// shading's surfaces).
+    fn absorb(&mut self, drawn: &RenderStats) {
+        self.setups += drawn.setups;
+        self.fallbacks += drawn.fallbacks;
+        self.guarded_spans += drawn.guarded_spans;
+        self.spans += drawn.spans;
+        self.pixels += drawn.pixels;
+        self.adaptive.gouraud += drawn.adaptive.gouraud;
+        self.adaptive.quadric += drawn.adaptive.quadric;
+        self.adaptive.phong += drawn.adaptive.phong;
+    }
 }
 
 /// Why a frame could not be drawn.
@@ -196,18 +189,16 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
     heads: &'r mut [u16],
     active: &'r mut [ActiveSlot],
     active_len: usize,
-    plans: Option<&'r mut [u8]>,
+    plans: Option<&'r mut [u16]>,
     next_row: u32,
     stats: RenderStats,
     clock: K,
 }
 
-/// Whether triangles in `mode` need their edge midpoints lit.
+/// Whether every triangle in `mode` needs its edge midpoints lit
+/// (adaptive shading lights them when a decision or a surface asks).
 fn needs_midpoints(mode: ShadingMode) -> bool {
-    matches!(
-        mode.rule(),
-        SurfaceRule::Fixed(Surface::Quadric(_)) | SurfaceRule::Adaptive { .. }
-    )
+    matches!(mode.rule(), SurfaceRule::Fixed(Surface::Quadric(_)))
 }
 
 impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
@@ -386,34 +377,44 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             clock,
             ..
         } = self;
-        let frame = &**frame;
         let Some(nodes) = frame.triangle(usize::from(t)) else {
             stats.rejected += 1;
             return;
         };
-        let room = active.len() - *active_len >= style.mode.max_pieces();
+        // A copy: the midpoints below light into the frame.
+        let lighting = *frame.lighting();
         let window = Window {
             size: (frame.width(), frame.height()),
             cull: style.cull,
             rows: (rows.0, i32::MAX),
         };
+        let free = active.len() - *active_len;
+        // Whether this triangle's surfaces go to the active list: all of
+        // them or none, decided at the first (which knows how many).
+        let mut to_list = None;
         let mut again = 0;
+        let mut adaptive = stats.adaptive;
+        let mut drawn = RenderStats::default();
         let shaded = shade_triangle(
             &nodes,
-            || frame.midpoints(usize::from(t), &nodes),
-            frame.lighting(),
+            || frame.lit_midpoints(usize::from(t), &nodes),
+            &lighting,
             style.mode,
             window,
-            plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
-            &mut |shaded, choice| {
-                stats.setups += 1;
+            (
+                plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
+                &mut adaptive,
+            ),
+            &mut |shaded, choice, total| {
+                drawn.setups += 1;
                 if shaded.fallback != Fallback::None {
-                    stats.fallbacks += 1;
+                    drawn.fallbacks += 1;
                 }
                 if let Some(c) = choice {
-                    stats.adaptive.count(c);
+                    drawn.adaptive.count(c);
                 }
-                if room && shaded.last_row() > rows.1 {
+                let list = *to_list.get_or_insert(free >= total);
+                if list && shaded.last_row() > rows.1 {
                     active[*active_len].0 = Some(Active {
                         shaded: *shaded,
                         triangle: t,
@@ -422,20 +423,18 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                     return;
                 }
                 clock.enter(Phase::Spans);
-                let palette = style.palette;
-                draw_rows(shaded, t, (frame.lighting(), palette), rows, buf, stats);
+                draw_rows(shaded, t, (&lighting, style.palette), rows, buf, &mut drawn);
                 clock.enter(Phase::Setup);
                 if !shaded.is_done() {
                     again += 1;
                 }
             },
         );
-        match shaded {
-            Ok(split) => stats.adaptive.splits += u32::from(split),
-            Err(_) => {
-                stats.rejected += 1;
-                return;
-            }
+        stats.adaptive = adaptive;
+        stats.absorb(&drawn);
+        if shaded.is_err() {
+            stats.rejected += 1;
+            return;
         }
         // No room: the rest from a new setup.
         let next = rows.1 + 1;
@@ -485,10 +484,11 @@ fn draw_rows<M: ColourMap>(
 }
 
 /// Shades one triangle in `mode`, handing every surface it is drawn with
-/// (and, in adaptive shading, its choice) to `draw`: the whole triangle,
-/// or the pieces adaptive shading split it into. `midpoints` is asked
-/// only where a surface needs them; `kept` is the triangle's plan byte
-/// (adaptive shading only). Returns whether the triangle was split.
+/// (and, in adaptive shading, its choice and how many surfaces the
+/// triangle has) to `draw`: the whole triangle, or the pieces adaptive
+/// shading split it into. `midpoints` is asked only where a surface or a
+/// decision needs them; `kept` is the triangle's plan and `counts`
+/// adaptive shading's tally (adaptive shading only).
 ///
 /// # Errors
 /// [`Reject`] when the triangle has no pixels.
@@ -498,26 +498,27 @@ pub fn shade_triangle(
     lighting: &Lighting,
     mode: ShadingMode,
     window: Window,
-    kept: Option<&mut u8>,
-    draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>),
-) -> Result<bool, Reject> {
+    (kept, counts): (Option<&mut u16>, &mut AdaptiveCounts),
+    draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>, usize),
+) -> Result<(), Reject> {
     match mode.rule() {
         SurfaceRule::Fixed(surface) => {
             // Borrowed in place: a triangle is too big to move for free.
             match &mut ShadedTriangle::new(nodes, midpoints, lighting, surface, window) {
-                Ok(shaded) => draw(shaded, None),
+                Ok(shaded) => draw(shaded, None, 1),
                 Err(e) => return Err(*e),
             }
-            Ok(false)
+            Ok(())
         }
         SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(
             nodes,
-            midpoints(),
+            midpoints,
             lighting,
             budget,
             window,
             kept,
-            &mut |shaded, choice| draw(shaded, Some(choice)),
+            counts,
+            &mut |shaded, choice, total| draw(shaded, Some(choice), total),
         ),
     }
 }

@@ -1,0 +1,143 @@
+//! The adaptive bound against dense sampling: over random triangles and
+//! pieces of normals (spreads from a hundredth of a radian to most of
+//! one), lights and materials (shininess 0 to 256), Gouraud's plane and
+//! the six-node quadric, both computed in f64 from the f64 lighting of the
+//! same normals, never stray further from that lighting than the bound
+//! says, wherever the bound is given.
+
+use quadshade::adaptive::bound::bound;
+use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::vector::{Vec3q, VEC_ONE};
+
+struct Stream(u64);
+
+impl Stream {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn direction(&mut self) -> [f64; 3] {
+        loop {
+            let v = [0; 3].map(|_| 2.0 * self.unit() - 1.0);
+            let n = dot(v, v).sqrt();
+            if n > 0.1 && n <= 1.0 {
+                return v.map(|c| c / n);
+            }
+        }
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn q(v: [f64; 3]) -> Vec3q {
+    Vec3q(v.map(|c| (c * f64::from(VEC_ONE)).round() as i32))
+}
+
+fn f(v: Vec3q) -> [f64; 3] {
+    v.0.map(|c| f64::from(c) / f64::from(VEC_ONE))
+}
+
+/// Formula (1), Blinn, in f64 at the normalised `m`, in raw Q16.16.
+fn truth(m: [f64; 3], l: [f64; 3], h: [f64; 3], (ka, kd, ks, n): (f64, f64, f64, i32)) -> f64 {
+    let len = dot(m, m).sqrt();
+    let nn = m.map(|c| c / len);
+    let nl = dot(nn, l);
+    let mut i = ka;
+    if nl > 0.0 {
+        i += kd * nl;
+        let c = dot(nn, h);
+        if c > 0.0 || n == 0 {
+            i += ks * c.max(0.0).powi(n);
+        }
+    }
+    i * 255.0 * 65536.0
+}
+
+#[test]
+fn the_bound_holds_against_dense_sampling() {
+    let mut s = Stream(0x2545_f491_4f6c_dd1d);
+    let (mut checked, mut proven_quadric) = (0, 0);
+    for case in 0..4000 {
+        let axis = s.direction();
+        let spread = [0.01, 0.05, 0.15, 0.4, 0.9][case % 5] * s.unit();
+        let corner = |s: &mut Stream| {
+            let d = s.direction();
+            let v = [0, 1, 2].map(|k| axis[k] + spread * d[k]);
+            let n = dot(v, v).sqrt();
+            v.map(|c| c / n)
+        };
+        let mut unit = [corner(&mut s), corner(&mut s), corner(&mut s)].map(q);
+        // Half the cases a piece: corners blended from the whole's.
+        if case % 2 == 1 {
+            let whole = unit;
+            let blend = |w: [i64; 3]| {
+                Vec3q([0, 1, 2].map(|c| {
+                    ((0..3).map(|k| i64::from(whole[k].0[c]) * w[k]).sum::<i64>() >> 2) as i32
+                }))
+            };
+            unit = [blend([2, 1, 1]), blend([1, 3, 0]), blend([1, 1, 2])];
+        }
+        let light = s.direction();
+        let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit() * 10.0) as usize % 10];
+        let (ka, kd, ks) = (0.1 * s.unit(), s.unit() * 0.7, s.unit() * 0.5);
+        let material = Material::new(ka as f32, kd as f32, ks as f32, n as f32, [255; 3]).unwrap();
+        let lighting = Lighting::new(q(light), ReflectionModel::Blinn, material).unwrap();
+        let Some(b) = bound(&unit, &lighting) else {
+            continue;
+        };
+        // The f64 model of the same fixed-point inputs.
+        let (lq, hq) = lighting.directions();
+        let m = lighting.material();
+        let coef = (
+            f64::from(ka as f32),
+            f64::from(m.kd()) / f64::from(VEC_ONE),
+            f64::from(m.ks()) / f64::from(VEC_ONE),
+            i32::from(m.shininess()),
+        );
+        let p = unit.map(f);
+        let at = |w: [f64; 3]| {
+            let mix = [0, 1, 2].map(|c| (0..3).map(|k| w[k] * p[k][c]).sum::<f64>());
+            truth(mix, f(lq), f(hq), coef)
+        };
+        let vertex = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(at);
+        let mid = [[0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5]].map(at);
+        let (mut e_g, mut e_q) = (0.0f64, 0.0f64);
+        let steps = 24;
+        for i in 0..=steps {
+            for j in 0..=steps - i {
+                let w = [i, j, steps - i - j].map(|x| f64::from(x) / f64::from(steps));
+                let t = at(w);
+                let plane: f64 = (0..3).map(|k| vertex[k] * w[k]).sum();
+                let quad: f64 = (0..3)
+                    .map(|k| {
+                        vertex[k] * w[k] * (2.0 * w[k] - 1.0) + 4.0 * mid[k] * w[k] * w[(k + 1) % 3]
+                    })
+                    .sum();
+                e_g = e_g.max((t - plane).abs());
+                e_q = e_q.max((t - quad).abs());
+            }
+        }
+        // f64's own rounding: far below a raw step.
+        assert!(
+            e_g <= b.gouraud as f64 + 1e-6,
+            "case {case}: plane {e_g} > {} ({unit:?}, n {n})",
+            b.gouraud
+        );
+        assert!(
+            e_q <= b.quadric as f64 + 1e-6,
+            "case {case}: quadric {e_q} > {} ({unit:?}, n {n})",
+            b.quadric
+        );
+        checked += 1;
+        // 0.5 LSB: the bound decides something.
+        proven_quadric += usize::from(b.quadric < 1 << 15);
+    }
+    assert!(
+        checked > 1500 && proven_quadric > 300,
+        "{checked} bounded, {proven_quadric} under 0.5 LSB"
+    );
+}
