@@ -52,8 +52,8 @@
 //!    -sum_a l_a(x) R_a` with `R_a` the Taylor remainder at node `a`, at
 //!    most half the second (P1) or a sixth of the third derivative (P2)
 //!    on its segment. With `J_j = max_x sum_k x_k (1 - x_k)^j` and
-//!    `K_j = max_x sum_a |l_a(x)| (|a - x|_1 / 2)^j` (the constants [`J`]
-//!    and [`K`]), Gouraud is within `u^2 (J_2 d^2 G_2 + J_1 d e G_1) / 2`
+//!    `K_j = max_x sum_a |l_a(x)| (|a - x|_1 / 2)^j` (the constants `J`
+//!    and `K` below), Gouraud is within `u^2 (J_2 d^2 G_2 + J_1 d e G_1) / 2`
 //!    and the quadric within
 //!    `u^3 (K_3 d^3 (G_3 + 2 G_1) + 3 K_2 d^2 e G_2 + 2 K_1 d e^2 G_1) / 6`:
 //!    the plane's error of second order in the spread, the quadric's of
