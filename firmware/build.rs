@@ -35,13 +35,13 @@ const SMALL: [Shot; 2] = [
         scene: "icosphere-1",
         size: (128, 128),
         rows: 2,
-        active: 6,
+        active: 3,
     },
     Shot {
         scene: "icosphere-2",
         size: (128, 128),
         rows: 2,
-        active: 6,
+        active: 3,
     },
 ];
 

@@ -7,7 +7,7 @@ use embedded_graphics::primitives::Rectangle;
 use proptest::prelude::*;
 use quadshade::display::hash::HashTarget;
 use quadshade::light::MaterialError;
-use quadshade::prelude::*;
+use quadshade::parts::*;
 use quadshade::scene::SceneError;
 use quadshade_harness::render::RenderBuffers;
 use quadshade_harness::{obj, trifile};

@@ -7,7 +7,7 @@ use embedded_graphics::mock_display::MockDisplay;
 use embedded_graphics::pixelcolor::{BinaryColor, Gray8, Rgb565, Rgb888};
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
-use quadshade::prelude::*;
+use quadshade::parts::*;
 use quadshade::raster::Setup;
 use quadshade::span::MAX_K;
 use quadshade::{GridTriangle, SubpixelPoint};

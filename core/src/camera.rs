@@ -116,3 +116,144 @@ impl Camera {
         [v.x, -v.y, v.z]
     }
 }
+
+/// Why a camera was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CameraError {
+    /// A position or direction is not finite, `eye == target`, or `up`
+    /// is parallel to the view direction.
+    Orientation,
+    /// The field of view is not inside (0, 180) degrees.
+    FieldOfView,
+    /// The depth range is not `0 < near < far`, both finite.
+    DepthRange,
+    /// The viewport is empty or wider or taller than 32767 pixels.
+    Viewport,
+}
+
+/// Builds a [`Camera`] by named parts.
+///
+/// ```
+/// use quadshade::camera::{Camera, CameraError};
+/// let camera = Camera::builder()
+///     .eye([0.0, 0.9, 3.4])
+///     .target([0.0, 0.0, 0.0])
+///     .fov_y_deg(40.0)
+///     .viewport(240, 240)
+///     .build()
+///     .unwrap();
+/// assert_eq!((camera.width(), camera.height()), (240, 240));
+/// assert_eq!(Camera::builder().fov_y_deg(180.0).build(), Err(CameraError::FieldOfView));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraBuilder {
+    eye: [f32; 3],
+    target: [f32; 3],
+    up: [f32; 3],
+    fov_y_deg: f32,
+    near: f32,
+    far: f32,
+    width: u32,
+    height: u32,
+}
+
+impl Camera {
+    /// A builder: by default at `(0, 0, 3)` looking at the origin, y up,
+    /// 45 degrees, depth `0.1 .. 100`, 240 x 240 pixels.
+    #[must_use]
+    pub const fn builder() -> CameraBuilder {
+        CameraBuilder {
+            eye: [0.0, 0.0, 3.0],
+            target: [0.0; 3],
+            up: [0.0, 1.0, 0.0],
+            fov_y_deg: 45.0,
+            near: 0.1,
+            far: 100.0,
+            width: 240,
+            height: 240,
+        }
+    }
+}
+
+impl CameraBuilder {
+    /// Where the camera is.
+    #[must_use]
+    pub const fn eye(self, eye: [f32; 3]) -> Self {
+        CameraBuilder { eye, ..self }
+    }
+
+    /// The point it looks at.
+    #[must_use]
+    pub const fn target(self, target: [f32; 3]) -> Self {
+        CameraBuilder { target, ..self }
+    }
+
+    /// Roughly up.
+    #[must_use]
+    pub const fn up(self, up: [f32; 3]) -> Self {
+        CameraBuilder { up, ..self }
+    }
+
+    /// The vertical field of view in degrees.
+    #[must_use]
+    pub const fn fov_y_deg(self, fov_y_deg: f32) -> Self {
+        CameraBuilder { fov_y_deg, ..self }
+    }
+
+    /// The depth range: nearer and farther points are not drawn.
+    #[must_use]
+    pub const fn depth_range(self, near: f32, far: f32) -> Self {
+        CameraBuilder { near, far, ..self }
+    }
+
+    /// The target's size in pixels.
+    #[must_use]
+    pub const fn viewport(self, width: u32, height: u32) -> Self {
+        CameraBuilder {
+            width,
+            height,
+            ..self
+        }
+    }
+
+    /// The camera.
+    ///
+    /// # Errors
+    /// A [`CameraError`] naming the part that is out of range.
+    pub fn build(self) -> Result<Camera, CameraError> {
+        let finite = |v: [f32; 3]| v.iter().all(|c| c.is_finite());
+        let (eye, target, up) = (
+            Vec3::from(self.eye),
+            Vec3::from(self.target),
+            Vec3::from(self.up),
+        );
+        let forward = target - eye;
+        if !(finite(self.eye) && finite(self.target) && finite(self.up))
+            || forward.length_squared() <= f32::MIN_POSITIVE
+            || forward.cross(up).length_squared()
+                <= 1e-12 * forward.length_squared() * up.length_squared()
+        {
+            return Err(CameraError::Orientation);
+        }
+        if !(self.fov_y_deg > 0.0 && self.fov_y_deg < 180.0) {
+            return Err(CameraError::FieldOfView);
+        }
+        if !(self.near > 0.0 && self.near < self.far && self.far.is_finite()) {
+            return Err(CameraError::DepthRange);
+        }
+        if !(1..=32767).contains(&self.width) || !(1..=32767).contains(&self.height) {
+            return Err(CameraError::Viewport);
+        }
+        let fov_y = self.fov_y_deg * (core::f32::consts::PI / 180.0);
+        Ok(Camera::look_at(
+            self.eye,
+            self.target,
+            self.up,
+            fov_y,
+            self.near,
+            self.far,
+            self.width,
+            self.height,
+        ))
+    }
+}

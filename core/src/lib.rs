@@ -44,16 +44,20 @@ pub mod adaptive;
 pub mod alu;
 pub mod camera;
 pub mod display;
+pub mod error;
 pub mod intensity;
 pub mod light;
 pub mod mesh;
 pub mod mode;
 pub mod num;
+pub mod object;
 pub mod point;
 pub mod projection;
 pub mod quadric;
 pub mod raster;
 pub mod render;
+#[cfg(feature = "embedded-graphics")]
+pub mod renderer;
 pub mod scene;
 pub mod shade;
 pub mod span;
@@ -68,8 +72,25 @@ pub use point::{Grid, GridTriangle, SubpixelPoint};
 pub use quadric::{FitError, Nodes, Quadric, WideQuadric};
 pub use span::{fill_span, CheckedQuadric, SpanError, SpanMethod, SpanPath};
 
-/// Everything a firmware needs to draw a mesh.
+/// What a program needs to draw an object:
+/// `Renderer::new(..).draw(&mut display, &camera, &light, &mut object)?`.
 pub mod prelude {
+    pub use crate::camera::Camera;
+    pub use crate::error::Error;
+    pub use crate::light::{Light, Material, ReflectionModel};
+    pub use crate::mode::ShadingMode;
+    pub use crate::object::Object;
+    pub use crate::raster::Cull;
+    pub use crate::render::RenderStats;
+    #[cfg(feature = "embedded-graphics")]
+    pub use crate::renderer::Renderer;
+    pub use crate::span::SpanMethod;
+}
+
+/// The parts the [`prelude`]'s renderer is made of, with the caller's
+/// storage: for firmware that keeps meshes and edge maps in flash, times
+/// phases, maps colours its own way or draws strip by strip itself.
+pub mod parts {
     pub use crate::camera::Camera;
     #[cfg(feature = "embedded-graphics")]
     pub use crate::display::dither::DitheredRgb565;

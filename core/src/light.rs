@@ -217,3 +217,116 @@ impl Lighting {
         self.intensity(a.saturating_add(b).normalised().unwrap_or(Vec3q::ZERO))
     }
 }
+
+/// Builds a [`Material`] by named parts.
+///
+/// ```
+/// use quadshade::light::{Material, MaterialError};
+/// let plastic = Material::builder()
+///     .colour([255, 170, 60])
+///     .ambient(0.1)
+///     .diffuse(0.6)
+///     .specular(0.3)
+///     .shininess(40.0)
+///     .build()
+///     .unwrap();
+/// assert_eq!(plastic.shininess(), 40);
+/// assert_eq!(Material::builder().diffuse(1.5).build(), Err(MaterialError::Coefficient));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialBuilder {
+    ka: f32,
+    kd: f32,
+    ks: f32,
+    shininess: f32,
+    colour: [u8; 3],
+}
+
+impl Material {
+    /// A builder: by default white, ambient 0.1, diffuse 0.7, specular
+    /// 0.2, shininess 32.
+    #[must_use]
+    pub const fn builder() -> MaterialBuilder {
+        MaterialBuilder {
+            ka: 0.1,
+            kd: 0.7,
+            ks: 0.2,
+            shininess: 32.0,
+            colour: [255; 3],
+        }
+    }
+}
+
+impl MaterialBuilder {
+    /// The colour at full intensity, 8 bits per channel.
+    #[must_use]
+    pub const fn colour(self, colour: [u8; 3]) -> Self {
+        MaterialBuilder { colour, ..self }
+    }
+
+    /// The ambient coefficient, in [0, 1].
+    #[must_use]
+    pub const fn ambient(self, ka: f32) -> Self {
+        MaterialBuilder { ka, ..self }
+    }
+
+    /// The diffuse coefficient, in [0, 1].
+    #[must_use]
+    pub const fn diffuse(self, kd: f32) -> Self {
+        MaterialBuilder { kd, ..self }
+    }
+
+    /// The specular coefficient, in [0, 1].
+    #[must_use]
+    pub const fn specular(self, ks: f32) -> Self {
+        MaterialBuilder { ks, ..self }
+    }
+
+    /// The specular exponent, in [0, 10000], rounded to an integer.
+    #[must_use]
+    pub const fn shininess(self, shininess: f32) -> Self {
+        MaterialBuilder { shininess, ..self }
+    }
+
+    /// The material.
+    ///
+    /// # Errors
+    /// As [`Material::new`].
+    pub fn build(self) -> Result<Material, MaterialError> {
+        Material::new(self.ka, self.kd, self.ks, self.shininess, self.colour)
+    }
+}
+
+/// A white directional light: the direction towards it in world space,
+/// and the reflection model of its highlights.
+///
+/// ```
+/// use quadshade::light::{Light, ReflectionModel};
+/// let light = Light::directional([0.5, 0.6, 1.0]).with_model(ReflectionModel::Phong);
+/// assert_eq!(light.model, ReflectionModel::Phong);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Towards the light, world space; any length but zero.
+    pub direction: [f32; 3],
+    /// The specular term's model.
+    pub model: ReflectionModel,
+}
+
+impl Light {
+    /// A light from `direction` (towards it, world space), Blinn's
+    /// highlights.
+    #[must_use]
+    pub const fn directional(direction: [f32; 3]) -> Light {
+        Light {
+            direction,
+            model: ReflectionModel::Blinn,
+        }
+    }
+
+    /// The same light with another reflection model.
+    #[must_use]
+    pub const fn with_model(self, model: ReflectionModel) -> Light {
+        Light { model, ..self }
+    }
+}

@@ -9,7 +9,7 @@ use crate::render::{prepare, HostStorage, RenderBuffers};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
 use quadshade::display::hash::HashTarget;
-use quadshade::prelude::*;
+use quadshade::parts::*;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
@@ -358,6 +358,11 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         }
     }
     if let Some(free) = log.stack_free {
+        if free == 0 {
+            return Err(format!(
+                "{machine}: no byte of stack was left unused: the stack may have run into storage"
+            ));
+        }
         let _ = writeln!(out, "\n{machine}: {free} bytes of stack never used");
     }
     Ok((out, mismatches))

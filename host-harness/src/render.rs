@@ -3,7 +3,7 @@
 //! map that keeps the raw Q16.16 intensity and the triangle of each pixel.
 
 use crate::scenes::Scene;
-use quadshade::prelude::*;
+use quadshade::parts::*;
 use quadshade::scene::SceneError;
 
 /// One probed pixel: the raw intensity and the triangle, or nothing.

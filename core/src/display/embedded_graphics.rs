@@ -4,7 +4,7 @@
 //!
 //! ```
 //! use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
-//! use quadshade::prelude::*;
+//! use quadshade::parts::*;
 //!
 //! // One triangle facing the camera, packed once.
 //! let (mut positions, mut normals) = ([[0i16; 3]; 3], [[0i16; 3]; 3]);

@@ -1,0 +1,166 @@
+//! The renderer: draws an [`Object`] into an embedded-graphics
+//! [`DrawTarget`] of exactly `W x H` pixels, in strips of `ROWS` rows, with
+//! an active list of `ACTIVE` triangles. It owns every buffer:
+//!
+//! | what | per | bytes |
+//! |---|---|---:|
+//! | strip colour `C` and depth key (`u32`) | pixel of a strip (`W ROWS`) | `size_of::<C>() + 4` (6 for Rgb565) |
+//! | row of intensities | column (`W`) | 4 |
+//! | first triangle of each row's bin | row (`H`) | 2 |
+//! | active triangle ([`ActiveSlot`]) | `ACTIVE` | `size_of::<ActiveSlot>()` |
+//!
+//! [`Renderer::BYTES`] is the exact total. The depth key holds 16 bits of
+//! depth (the camera's range, `near .. far`, in 65536 steps of `1 / w`)
+//! and the triangle's index. A 240 x 240 Rgb565 renderer in 16-row strips
+//! with 64 active triangles takes 36 KiB; `ACTIVE` can be as small
+//! as 0 (each strip then sets its triangles up again, the same picture).
+//!
+//! [`Renderer::new`] is a `const fn`, so firmware can keep the renderer
+//! in a `static` rather than on the stack.
+//!
+//! ```
+//! use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
+//! use quadshade::prelude::*;
+//!
+//! let positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
+//! let material = Material::builder().colour([255, 200, 80]).build()?;
+//! let mut object = Object::<3, 1, 3>::new(&positions, &[[0.0, 0.0, 1.0]; 3], &[[0, 1, 2]], material)?;
+//! let camera = Camera::builder().eye([0.0, 0.0, 3.0]).viewport(16, 16).build()?;
+//! let light = Light::directional([0.3, 0.5, 1.0]);
+//!
+//! let mut renderer = Renderer::<Rgb565, 16, 16, 4, 2>::new(Rgb565::BLACK);
+//! let mut display = MockDisplay::<Rgb565>::new();
+//! let mut screen = display.cropped(&embedded_graphics::primitives::Rectangle::new(Point::zero(), Size::new(16, 16)));
+//! let stats = renderer.draw(&mut screen, &camera, &light, &mut object)?;
+//! assert_eq!(stats.setups, 1);
+//! // A target of another size is refused.
+//! let mut other = MockDisplay::<Rgb565>::new();
+//! assert!(matches!(renderer.draw(&mut other, &camera, &light, &mut object), Err(Error::TargetSize { .. })));
+//! # Ok::<(), Error>(())
+//! ```
+
+use embedded_graphics::pixelcolor::Rgb888;
+use embedded_graphics::prelude::*;
+
+use crate::camera::Camera;
+use crate::display::embedded_graphics::draw_frame;
+use crate::error::Error;
+use crate::intensity::Intensity;
+use crate::light::Light;
+use crate::mode::ShadingMode;
+use crate::object::Object;
+use crate::raster::Cull;
+use crate::render::{ActiveSlot, RenderStats, RenderStorage, StripBuffers, DEPTH_CLEAR};
+
+/// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
+/// time, keeping up to `ACTIVE` triangles set up from strip to strip.
+#[derive(Clone, Debug)]
+pub struct Renderer<C, const W: usize, const H: usize, const ROWS: usize, const ACTIVE: usize> {
+    colour: [[C; W]; ROWS],
+    depth: [[u32; W]; ROWS],
+    row: [Intensity; W],
+    heads: [u16; H],
+    active: [ActiveSlot; ACTIVE],
+    background: C,
+    mode: ShadingMode,
+    cull: Cull,
+}
+
+impl<C, const W: usize, const H: usize, const ROWS: usize, const ACTIVE: usize>
+    Renderer<C, W, H, ROWS, ACTIVE>
+where
+    C: PixelColor + From<Rgb888>,
+{
+    /// The exact size of a renderer, in bytes.
+    pub const BYTES: usize = core::mem::size_of::<Self>();
+
+    /// A renderer that clears to `background`, shades [`ShadingMode::ADAPTIVE`]
+    /// and culls back faces.
+    #[must_use]
+    pub const fn new(background: C) -> Self {
+        Renderer {
+            colour: [[background; W]; ROWS],
+            depth: [[DEPTH_CLEAR; W]; ROWS],
+            row: [Intensity::ZERO; W],
+            heads: [0; H],
+            active: [ActiveSlot::EMPTY; ACTIVE],
+            background,
+            mode: ShadingMode::ADAPTIVE,
+            cull: Cull::Back,
+        }
+    }
+
+    /// Shades with `mode` from the next frame on.
+    pub fn set_mode(&mut self, mode: ShadingMode) -> &mut Self {
+        self.mode = mode;
+        self
+    }
+
+    /// Culls with `cull` from the next frame on.
+    pub fn set_cull(&mut self, cull: Cull) -> &mut Self {
+        self.cull = cull;
+        self
+    }
+
+    /// The shading mode.
+    #[must_use]
+    pub const fn mode(&self) -> ShadingMode {
+        self.mode
+    }
+
+    /// Draws one frame of `object`, seen by `camera` under `light`, into
+    /// `target`, strip by strip from the top, one `fill_contiguous` each.
+    ///
+    /// # Errors
+    /// [`Error::TargetSize`] when the target's bounding box or the
+    /// camera's viewport is not `W x H` at the origin; the object's
+    /// [`Error::Scene`] (a zero light); [`Error::Display`] passes the
+    /// target's error through.
+    pub fn draw<D, const V: usize, const T: usize, const E: usize>(
+        &mut self,
+        target: &mut D,
+        camera: &Camera,
+        light: &Light,
+        object: &mut Object<V, T, E>,
+    ) -> Result<RenderStats, Error<D::Error>>
+    where
+        D: DrawTarget<Color = C>,
+    {
+        let expected = (W as u32, H as u32);
+        let area = target.bounding_box();
+        if area.top_left != Point::zero() || (area.size.width, area.size.height) != expected {
+            return Err(Error::TargetSize {
+                expected,
+                found: (area.size.width, area.size.height),
+            });
+        }
+        if (camera.width(), camera.height()) != expected {
+            return Err(Error::TargetSize {
+                expected,
+                found: (camera.width(), camera.height()),
+            });
+        }
+        let mut prepared = object.prepare(camera, light)?;
+        let buffers = StripBuffers {
+            colour: self.colour.as_flattened_mut(),
+            depth: self.depth.as_flattened_mut(),
+            row: &mut self.row,
+        };
+        let storage = RenderStorage {
+            bins: prepared.bins,
+            heads: &mut self.heads,
+            active: &mut self.active,
+            plans: Some(prepared.plans),
+        };
+        let stats = draw_frame(
+            target,
+            &mut prepared.frame,
+            self.mode,
+            self.cull,
+            buffers,
+            storage,
+            self.background,
+        )?;
+        Ok(stats)
+    }
+}
