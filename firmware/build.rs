@@ -73,6 +73,15 @@ const LARGE: [Shot; 4] = [
     },
 ];
 
+/// What `examples/rp2040-st7789` draws, for its frame-rate prediction on
+/// the M0 instruction set.
+const RP2040_EXAMPLE: Shot = Shot {
+    scene: "torus-32x16",
+    size: (240, 240),
+    rows: 16,
+    active: 64,
+};
+
 fn board(target: &str, an385: bool) -> Board {
     if target.starts_with("thumbv6m") && !an385 {
         // BBC micro:bit (nRF51822): 256 KiB flash, 16 KiB RAM.
@@ -84,10 +93,10 @@ fn board(target: &str, an385: bool) -> Board {
     } else if target.starts_with("thumbv6m") {
         // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
         // icosphere-2 as on the micro:bit (the counts must match), the
-        // bunny as on the AN386.
+        // bunny as on the AN386, and the RP2040 example's torus.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
-            shots: &[SMALL[1], LARGE[3]],
+            shots: &[SMALL[1], LARGE[3], RP2040_EXAMPLE],
             ram_bytes: 4 << 20,
         }
     } else {

@@ -57,12 +57,18 @@ pub struct Object<const V: usize, const T: usize, const E: usize> {
     pub material: Material,
 }
 
-/// What a frame of an object borrows: the frame itself, and the bins and
-/// plans of its render.
-pub(crate) struct PreparedObject<'a> {
-    pub(crate) frame: Frame<'a, 'a>,
-    pub(crate) bins: &'a mut [u16],
-    pub(crate) plans: &'a mut [u16],
+/// One frame of an object, projected: the frame, and the per-triangle
+/// storage of its render ([`crate::render::RenderStorage`]'s `bins` and
+/// `plans`), for a program that drives [`crate::render::FrameRenderer`]
+/// itself.
+#[derive(Debug)]
+pub struct PreparedObject<'a> {
+    /// The frame.
+    pub frame: Frame<'a, 'a>,
+    /// One bin link per triangle.
+    pub bins: &'a mut [u16],
+    /// One adaptive plan per triangle.
+    pub plans: &'a mut [u16],
 }
 
 impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
@@ -149,7 +155,10 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
 
     /// Projects the object for `camera` under `light`: the frame, and the
     /// render's per-triangle storage.
-    pub(crate) fn prepare(
+    ///
+    /// # Errors
+    /// [`SceneError::BadLight`] for a zero or non-finite light direction.
+    pub fn prepare(
         &mut self,
         camera: &Camera,
         light: &Light,

@@ -7,7 +7,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quadshade::prelude::*;
+use quadshade::parts::*;
 use quadshade::render::ColourMap;
 
 /// Stores the triangle that wrote each pixel.
@@ -52,7 +52,7 @@ fn owners(frame: &mut Frame<'_, '_>, mode: ShadingMode, rows: u32, active: usize
     let mut row = vec![Intensity::ZERO; w as usize];
     let (mut bins, mut heads) = (vec![0u16; nt], vec![0u16; h as usize]);
     let mut slots = vec![ActiveSlot::EMPTY; active];
-    let mut plans = vec![0u8; nt];
+    let mut plans = vec![0u16; nt];
     let style = Style {
         mode,
         cull: Cull::None,

@@ -125,6 +125,20 @@ impl CameraParams {
 pub fn built_in(name: &str) -> Result<Scene, String> {
     let mesh = match name {
         "torus" => torus(48, 24, 1.0, 0.4),
+        // `torus-RxT`: the torus with R segments around and T around the
+        // tube (what the RP2040 example draws is `torus-32x16`).
+        _ if name.starts_with("torus-") => {
+            let sizes = name["torus-".len()..]
+                .split_once('x')
+                .and_then(|(r, t)| Some((r.parse::<usize>().ok()?, t.parse::<usize>().ok()?)))
+                .filter(|&(r, t)| (3..=128).contains(&r) && (3..=128).contains(&t));
+            let Some((ring, tube)) = sizes else {
+                return Err(format!(
+                    "unknown scene '{name}' (a torus is torus-RxT, 3 to 128 segments each)"
+                ));
+            };
+            torus(ring, tube, 1.0, 0.4)
+        }
         "bunny" => {
             let obj = obj::parse(BUNNY_OBJ, "assets/bunny.obj").map_err(|e| e.to_string())?;
             HostMesh::from_obj("bunny", &obj)?
@@ -245,4 +259,28 @@ pub fn torus(ring: usize, tube: usize, big: f32, small: f32) -> HostMesh {
         }
     }
     HostMesh::new("torus", pos, nrm, tris).expect("a torus is a valid mesh")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::built_in;
+
+    #[test]
+    fn a_torus_by_its_segments() {
+        let t = built_in("torus-32x16").unwrap();
+        assert_eq!(
+            (t.mesh.positions.len(), t.mesh.triangles.len()),
+            (512, 1024)
+        );
+        assert_eq!(t.mesh.edges, 1536, "closed: three edges per vertex");
+        for bad in [
+            "torus-",
+            "torus-32",
+            "torus-2x16",
+            "torus-32x129",
+            "torus-axb",
+        ] {
+            assert!(built_in(bad).is_err(), "{bad}");
+        }
+    }
 }
