@@ -152,3 +152,101 @@ fn the_memory_tables_hold() {
     assert_eq!(Object::<8, 16, 8>::BYTES - base, 8 * 22);
     assert_eq!(Object::<8, 8, 16>::BYTES - base, 8 * 4);
 }
+
+/// Where the ray through pixel `(x, y)` of the test camera (at `(0, 0,
+/// 4)`, looking down -z, 45 degrees) meets the sphere of radius 1 at
+/// `centre`: the distance along the ray.
+fn hit(x: u32, y: u32, centre: [f64; 3]) -> Option<f64> {
+    let t = (22.5f64).to_radians().tan();
+    let ndc = |p: u32| 2.0 * (f64::from(p) + 0.5) / f64::from(SIZE) - 1.0;
+    let d = [ndc(x) * t, -ndc(y) * t, -1.0];
+    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let d = d.map(|c| c / len);
+    let o = [-centre[0], -centre[1], 4.0 - centre[2]];
+    let b: f64 = (0..3).map(|k| o[k] * d[k]).sum();
+    let c: f64 = (0..3).map(|k| o[k] * o[k]).sum::<f64>() - 1.0;
+    let disc = b * b - c;
+    (disc > 0.0).then(|| -b - disc.sqrt())
+}
+
+#[test]
+fn objects_of_one_scene_share_one_depth_test() {
+    use quadshade::object::SceneObject;
+    use quadshade::placement::Placement;
+    let scene = built_in("icosphere-3").unwrap();
+    let paint = |colour| {
+        let mut s = scene.clone();
+        s.colour = colour;
+        object::<642, 1280, 1920>(&s).unwrap()
+    };
+    let (red_at, blue_at) = ([0.5f32, 0.0, 0.6], [-0.5f32, 0.2, -0.6]);
+    let f64s = |v: [f32; 3]| v.map(f64::from);
+    let mut red = paint([255, 0, 0]);
+    red.placement = Placement::IDENTITY.translated(red_at);
+    let mut blue = paint([0, 0, 255]);
+    blue.placement = Placement::IDENTITY.translated(blue_at);
+    let camera = Camera::builder()
+        .eye([0.0, 0.0, 4.0])
+        .fov_y_deg(45.0)
+        .viewport(SIZE, SIZE)
+        .build()
+        .unwrap();
+    let light = Light::directional([0.3, 0.5, 1.0]);
+    let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
+    for order in [0, 1] {
+        let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::BLACK);
+        let objects: &mut [&mut dyn SceneObject] = if order == 0 {
+            &mut [&mut red, &mut blue]
+        } else {
+            &mut [&mut blue, &mut red]
+        };
+        let stats = renderer
+            .draw_scene(&mut fb, &camera, &light, objects)
+            .unwrap();
+        assert!(stats.setups > 0);
+        let (mut checked, mut both) = (0, 0);
+        for y in 0..SIZE {
+            for x in 0..SIZE {
+                let c = fb.pixels[(y * SIZE + x) as usize];
+                let (r, b) = (hit(x, y, f64s(red_at)), hit(x, y, f64s(blue_at)));
+                let expected = match (r, b) {
+                    // Near a silhouette the facets and the sphere differ.
+                    (Some(r), Some(b)) if (r - b).abs() > 0.1 => {
+                        both += 1;
+                        Some(r < b)
+                    }
+                    (Some(_), None) => Some(true),
+                    (None, Some(_)) => Some(false),
+                    _ => None,
+                };
+                let inside = |at: [f32; 3]| {
+                    let at = f64s(at);
+                    hit(x, y, at).is_some()
+                        && [[-1, 0], [1, 0], [0, -1], [0, 1]].iter().all(|[dx, dy]| {
+                            hit((x as i32 + dx) as u32, (y as i32 + dy) as u32, at).is_some()
+                        })
+                };
+                let clear_of_edges =
+                    (r.is_none() || inside(red_at)) && (b.is_none() || inside(blue_at));
+                if let (Some(red_wins), true) = (expected, clear_of_edges) {
+                    checked += 1;
+                    if red_wins {
+                        assert!(
+                            c.r() > 0 && c.b() == 0,
+                            "order {order}: ({x}, {y}) should be red, is {c:?}"
+                        );
+                    } else {
+                        assert!(
+                            c.b() > 0 && c.r() == 0,
+                            "order {order}: ({x}, {y}) should be blue, is {c:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(
+            checked > 2000 && both > 300,
+            "{checked} pixels checked, {both} in front of another"
+        );
+    }
+}

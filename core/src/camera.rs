@@ -108,6 +108,14 @@ impl Camera {
         })
     }
 
+    /// The view depth of a world point: its distance in front of the
+    /// camera along the view direction (clip `w`).
+    #[must_use]
+    pub fn view_depth(&self, p: [f32; 3]) -> f32 {
+        let r = self.clip_row(3);
+        r[0] * p[0] + r[1] * p[1] + r[2] * p[2] + r[3]
+    }
+
     /// A world direction (normal or light) in the screen frame: x right,
     /// y down, z towards the viewer. Not normalised.
     #[must_use]

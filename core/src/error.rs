@@ -23,6 +23,9 @@ pub enum Error<E = core::convert::Infallible> {
         /// The display's or the viewport's.
         found: (u32, u32),
     },
+    /// Objects of one frame were projected for cameras of different
+    /// sizes.
+    MixedSizes,
     /// Owned storage is shorter than the mesh needs (a const generic is
     /// too small).
     StorageTooSmall,
@@ -55,6 +58,7 @@ impl<E> From<RenderError<E>> for Error<E> {
     fn from(e: RenderError<E>) -> Self {
         match e {
             RenderError::BuffersTooSmall | RenderError::StorageTooSmall => Error::StorageTooSmall,
+            RenderError::MixedSizes => Error::MixedSizes,
             RenderError::Display(d) => Error::Display(d),
         }
     }
@@ -71,6 +75,7 @@ impl<E: core::fmt::Debug> core::fmt::Display for Error<E> {
                 "target is {}x{}, the renderer draws {}x{}",
                 found.0, found.1, expected.0, expected.1
             ),
+            Error::MixedSizes => f.write_str("objects of one frame differ in size"),
             Error::StorageTooSmall => f.write_str("owned storage is smaller than the mesh needs"),
             Error::Display(e) => write!(f, "display error: {e:?}"),
         }

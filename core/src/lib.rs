@@ -51,6 +51,7 @@ pub mod mesh;
 pub mod mode;
 pub mod num;
 pub mod object;
+pub mod placement;
 pub mod point;
 pub mod projection;
 pub mod quadric;

@@ -23,7 +23,8 @@ use crate::light::{Light, Material};
 use crate::mesh::{
     build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh, SceneError,
 };
-use crate::scene::{EdgeCache, Frame, FrameStorage, VertexNode};
+use crate::placement::Placement;
+use crate::scene::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 
 /// A mesh of at most `V` vertices, `T` triangles and `E` edges, packed,
 /// with its material and its per-frame storage.
@@ -55,6 +56,8 @@ pub struct Object<const V: usize, const T: usize, const E: usize> {
     plans: [u16; T],
     /// The object's material.
     pub material: Material,
+    /// Where the object stands in the world.
+    pub placement: Placement,
 }
 
 /// One frame of an object, projected: the frame, and the per-triangle
@@ -110,6 +113,7 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
             bins: [0; T],
             plans: [0; T],
             material,
+            placement: Placement::IDENTITY,
         };
         let (nv, nt) = (object.vertex_count, object.triangle_count);
         object.bounds = pack_positions(positions, &mut object.positions[..nv])?;
@@ -153,14 +157,64 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
         self.edge_count
     }
 
-    /// Projects the object for `camera` under `light`: the frame, and the
-    /// render's per-triangle storage.
+    /// Projects the object, placed by [`Object::placement`], for `camera`
+    /// under `light`, its depth keys over its own depth range: the frame,
+    /// and the render's per-triangle storage.
     ///
     /// # Errors
     /// [`SceneError::BadLight`] for a zero or non-finite light direction.
     pub fn prepare(
         &mut self,
         camera: &Camera,
+        light: &Light,
+    ) -> Result<PreparedObject<'_>, SceneError> {
+        let view = ObjectView {
+            camera,
+            placement: self.placement,
+            depth: None,
+        };
+        self.prepare_in(&view, light)
+    }
+}
+
+/// An object of a scene, whatever its storage's sizes: what a renderer
+/// drawing several objects asks of each.
+pub trait SceneObject {
+    /// The object's material.
+    fn material(&self) -> Material;
+
+    /// A sphere around the placed object, in world space: centre and
+    /// radius.
+    fn reach(&self) -> ([f32; 3], f32);
+
+    /// Projects the object as `view` says, under `light`.
+    ///
+    /// # Errors
+    /// [`SceneError::BadLight`] for a zero or non-finite light direction.
+    fn prepare_in(
+        &mut self,
+        view: &ObjectView<'_>,
+        light: &Light,
+    ) -> Result<PreparedObject<'_>, SceneError>;
+}
+
+impl<const V: usize, const T: usize, const E: usize> SceneObject for Object<V, T, E> {
+    fn material(&self) -> Material {
+        self.material
+    }
+
+    fn reach(&self) -> ([f32; 3], f32) {
+        let h = self.bounds.half;
+        let radius = libm::sqrtf(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        (
+            self.placement.apply(self.bounds.centre),
+            radius * self.placement.scale(),
+        )
+    }
+
+    fn prepare_in(
+        &mut self,
+        view: &ObjectView<'_>,
         light: &Light,
     ) -> Result<PreparedObject<'_>, SceneError> {
         let (nv, nt) = (self.vertex_count, self.triangle_count);
@@ -177,9 +231,13 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
                 midpoints: &mut self.midpoints[..self.edge_count],
             }),
         };
-        let frame = Frame::prepare(
+        let view = ObjectView {
+            placement: self.placement,
+            ..*view
+        };
+        let frame = Frame::prepare_placed(
             mesh,
-            camera,
+            &view,
             light.direction,
             light.model,
             self.material,

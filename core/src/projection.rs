@@ -32,6 +32,7 @@
 use crate::camera::Camera;
 use crate::mesh::{Bounds, INVALID_POSITION, PACKED_ONE};
 use crate::num::{leading_zeros_u64, mul_32x16, mul_full_u, reciprocal, Scaled};
+use crate::placement::Placement;
 use crate::point::{SubpixelPoint, GUARD_BAND_PX, SUBPIXEL_BITS};
 use crate::vector::Vec3q;
 
@@ -142,10 +143,37 @@ fn round_i32(x: f32) -> i32 {
     libm::roundf(x).clamp(-2147483520.0, 2147483520.0) as i32
 }
 
+/// The view depths a frame's depth keys span, in world units along the
+/// view direction: objects drawn into one depth test share one range, so
+/// their keys compare. Nearer vertices are dropped; farther ones take the
+/// farthest key.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthRange {
+    /// Nearest depth.
+    pub near: f32,
+    /// Farthest depth.
+    pub far: f32,
+}
+
 impl Projection {
-    /// The projection of a mesh packed in `bounds`, seen by `camera`.
+    /// The projection of a mesh packed in `bounds`, seen by `camera`, its
+    /// depth keys over the box's own range of depths.
     #[must_use]
     pub fn new(camera: &Camera, bounds: &Bounds) -> Projection {
+        Projection::placed(camera, bounds, &Placement::IDENTITY, None)
+    }
+
+    /// The projection of a mesh packed in `bounds`, placed in the world by
+    /// `placement`, seen by `camera`, its depth keys over `depth` (the
+    /// placed box's own range when `None`). A placement that is not
+    /// valid makes every vertex invalid.
+    #[must_use]
+    pub fn placed(
+        camera: &Camera,
+        bounds: &Bounds,
+        placement: &Placement,
+        depth: Option<DepthRange>,
+    ) -> Projection {
         let (w, h) = (camera.width() as f32 / 2.0, camera.height() as f32 / 2.0);
         let (cx, cy, cw) = (camera.clip_row(0), camera.clip_row(1), camera.clip_row(3));
         let world: [[f32; 4]; 3] = [
@@ -153,6 +181,14 @@ impl Projection {
             core::array::from_fn(|j| h * (cw[j] - cy[j])),
             cw,
         ];
+        let identity = *placement == Placement::IDENTITY;
+        // The identity's pull-back is exact; skipping it keeps the bits of
+        // an unplaced mesh.
+        let world = if identity {
+            world
+        } else {
+            world.map(|r| placement.pull_back(r))
+        };
         // Over packed q: coefficient r_k half_k / 32767, constant r . (centre, 1).
         let rows_f: [[f32; 4]; 3] = world.map(|r| {
             let mut out = [0.0; 4];
@@ -163,11 +199,23 @@ impl Projection {
             out[3] += r[3];
             out
         });
-        let rotation = camera
-            .screen_rotation()
-            .map(|r| r.map(|c| round_i32(c.clamp(-1.0, 1.0) * (1u32 << 30) as f32)));
+        let screen = camera.screen_rotation();
+        let turn = placement.rotation();
+        let screen = if identity {
+            screen
+        } else {
+            core::array::from_fn(|i| {
+                core::array::from_fn(|j| (0..3).map(|k| screen[i][k] * turn[k][j]).sum())
+            })
+        };
+        let rotation =
+            screen.map(|r| r.map(|c| round_i32(c.clamp(-1.0, 1.0) * (1u32 << 30) as f32)));
         let rows = rows_f.map(Row::new);
-        let (Some(x), Some(y), Some(wc)) = (rows[0], rows[1], rows[2]) else {
+        let range_valid =
+            depth.is_none_or(|d| d.near >= 0.0 && d.near < d.far && d.far.is_finite());
+        let (Some(x), Some(y), Some(wc), true, true) =
+            (rows[0], rows[1], rows[2], placement.is_valid(), range_valid)
+        else {
             let zero = Row {
                 coefficient: [0; 3],
                 constant: 0,
@@ -187,9 +235,14 @@ impl Projection {
             .map(|c| i64::from(c.unsigned_abs()))
             .sum::<i64>()
             * i64::from(PACKED_ONE);
-        let w_near = wc.constant - spread;
-        let w_far = wc.constant + spread;
         let scale = libm::ldexpf(1.0, wc.exponent);
+        let (w_near, w_far) = match depth {
+            None => (wc.constant - spread, wc.constant + spread),
+            Some(d) => (
+                libm::roundf(d.near * scale) as i64,
+                libm::roundf(d.far * scale) as i64,
+            ),
+        };
         let near_plane = libm::roundf(camera.near() * scale) as i64;
         let w_floor = w_near.max(near_plane).max(1);
         let depth_scale = if w_far > w_floor {

@@ -43,31 +43,53 @@ use embedded_graphics::pixelcolor::Rgb888;
 use embedded_graphics::prelude::*;
 
 use crate::camera::Camera;
-use crate::display::embedded_graphics::draw_frame;
+use crate::display::embedded_graphics::{draw_frame, draw_frames_onto};
+use crate::display::{palette, Palette};
 use crate::error::Error;
 use crate::intensity::Intensity;
 use crate::light::Light;
 use crate::mode::ShadingMode;
 use crate::object::Object;
+use crate::object::{PreparedObject, SceneObject};
+use crate::placement::Placement;
+use crate::projection::DepthRange;
 use crate::raster::Cull;
-use crate::render::{ActiveSlot, RenderStats, RenderStorage, StripBuffers, DEPTH_CLEAR};
+use crate::render::{
+    ActiveSlot, FrameRenderer, RenderStats, RenderStorage, StripBuffers, Style, DEPTH_CLEAR,
+};
+use crate::scene::ObjectView;
+use heapless::Vec;
 
 /// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
-/// time, keeping up to `ACTIVE` triangles set up from strip to strip.
+/// time, keeping up to `ACTIVE` triangles set up from strip to strip, up
+/// to `OBJECTS` objects in one frame.
 #[derive(Clone, Debug)]
-pub struct Renderer<C, const W: usize, const H: usize, const ROWS: usize, const ACTIVE: usize> {
+pub struct Renderer<
+    C,
+    const W: usize,
+    const H: usize,
+    const ROWS: usize,
+    const ACTIVE: usize,
+    const OBJECTS: usize = 1,
+> {
     colour: [[C; W]; ROWS],
     depth: [[u32; W]; ROWS],
     row: [Intensity; W],
-    heads: [u16; H],
+    heads: [[u16; H]; OBJECTS],
     active: [ActiveSlot; ACTIVE],
     background: C,
     mode: ShadingMode,
     cull: Cull,
 }
 
-impl<C, const W: usize, const H: usize, const ROWS: usize, const ACTIVE: usize>
-    Renderer<C, W, H, ROWS, ACTIVE>
+impl<
+        C,
+        const W: usize,
+        const H: usize,
+        const ROWS: usize,
+        const ACTIVE: usize,
+        const OBJECTS: usize,
+    > Renderer<C, W, H, ROWS, ACTIVE, OBJECTS>
 where
     C: PixelColor + From<Rgb888>,
 {
@@ -82,7 +104,7 @@ where
             colour: [[background; W]; ROWS],
             depth: [[DEPTH_CLEAR; W]; ROWS],
             row: [Intensity::ZERO; W],
-            heads: [0; H],
+            heads: [[0; H]; OBJECTS],
             active: [ActiveSlot::EMPTY; ACTIVE],
             background,
             mode: ShadingMode::ADAPTIVE,
@@ -126,20 +148,10 @@ where
     where
         D: DrawTarget<Color = C>,
     {
-        let expected = (W as u32, H as u32);
-        let area = target.bounding_box();
-        if area.top_left != Point::zero() || (area.size.width, area.size.height) != expected {
-            return Err(Error::TargetSize {
-                expected,
-                found: (area.size.width, area.size.height),
-            });
-        }
-        if (camera.width(), camera.height()) != expected {
-            return Err(Error::TargetSize {
-                expected,
-                found: (camera.width(), camera.height()),
-            });
-        }
+        check_size::<D, W, H>(target, camera)?;
+        let Some(heads) = self.heads.first_mut() else {
+            return Err(Error::StorageTooSmall);
+        };
         let mut prepared = object.prepare(camera, light)?;
         let buffers = StripBuffers {
             colour: self.colour.as_flattened_mut(),
@@ -148,7 +160,7 @@ where
         };
         let storage = RenderStorage {
             bins: prepared.bins,
-            heads: &mut self.heads,
+            heads,
             active: &mut self.active,
             plans: Some(prepared.plans),
         };
@@ -163,4 +175,138 @@ where
         )?;
         Ok(stats)
     }
+
+    /// Draws one frame of several objects, each with its own mesh,
+    /// placement and material, through one depth test per strip: their
+    /// depth keys share the range that holds every object's bounding
+    /// sphere. The active list is shared out evenly.
+    ///
+    /// ```
+    /// use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
+    /// use quadshade::object::SceneObject;
+    /// use quadshade::placement::Placement;
+    /// use quadshade::prelude::*;
+    ///
+    /// let square = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]];
+    /// let quad = [[0u16, 1, 2], [0, 2, 3]];
+    /// let red = Material::builder().colour([255, 0, 0]).build()?;
+    /// let blue = Material::builder().colour([0, 0, 255]).build()?;
+    /// let mut near = Object::<4, 2, 5>::new(&square, &[[0.0, 0.0, 1.0]; 4], &quad, red)?;
+    /// let mut far = Object::<4, 2, 5>::new(&square, &[[0.0, 0.0, 1.0]; 4], &quad, blue)?;
+    /// near.placement = Placement::IDENTITY.scaled(0.5).translated([0.0, 0.0, 0.5]);
+    /// let camera = Camera::builder().eye([0.0, 0.0, 4.0]).viewport(16, 16).build()?;
+    /// let light = Light::directional([0.0, 0.0, 1.0]);
+    ///
+    /// let mut renderer = Renderer::<Rgb565, 16, 16, 4, 4, 2>::new(Rgb565::BLACK);
+    /// let mut display = MockDisplay::<Rgb565>::new();
+    /// let mut screen = display.cropped(&embedded_graphics::primitives::Rectangle::new(Point::zero(), Size::new(16, 16)));
+    /// let objects: &mut [&mut dyn SceneObject] = &mut [&mut far, &mut near];
+    /// renderer.draw_scene(&mut screen, &camera, &light, objects)?;
+    /// // The small red square in front covers the centre; blue shows around it.
+    /// let centre = display.get_pixel(Point::new(8, 8)).unwrap();
+    /// let edge = display.get_pixel(Point::new(8, 3)).unwrap();
+    /// assert!(centre.r() > 0 && centre.b() == 0);
+    /// assert!(edge.b() > 0 && edge.r() == 0);
+    /// # Ok::<(), Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Renderer::draw`]; [`Error::StorageTooSmall`] for more than
+    /// `OBJECTS` objects.
+    pub fn draw_scene<D>(
+        &mut self,
+        target: &mut D,
+        camera: &Camera,
+        light: &Light,
+        objects: &mut [&mut dyn SceneObject],
+    ) -> Result<RenderStats, Error<D::Error>>
+    where
+        D: DrawTarget<Color = C>,
+    {
+        check_size::<D, W, H>(target, camera)?;
+        if objects.len() > OBJECTS {
+            return Err(Error::StorageTooSmall);
+        }
+        let view = ObjectView {
+            camera,
+            placement: Placement::IDENTITY,
+            depth: shared_depth(camera, objects),
+        };
+        let per = ACTIVE / objects.len().max(1);
+        let mut palettes: Vec<Palette<C>, OBJECTS> = Vec::new();
+        let mut prepared: Vec<PreparedObject<'_>, OBJECTS> = Vec::new();
+        for object in objects.iter_mut() {
+            let _ = palettes.push(palette(object.material().colour, self.background));
+            let p = object.prepare_in(&view, light)?;
+            let _ = prepared.push(p);
+        }
+        let style = |palette| Style {
+            mode: self.mode,
+            cull: self.cull,
+            palette,
+        };
+        let mut rest: &mut [ActiveSlot] = &mut self.active;
+        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, Palette<C>, ()>, OBJECTS> =
+            Vec::new();
+        for ((p, palette), heads) in prepared.iter_mut().zip(&palettes).zip(&mut self.heads) {
+            let (active, more) = core::mem::take(&mut rest).split_at_mut(per);
+            rest = more;
+            let storage = RenderStorage {
+                bins: &mut *p.bins,
+                heads,
+                active,
+                plans: Some(&mut *p.plans),
+            };
+            let r = FrameRenderer::new::<D::Error>(&mut p.frame, style(palette), storage, ())?;
+            let _ = renderers.push(r);
+        }
+        let buffers = StripBuffers {
+            colour: self.colour.as_flattened_mut(),
+            depth: self.depth.as_flattened_mut(),
+            row: &mut self.row,
+        };
+        Ok(draw_frames_onto(
+            target,
+            &mut renderers,
+            buffers,
+            self.background,
+        )?)
+    }
+}
+
+/// Refuses a target or a viewport that is not `W x H` at the origin.
+fn check_size<D: DrawTarget, const W: usize, const H: usize>(
+    target: &D,
+    camera: &Camera,
+) -> Result<(), Error<D::Error>> {
+    let expected = (W as u32, H as u32);
+    let area = target.bounding_box();
+    if area.top_left != Point::zero() || (area.size.width, area.size.height) != expected {
+        return Err(Error::TargetSize {
+            expected,
+            found: (area.size.width, area.size.height),
+        });
+    }
+    if (camera.width(), camera.height()) != expected {
+        return Err(Error::TargetSize {
+            expected,
+            found: (camera.width(), camera.height()),
+        });
+    }
+    Ok(())
+}
+
+/// The view depths that hold every object's bounding sphere, from the
+/// camera's near plane on; `None` when no object is in front.
+fn shared_depth(camera: &Camera, objects: &[&mut dyn SceneObject]) -> Option<DepthRange> {
+    let mut range: Option<(f32, f32)> = None;
+    for o in objects {
+        let (centre, radius) = o.reach();
+        let d = camera.view_depth(centre);
+        let (near, far) = ((d - radius).max(camera.near()), d + radius);
+        if far > near {
+            range = Some(range.map_or((near, far), |(a, b)| (a.min(near), b.max(far))));
+        }
+    }
+    range.map(|(near, far)| DepthRange { near, far })
 }

@@ -20,8 +20,9 @@ use crate::camera::Camera;
 use crate::intensity::Intensity;
 use crate::light::{Lighting, Material, ReflectionModel};
 pub use crate::mesh::{build_edge_map, EdgeKey, Mesh, SceneError};
+use crate::placement::Placement;
 use crate::point::SubpixelPoint;
-use crate::projection::{ProjectedVertex, Projection};
+use crate::projection::{DepthRange, ProjectedVertex, Projection};
 use crate::vector::Vec3q;
 
 /// The midpoint cache: the mesh's edge map and one intensity per edge.
@@ -124,6 +125,19 @@ pub struct Frame<'m, 's> {
     height: u32,
 }
 
+/// How the camera sees one object: the camera, where the object stands,
+/// and the depth range its keys share with the other objects of the
+/// frame (`None`: its own).
+#[derive(Clone, Copy, Debug)]
+pub struct ObjectView<'c> {
+    /// The camera.
+    pub camera: &'c Camera,
+    /// The object's model transform.
+    pub placement: Placement,
+    /// The shared depth range.
+    pub depth: Option<DepthRange>,
+}
+
 /// The nodes of one triangle, ready for setup.
 #[derive(Clone, Copy, Debug)]
 pub struct TriangleNodes {
@@ -152,6 +166,29 @@ impl<'m, 's> Frame<'m, 's> {
         material: Material,
         storage: FrameStorage<'m, 's>,
     ) -> Result<Frame<'m, 's>, SceneError> {
+        let view = ObjectView {
+            camera,
+            placement: Placement::IDENTITY,
+            depth: None,
+        };
+        Frame::prepare_placed(mesh, &view, light, model, material, storage)
+    }
+
+    /// As [`Frame::prepare`], for a mesh placed in the world and seen as
+    /// `view` says: the light stays in world space, the normals turn with
+    /// the placement, and the depth keys span `view.depth`.
+    ///
+    /// # Errors
+    /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
+    pub fn prepare_placed(
+        mesh: Mesh<'m>,
+        view: &ObjectView<'_>,
+        light: [f32; 3],
+        model: ReflectionModel,
+        material: Material,
+        storage: FrameStorage<'m, 's>,
+    ) -> Result<Frame<'m, 's>, SceneError> {
+        let camera = view.camera;
         let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
         if storage.vertices.len() < nv || storage.edges.as_ref().is_some_and(|e| e.map.len() < nt) {
             return Err(SceneError::StorageTooSmall);
@@ -160,7 +197,7 @@ impl<'m, 's> Frame<'m, 's> {
             .and_then(Vec3q::from_f32)
             .ok_or(SceneError::BadLight)?;
         let lighting = Lighting::new(light_q, model, material).ok_or(SceneError::BadLight)?;
-        let projection = Projection::new(camera, mesh.bounds());
+        let projection = Projection::placed(camera, mesh.bounds(), &view.placement, view.depth);
         let vertices = &mut storage.vertices[..nv];
         for (node, &q) in vertices.iter_mut().zip(mesh.positions()) {
             *node = VertexNode::of(projection.vertex(q));

@@ -57,6 +57,21 @@ pub struct AdaptiveCounts {
     pub lightings: u32,
 }
 
+impl core::ops::AddAssign for AdaptiveCounts {
+    fn add_assign(&mut self, o: AdaptiveCounts) {
+        self.gouraud += o.gouraud;
+        self.quadric += o.quadric;
+        self.phong += o.phong;
+        for (s, o) in self.splits.iter_mut().zip(o.splits) {
+            *s += o;
+        }
+        self.bounded += o.bounded;
+        self.sampled += o.sampled;
+        self.small += o.small;
+        self.lightings += o.lightings;
+    }
+}
+
 impl AdaptiveCounts {
     /// Counts a surface drawn.
     pub fn count(&mut self, choice: Choice) {

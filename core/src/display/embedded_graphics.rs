@@ -108,3 +108,60 @@ where
     }
     Ok(renderer.stats())
 }
+
+/// Draws several frames, the objects of one scene (each prepared with the
+/// same camera and one shared [`crate::projection::DepthRange`]), into
+/// `target`, strip by strip: each strip is cleared to `background` once,
+/// every object draws its rows onto it through the one depth test, and the
+/// strip goes out in one `fill_contiguous`.
+///
+/// # Errors
+/// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
+/// [`RenderError::MixedSizes`] when the frames differ in size;
+/// [`RenderError::Display`] passes the target's error through.
+pub fn draw_frames_onto<D, M, K>(
+    target: &mut D,
+    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K>],
+    mut buffers: StripBuffers<'_, D::Color>,
+    background: D::Color,
+) -> Result<RenderStats, RenderError<D::Error>>
+where
+    D: DrawTarget,
+    M: ColourMap<Colour = D::Color>,
+    K: PhaseClock,
+{
+    let Some(first) = renderers.first() else {
+        return Ok(RenderStats::default());
+    };
+    let (width, height) = (first.frame().width(), first.frame().height());
+    if renderers
+        .iter()
+        .any(|r| (r.frame().width(), r.frame().height()) != (width, height))
+    {
+        return Err(RenderError::MixedSizes);
+    }
+    let strip_rows = buffers.rows(width);
+    if strip_rows == 0 {
+        return Err(RenderError::BuffersTooSmall);
+    }
+    let mut y0 = 0;
+    while y0 < height {
+        let rows = strip_rows.min(height - y0);
+        let n = (width * rows) as usize;
+        buffers.colour[..n].fill(background);
+        buffers.depth[..n].fill(crate::render::DEPTH_CLEAR);
+        for r in renderers.iter_mut() {
+            r.next_strip_onto(&mut buffers);
+        }
+        let area = Rectangle::new(Point::new(0, y0 as i32), Size::new(width, rows));
+        target
+            .fill_contiguous(&area, buffers.colour[..n].iter().copied())
+            .map_err(RenderError::Display)?;
+        y0 += rows;
+    }
+    let mut stats = RenderStats::default();
+    for r in renderers.iter() {
+        stats += r.stats();
+    }
+    Ok(stats)
+}

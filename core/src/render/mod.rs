@@ -133,6 +133,20 @@ pub struct RenderStats {
     pub adaptive: AdaptiveCounts,
 }
 
+/// The counts of two renders (two objects of a frame) together.
+impl core::ops::AddAssign for RenderStats {
+    fn add_assign(&mut self, o: RenderStats) {
+        self.setups += o.setups;
+        self.resetups += o.resetups;
+        self.rejected += o.rejected;
+        self.fallbacks += o.fallbacks;
+        self.guarded_spans += o.guarded_spans;
+        self.spans += o.spans;
+        self.pixels += o.pixels;
+        self.adaptive += o.adaptive;
+    }
+}
+
 impl RenderStats {
     /// Adds what `drawn` counted of the setups and spans (and adaptive
     /// shading's surfaces).
@@ -155,6 +169,8 @@ pub enum RenderError<E> {
     BuffersTooSmall,
     /// [`RenderStorage`] is shorter than the mesh or the target needs.
     StorageTooSmall,
+    /// Frames drawn onto one strip differ in size.
+    MixedSizes,
     /// The display refused a write.
     Display(E),
 }
@@ -299,8 +315,21 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// (cleared first); `None` when the frame is done or `buf` holds no
     /// row. The intensity-to-colour table keeps the per-pixel work of the
     /// quadric path free of multiplies for any colour type.
-    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
+        let (width, height) = (self.frame.width(), self.frame.height());
+        let rows = buf.rows(width).min(height.saturating_sub(self.next_row));
+        let pixels = width as usize * rows as usize;
+        self.clock.enter(Phase::Output);
+        buf.colour[..pixels].fill(self.style.palette.background());
+        buf.depth[..pixels].fill(DEPTH_CLEAR);
+        self.next_strip_onto(buf)
+    }
+
+    /// Draws the next strip as [`FrameRenderer::next_strip`] does, onto
+    /// what `buf` holds, without clearing it: several frames (objects)
+    /// drawn onto one strip share its depth test.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    pub fn next_strip_onto(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
         let (width, height) = (self.frame.width(), self.frame.height());
         let y0 = self.next_row;
         let rows = buf.rows(width).min(height.saturating_sub(y0));
@@ -308,12 +337,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             return None;
         }
         self.next_row += rows;
-        let pixels = width as usize * rows as usize;
         let (top, bottom) = (y0 as i32, (y0 + rows) as i32 - 1);
-
-        self.clock.enter(Phase::Output);
-        buf.colour[..pixels].fill(self.style.palette.background());
-        buf.depth[..pixels].fill(DEPTH_CLEAR);
 
         self.clock.enter(Phase::Setup);
         for row in top..=bottom {
