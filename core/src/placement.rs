@@ -159,6 +159,8 @@ mod tests {
         }
         assert!(p.is_valid());
         assert!(!Placement::IDENTITY.scaled(0.0).is_valid());
-        assert!(!Placement::IDENTITY.translated([f32::NAN, 0.0, 0.0]).is_valid());
+        assert!(!Placement::IDENTITY
+            .translated([f32::NAN, 0.0, 0.0])
+            .is_valid());
     }
 }

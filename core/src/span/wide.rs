@@ -68,7 +68,7 @@ const _: () = assert!(WIDE_BOUND <= AUTO_SEGMENT_BUDGET);
 
 /// A wide value rounded to the nearest raw step (half up).
 fn round(x: i64) -> i64 {
-    (x + (1 << (WIDE_EXTRA - 1))) >> WIDE_EXTRA
+    x.wrapping_add(1 << (WIDE_EXTRA - 1)) >> WIDE_EXTRA
 }
 
 /// Runs the method with the given arithmetic, no guard: the values must
@@ -83,7 +83,10 @@ pub fn run_wide<A: Alu>(alu: &mut A, q: &WideQuadric, u0: i32, v: i32, out: &mut
         .wrapping_mul(i64::from(2 * u0 + 1))
         .wrapping_add(q.c.wrapping_mul(i64::from(v)))
         .wrapping_add(q.d);
-    let two_a = round(2 * a) as i32;
+    // 2A is unbounded on a one-pixel span, where it is never used; on a
+    // longer one it is the proven values' second difference, and the
+    // wrapping Q16.16 recurrence needs it only modulo 2^32.
+    let two_a = round(a.wrapping_mul(2)) as i32;
     let jump_i = a
         .wrapping_shl(2 * WIDE_K)
         .wrapping_sub(a.wrapping_shl(WIDE_K));
@@ -201,6 +204,22 @@ mod tests {
         // The general per-pixel bound agrees at the domain's corner.
         let c = COORD_LIMIT;
         assert!(quantisation_bound(c, c) <= wide_quantisation_bound() << (WIDE_EXTRA + 1));
+    }
+
+    #[test]
+    fn a_one_pixel_span_takes_any_curvature() {
+        // I(0) = I(1) = 100: the guard passes, and 2A (2^63) is never used.
+        let w = WideQuadric {
+            a: 1 << 62,
+            b: 0,
+            c: 0,
+            d: -(1 << 62),
+            e: 0,
+            f: 100 << 40,
+        };
+        let mut out = [Intensity::ZERO; 1];
+        assert!(fill_wide(&w, 0, 0, &mut out).is_ok());
+        assert_eq!(out[0].to_bits(), 100 << 16);
     }
 
     #[test]
