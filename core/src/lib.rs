@@ -23,12 +23,18 @@
 //! active triangle's rows through [`shade::ShadedTriangle::shade_row`],
 //! span fill and the depth-tested strip) ->
 //! `display::embedded_graphics::draw_frame` (one `fill_contiguous` per
-//! strip into the `DrawTarget`).
+//! strip into the `DrawTarget`; `draw_frames_onto` for several objects
+//! through one depth test).
+//!
+//! `renderer::Renderer` and [`object::Object`] wrap all of it with storage
+//! sized by const generics ([`prelude`]); [`parts`] has the pieces for
+//! programs that bring their own storage.
 //!
 //! Lower modules never import higher ones: numbers ([`intensity`],
 //! [`num`], [`vector`], [`point`]) <- [`quadric`], [`span`], [`raster`],
-//! [`light`], [`mesh`], [`projection`] <- [`shade`], [`scene`] <-
-//! [`adaptive`] <- [`render`] <- [`display`].
+//! [`light`], [`mesh`], [`placement`] <- [`projection`] <- [`shade`],
+//! [`scene`] <- [`adaptive`] <- [`render`] <- [`display`] <- [`error`],
+//! [`object`] <- `renderer`.
 //!
 //! `#![no_std]`, no allocation, no float per vertex, in the fit, the
 //! lighting or any span filler (`f32` once per frame, for the camera), and
