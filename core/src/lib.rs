@@ -102,7 +102,7 @@ pub mod parts {
     #[cfg(feature = "embedded-graphics")]
     pub use crate::display::dither::DitheredRgb565;
     #[cfg(feature = "embedded-graphics")]
-    pub use crate::display::embedded_graphics::{draw_frame, draw_frame_mapped};
+    pub use crate::display::embedded_graphics::{draw_frame, draw_frame_mapped, draw_frames_onto};
     pub use crate::display::Palette;
     pub use crate::intensity::Intensity;
     pub use crate::light::{Lighting, Material, ReflectionModel};

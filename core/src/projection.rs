@@ -155,6 +155,35 @@ pub struct DepthRange {
     pub far: f32,
 }
 
+impl DepthRange {
+    /// The view depths that hold every sphere (world centre, radius) in
+    /// front of `camera`, from its near plane on; `None` when no sphere
+    /// is in front.
+    ///
+    /// ```
+    /// use quadshade::camera::Camera;
+    /// use quadshade::projection::DepthRange;
+    /// let camera = Camera::builder().eye([0.0, 0.0, 4.0]).build().unwrap();
+    /// let r = DepthRange::around(&camera, [([0.0, 0.0, 0.0], 1.0), ([0.0, 0.0, -2.0], 0.5)]).unwrap();
+    /// assert!((r.near - 3.0).abs() < 1e-5 && (r.far - 6.5).abs() < 1e-5);
+    /// ```
+    #[must_use]
+    pub fn around(
+        camera: &Camera,
+        spheres: impl IntoIterator<Item = ([f32; 3], f32)>,
+    ) -> Option<DepthRange> {
+        let mut range: Option<(f32, f32)> = None;
+        for (centre, radius) in spheres {
+            let d = camera.view_depth(centre);
+            let (near, far) = ((d - radius).max(camera.near()), d + radius);
+            if far > near {
+                range = Some(range.map_or((near, far), |(a, b)| (a.min(near), b.max(far))));
+            }
+        }
+        range.map(|(near, far)| DepthRange { near, far })
+    }
+}
+
 impl Projection {
     /// The projection of a mesh packed in `bounds`, seen by `camera`, its
     /// depth keys over the box's own range of depths.

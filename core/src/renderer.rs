@@ -230,7 +230,7 @@ where
         let view = ObjectView {
             camera,
             placement: Placement::IDENTITY,
-            depth: shared_depth(camera, objects),
+            depth: DepthRange::around(camera, objects.iter().map(|o| o.reach())),
         };
         let per = ACTIVE / objects.len().max(1);
         let mut palettes: Vec<Palette<C>, OBJECTS> = Vec::new();
@@ -294,19 +294,4 @@ fn check_size<D: DrawTarget, const W: usize, const H: usize>(
         });
     }
     Ok(())
-}
-
-/// The view depths that hold every object's bounding sphere, from the
-/// camera's near plane on; `None` when no object is in front.
-fn shared_depth(camera: &Camera, objects: &[&mut dyn SceneObject]) -> Option<DepthRange> {
-    let mut range: Option<(f32, f32)> = None;
-    for o in objects {
-        let (centre, radius) = o.reach();
-        let d = camera.view_depth(centre);
-        let (near, far) = ((d - radius).max(camera.near()), d + radius);
-        if far > near {
-            range = Some(range.map_or((near, far), |(a, b)| (a.min(near), b.max(far))));
-        }
-    }
-    range.map(|(near, far)| DepthRange { near, far })
 }

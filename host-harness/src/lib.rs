@@ -19,6 +19,7 @@ pub mod picture;
 pub mod reference;
 pub mod render;
 pub mod report;
+pub mod scene_file;
 pub mod scenes;
 pub mod stability;
 pub mod stress;

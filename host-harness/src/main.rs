@@ -8,7 +8,7 @@ use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
 use quadshade_harness::{
-    firmware_check, images, methods, ops, picture, render, tri_render, trifile,
+    firmware_check, images, methods, ops, picture, render, scene_file, tri_render, trifile,
 };
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -38,8 +38,12 @@ enum Command {
     /// Render one image.
     Render {
         /// A built-in scene (icosphere-N, torus, bunny).
-        #[arg(long, conflicts_with_all = ["mesh", "tris"])]
+        #[arg(long, conflicts_with_all = ["mesh", "tris", "scene_file"])]
         scene: Option<String>,
+        /// A JSON scene file (several objects): RGBA output, alpha 0 where
+        /// nothing covers a pixel.
+        #[arg(long, conflicts_with_all = ["mesh", "tris"])]
+        scene_file: Option<String>,
         /// An OBJ file.
         #[arg(long, conflicts_with = "tris")]
         mesh: Option<String>,
@@ -145,6 +149,7 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Render {
             scene,
+            scene_file,
             mesh,
             tris,
             method,
@@ -154,7 +159,14 @@ fn run(cli: Cli) -> Result<(), String> {
         } => {
             let mode = methods::parse(&method)?;
             let write_err = |e: image::ImageError| format!("{}: {e}", out.display());
-            if let Some(path) = tris {
+            if let Some(path) = scene_file {
+                let (w, h) = parse_size(size.as_deref().unwrap_or("320x240"))?;
+                let file = scene_file::load(&path)?;
+                let camera = file.camera(w, h).map_err(|e| format!("{path}: {e}"))?;
+                scene_file::render_rgba(&file, &camera, mode, rows.max(1))?
+                    .save(&out)
+                    .map_err(write_err)?;
+            } else if let Some(path) = tris {
                 let (w, h) = parse_size(size.as_deref().unwrap_or("64x64"))?;
                 let file = trifile::load(&path)?;
                 let (pixels, _) = tri_render::render(&file, mode, w, h)?;

@@ -1,0 +1,458 @@
+//! Scene files: a camera, an ambient level, lights and several objects in
+//! JSON, rendered with the core through one depth test.
+//!
+//! World space is right-handed, y up. `mesh` is a path relative to the
+//! file or `builtin:NAME`; `fit: true` centres the mesh's bounding box and
+//! scales it into the unit sphere, then come `scale`, rotations about x,
+//! y, z (degrees) and `translate`. Every field but `mesh` has a default.
+//!
+//! What the core draws today, and so what a file may say: one directional
+//! light, white or grey, and a grey ambient. The colour is one intensity
+//! times the material's colour, so highlights take the material's colour.
+//! Anything else is refused with the field's name.
+
+use crate::mesh::HostMesh;
+use crate::scenes;
+use quadshade::camera::Camera;
+use quadshade::light::{Material, ReflectionModel};
+use quadshade::placement::Placement;
+use quadshade::projection::DepthRange;
+use serde::Deserialize;
+use std::path::Path;
+
+/// The camera of a scene file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CameraSpec {
+    /// Where it is.
+    pub eye: [f32; 3],
+    /// What it looks at.
+    pub target: [f32; 3],
+    /// Roughly up.
+    pub up: [f32; 3],
+    /// Vertical field of view, degrees.
+    pub fov_y_deg: f32,
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        CameraSpec {
+            eye: [0.0, 0.0, 3.0],
+            target: [0.0; 3],
+            up: [0.0, 1.0, 0.0],
+            fov_y_deg: 45.0,
+        }
+    }
+}
+
+/// A light of a scene file: `directional` (towards the light) or `point`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightSpec {
+    /// Direction towards a directional light.
+    #[serde(default)]
+    pub directional: Option<[f32; 3]>,
+    /// Position of a point light.
+    #[serde(default)]
+    pub point: Option<[f32; 3]>,
+    /// Its colour, 0 to 1 per channel.
+    #[serde(default = "white")]
+    pub colour: [f32; 3],
+}
+
+fn white() -> [f32; 3] {
+    [1.0; 3]
+}
+
+/// A material of a scene file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MaterialSpec {
+    /// Colour, 0 to 1 per channel.
+    pub colour: [f32; 3],
+    /// Ambient coefficient.
+    pub ka: f32,
+    /// Diffuse coefficient.
+    pub kd: f32,
+    /// Specular coefficient.
+    pub ks: f32,
+    /// Specular exponent.
+    pub shininess: f32,
+}
+
+impl Default for MaterialSpec {
+    fn default() -> Self {
+        MaterialSpec {
+            colour: [0.8; 3],
+            ka: 1.0,
+            kd: 0.7,
+            ks: 0.2,
+            shininess: 32.0,
+        }
+    }
+}
+
+/// An object of a scene file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    /// A path relative to the file, or `builtin:NAME`.
+    pub mesh: String,
+    /// Centre the bounding box and scale it into the unit sphere first.
+    #[serde(default)]
+    pub fit: bool,
+    /// Uniform scale.
+    #[serde(default = "one")]
+    pub scale: f32,
+    /// Rotations about x, then y, then z, degrees.
+    #[serde(default)]
+    pub rotate_deg: [f32; 3],
+    /// Translation.
+    #[serde(default)]
+    pub translate: [f32; 3],
+    /// Material.
+    #[serde(default)]
+    pub material: MaterialSpec,
+}
+
+fn one() -> f32 {
+    1.0
+}
+
+/// A scene file as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// The camera.
+    #[serde(default)]
+    pub camera: CameraSpec,
+    /// Ambient light, 0 to 1 per channel.
+    #[serde(default = "default_ambient")]
+    pub ambient: [f32; 3],
+    /// `blinn` or `phong`.
+    #[serde(default = "default_model")]
+    pub model: String,
+    /// The lights.
+    #[serde(default = "default_lights")]
+    pub lights: Vec<LightSpec>,
+    /// The objects.
+    #[serde(default)]
+    pub objects: Vec<ObjectSpec>,
+}
+
+fn default_ambient() -> [f32; 3] {
+    [0.1; 3]
+}
+
+fn default_model() -> String {
+    "blinn".into()
+}
+
+fn default_lights() -> Vec<LightSpec> {
+    vec![LightSpec {
+        directional: Some([0.5, 0.6, 1.0]),
+        point: None,
+        colour: white(),
+    }]
+}
+
+/// One object, loaded and placed.
+#[derive(Debug)]
+pub struct SceneObject {
+    /// The mesh.
+    pub mesh: HostMesh,
+    /// Its material (ambient and light level folded in).
+    pub material: Material,
+    /// Where it stands.
+    pub placement: Placement,
+}
+
+/// A scene file, loaded: what the core can draw of it.
+#[derive(Debug)]
+pub struct FileScene {
+    /// The camera's parameters.
+    pub camera: CameraSpec,
+    /// Direction towards the light.
+    pub light: [f32; 3],
+    /// The specular model.
+    pub model: ReflectionModel,
+    /// The objects.
+    pub objects: Vec<SceneObject>,
+}
+
+fn grey(c: [f32; 3]) -> Option<f32> {
+    (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
+}
+
+/// Loads and checks a scene file.
+///
+/// # Errors
+/// One line naming the file and the field: bad JSON, a wrong type, an
+/// unknown field, a value out of range, a mesh that does not load, or
+/// what the core cannot draw yet.
+pub fn load(path: &str) -> Result<FileScene, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let spec = parse(&text).map_err(|e| format!("{path}: {e}"))?;
+    from_spec(&spec, Path::new(path).parent().unwrap_or(Path::new(".")))
+        .map_err(|e| format!("{path}: {e}"))
+}
+
+/// Parses a scene file's text.
+///
+/// # Errors
+/// One line naming the field (`objects[0].material.ks: invalid type ...`).
+pub fn parse(json: &str) -> Result<SceneSpec, String> {
+    let de = &mut serde_json::Deserializer::from_str(json);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let field = e.path().to_string();
+        format!("{field}: {}", e.inner())
+    })
+}
+
+/// What the core can draw of `spec`; meshes load relative to `dir`.
+///
+/// # Errors
+/// As [`load`], without the file's name.
+pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
+    let model = match spec.model.as_str() {
+        "blinn" => ReflectionModel::Blinn,
+        "phong" => ReflectionModel::Phong,
+        other => return Err(format!("model: '{other}': expected blinn or phong")),
+    };
+    let ambient = grey(spec.ambient)
+        .ok_or("ambient: only a grey ambient, equal channels in 0..=1, is drawn yet")?;
+    let [light] = spec.lights.as_slice() else {
+        return Err(format!(
+            "lights: {} lights; only one directional light is drawn yet",
+            spec.lights.len()
+        ));
+    };
+    if light.point.is_some() {
+        return Err("lights[0].point: point lights are not drawn yet".into());
+    }
+    let direction = light.directional.ok_or("lights[0]: needs `directional`")?;
+    let level =
+        grey(light.colour).ok_or("lights[0].colour: only white or grey lights are drawn yet")?;
+    let mut objects = Vec::new();
+    for (i, o) in spec.objects.iter().enumerate() {
+        let field = |f: &str| format!("objects[{i}].{f}");
+        let mesh = match o.mesh.strip_prefix("builtin:") {
+            Some(name) => {
+                scenes::built_in(name)
+                    .map_err(|e| format!("{}: {e}", field("mesh")))?
+                    .mesh
+            }
+            None => {
+                let p = dir.join(&o.mesh);
+                HostMesh::load(&p.to_string_lossy())
+                    .map_err(|e| format!("{}: {e}", field("mesh")))?
+            }
+        };
+        let m = &o.material;
+        let colour = m.colour.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+        if m.colour.iter().any(|c| !(0.0..=1.0).contains(c)) {
+            return Err(format!(
+                "{}: each channel in 0..=1",
+                field("material.colour")
+            ));
+        }
+        let material = Material::new(
+            m.ka * ambient,
+            m.kd * level,
+            m.ks * level,
+            m.shininess,
+            colour,
+        )
+        .map_err(|e| format!("{}: {e:?}", field("material")))?;
+        if !(o.scale > 0.0 && o.scale.is_finite()) {
+            return Err(format!("{}: {}: must be positive", field("scale"), o.scale));
+        }
+        let mut placement = Placement::IDENTITY;
+        if o.fit {
+            let (c, r) = mesh.bounds();
+            placement = placement.translated(c.map(|x| -x)).scaled(1.0 / r);
+        }
+        let placement = placement
+            .scaled(o.scale)
+            .rotated_deg(o.rotate_deg)
+            .translated(o.translate);
+        if !placement.is_valid() {
+            return Err(format!("{}: not finite", field("rotate_deg or translate")));
+        }
+        objects.push(SceneObject {
+            mesh,
+            material,
+            placement,
+        });
+    }
+    Ok(FileScene {
+        camera: spec.camera.clone(),
+        light: direction,
+        model,
+        objects,
+    })
+}
+
+impl SceneObject {
+    /// The placed mesh's bounding sphere in world space.
+    #[must_use]
+    pub fn reach(&self) -> ([f32; 3], f32) {
+        let (c, r) = self.mesh.bounds();
+        (self.placement.apply(c), r * self.placement.scale())
+    }
+}
+
+impl FileScene {
+    /// The camera for a `width x height` target, its depth range around
+    /// the objects.
+    ///
+    /// # Errors
+    /// A camera the core refuses (the eye on the target, say).
+    pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
+        let c = &self.camera;
+        let probe = Camera::builder()
+            .eye(c.eye)
+            .target(c.target)
+            .up(c.up)
+            .fov_y_deg(c.fov_y_deg)
+            .viewport(width, height)
+            .depth_range(1e-3, 1e6)
+            .build()
+            .map_err(|e| format!("camera: {e:?}"))?;
+        let (near, far) = DepthRange::around(&probe, self.objects.iter().map(SceneObject::reach))
+            .map_or((0.1, 100.0), |d| {
+                ((d.near * 0.9).max(1e-3), d.far * 1.1 + 1e-3)
+            });
+        Camera::builder()
+            .eye(c.eye)
+            .target(c.target)
+            .up(c.up)
+            .fov_y_deg(c.fov_y_deg)
+            .viewport(width, height)
+            .depth_range(near, far)
+            .build()
+            .map_err(|e| format!("camera: {e:?}"))
+    }
+}
+
+/// Renders every object of `scene` for `camera` in `mode` through one
+/// depth test per strip of `rows`, into `background`.
+///
+/// # Errors
+/// What the core refuses.
+pub fn render(
+    scene: &FileScene,
+    camera: &Camera,
+    mode: quadshade::mode::ShadingMode,
+    background: embedded_graphics::pixelcolor::Rgb888,
+    rows: u32,
+) -> Result<
+    (
+        Vec<embedded_graphics::pixelcolor::Rgb888>,
+        quadshade::render::RenderStats,
+    ),
+    String,
+> {
+    use crate::framebuffer::FrameBuffer;
+    use crate::render::{RenderBuffers, HOST_ACTIVE};
+    use quadshade::display::palette;
+    use quadshade::parts::*;
+    use quadshade::scene::ObjectView;
+
+    let (w, h) = (camera.width(), camera.height());
+    let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
+    let mut nodes: Vec<(Vec<VertexNode>, Vec<Intensity>)> = scene
+        .objects
+        .iter()
+        .map(|o| {
+            (
+                vec![VertexNode::default(); o.mesh.positions.len()],
+                vec![Intensity::ZERO; o.mesh.edges],
+            )
+        })
+        .collect();
+    let mut frames = Vec::new();
+    for (o, (vertices, midpoints)) in scene.objects.iter().zip(&mut nodes) {
+        let view = ObjectView {
+            camera,
+            placement: o.placement,
+            depth,
+        };
+        let storage = FrameStorage {
+            vertices,
+            edges: Some(EdgeCache {
+                map: &o.mesh.edge_map,
+                midpoints,
+            }),
+        };
+        let mesh = o
+            .mesh
+            .core()
+            .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
+        let frame =
+            Frame::prepare_placed(mesh, &view, scene.light, scene.model, o.material, storage)
+                .map_err(|e| format!("{e:?}"))?;
+        frames.push(frame);
+    }
+    let palettes: Vec<Palette<embedded_graphics::pixelcolor::Rgb888>> = scene
+        .objects
+        .iter()
+        .map(|o| palette(o.material.colour, background))
+        .collect();
+    let mut buffers: Vec<RenderBuffers> = scene
+        .objects
+        .iter()
+        .map(|o| RenderBuffers::new(o.mesh.triangles.len(), h, HOST_ACTIVE))
+        .collect();
+    let mut renderers = Vec::new();
+    for ((frame, palette), b) in frames.iter_mut().zip(&palettes).zip(&mut buffers) {
+        let style = Style {
+            mode,
+            cull: Cull::Back,
+            palette,
+        };
+        renderers.push(
+            FrameRenderer::new::<core::convert::Infallible>(frame, style, b.storage(), ())
+                .map_err(|e| format!("{e:?}"))?,
+        );
+    }
+    let mut fb = FrameBuffer::new(w, h, background);
+    let n = (w * rows.max(1)) as usize;
+    let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let strip = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth_keys,
+        row: &mut row,
+    };
+    let stats = quadshade::parts::draw_frames_onto(&mut fb, &mut renderers, strip, background)
+        .map_err(|e| format!("{e:?}"))?;
+    Ok((fb.pixels, stats))
+}
+
+/// Renders `scene` as an RGBA image: alpha 0 where no object covers a
+/// pixel. Two renders, on black and on white: a covered pixel's colour
+/// does not depend on the background.
+///
+/// # Errors
+/// As [`render`].
+pub fn render_rgba(
+    scene: &FileScene,
+    camera: &Camera,
+    mode: quadshade::mode::ShadingMode,
+    rows: u32,
+) -> Result<image::RgbaImage, String> {
+    use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+    let (on_black, _) = render(scene, camera, mode, Rgb888::BLACK, rows)?;
+    let (on_white, _) = render(scene, camera, mode, Rgb888::WHITE, rows)?;
+    let (w, h) = (camera.width(), camera.height());
+    Ok(image::RgbaImage::from_fn(w, h, |x, y| {
+        let i = (y * w + x) as usize;
+        let (a, b) = (on_black[i], on_white[i]);
+        if a == b {
+            image::Rgba([a.r(), a.g(), a.b(), 255])
+        } else {
+            image::Rgba([0, 0, 0, 0])
+        }
+    }))
+}

@@ -1,0 +1,123 @@
+//! Scene files: several objects through one depth test, RGBA output, and
+//! one line naming the field for every bad file.
+
+use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use quadshade::display::palette;
+use quadshade::mode::ShadingMode;
+use quadshade_harness::render::{prepare, render_frame, HostStorage};
+use quadshade_harness::scene_file::{self, SceneSpec};
+use quadshade_harness::scenes::built_in;
+use std::path::Path;
+
+fn spec(json: &str) -> SceneSpec {
+    scene_file::parse(json).unwrap()
+}
+
+#[test]
+fn the_sample_scene_draws_both_objects_over_a_clear_background() {
+    let file = scene_file::load("assets/scenes/two-objects.json").unwrap();
+    assert_eq!(file.objects.len(), 2);
+    let camera = file.camera(160, 120).unwrap();
+    let img = scene_file::render_rgba(&file, &camera, ShadingMode::ADAPTIVE, 16).unwrap();
+    assert_eq!(img.get_pixel(0, 0).0[3], 0, "a corner is uncovered");
+    let covered: Vec<_> = img.pixels().filter(|p| p.0[3] == 255).collect();
+    let reddish = covered
+        .iter()
+        .filter(|p| u16::from(p.0[0]) > 2 * u16::from(p.0[2]))
+        .count();
+    let bluish = covered
+        .iter()
+        .filter(|p| u16::from(p.0[2]) > 2 * u16::from(p.0[0]))
+        .count();
+    assert!(
+        reddish > 500 && bluish > 500,
+        "{reddish} red, {bluish} blue pixels"
+    );
+    assert!(img.pixels().all(|p| p.0[3] == 0 || p.0[3] == 255));
+}
+
+#[test]
+fn one_object_draws_what_the_single_object_path_draws() {
+    let s = built_in("icosphere-2").unwrap();
+    let file = scene_file::from_spec(
+        &spec(
+            r#"{"camera": {"eye": [0.3, 0.5, 3.2]}, "ambient": [1, 1, 1],
+                "lights": [{"directional": [0.5, 0.6, 1.0]}],
+                "objects": [{"mesh": "builtin:icosphere-2",
+                  "material": {"colour": [1, 0.7686275, 0.5019608], "ka": 0.1, "kd": 0.6, "ks": 0.3, "shininess": 40}}]}"#,
+        ),
+        Path::new("."),
+    )
+    .unwrap();
+    assert_eq!(file.objects[0].material, s.material());
+    let camera = file.camera(96, 96).unwrap();
+    for mode in [
+        ShadingMode::Gouraud,
+        ShadingMode::ADAPTIVE,
+        ShadingMode::Phong,
+    ] {
+        let (pixels, stats) = scene_file::render(&file, &camera, mode, Rgb888::BLACK, 16).unwrap();
+        let mut storage = HostStorage::for_scene(&s);
+        let mut frame = prepare(&s, &camera, &mut storage).unwrap();
+        let (expected, expected_stats) =
+            render_frame(&mut frame, mode, &palette(s.colour, Rgb888::BLACK), 16);
+        assert_eq!(stats, expected_stats, "{mode:?}");
+        assert!(pixels == expected, "{mode:?}: pixels differ");
+        assert!(pixels.iter().any(|&c| c != Rgb888::BLACK));
+    }
+}
+
+#[test]
+fn a_bad_file_gets_one_line_naming_the_field() {
+    let dir = std::env::temp_dir().join(format!("quadshade-scene-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        (
+            r#"{"objects": [{"mesh": "builtin:torus", "material": {"ks": "a"}}]}"#,
+            "objects[0].material.ks",
+        ),
+        (
+            r#"{"objects": [{"mesh": "builtin:torus", "colour": 1}]}"#,
+            "objects[0].colour",
+        ),
+        (r#"{"objects": [{"fit": true}]}"#, "objects[0]"),
+        (
+            r#"{"objects": [{"mesh": "builtin:teapot"}]}"#,
+            "objects[0].mesh",
+        ),
+        (
+            r#"{"objects": [{"mesh": "missing.obj"}]}"#,
+            "objects[0].mesh",
+        ),
+        (
+            r#"{"objects": [{"mesh": "builtin:torus", "scale": -1}]}"#,
+            "objects[0].scale",
+        ),
+        (
+            r#"{"objects": [{"mesh": "builtin:torus", "material": {"kd": 2}}]}"#,
+            "objects[0].material",
+        ),
+        (r#"{"lights": [{"point": [1, 2, 3]}]}"#, "lights[0].point"),
+        (
+            r#"{"lights": [{"directional": [1, 0, 0], "colour": [1, 0, 0]}]}"#,
+            "lights[0].colour",
+        ),
+        (r#"{"lights": []}"#, "lights"),
+        (r#"{"ambient": [0.1, 0.2, 0.3]}"#, "ambient"),
+        (r#"{"model": "toon"}"#, "model"),
+        (r#"{"camera": {"fov": 40}}"#, "camera.fov"),
+        (r#"{"objects": [ }"#, "line 1 column"),
+    ];
+    for (k, (json, field)) in cases.iter().enumerate() {
+        let path = dir.join(format!("bad-{k}.json"));
+        std::fs::write(&path, json).unwrap();
+        let path = path.to_string_lossy().to_string();
+        let e = scene_file::load(&path).expect_err(json);
+        assert!(e.starts_with(&path), "{e}: names the file");
+        assert!(e.contains(field), "{e}: names {field}");
+        assert!(!e.contains('\n'), "{e}: one line");
+    }
+    assert!(scene_file::load("no/such/file.json")
+        .unwrap_err()
+        .contains("no/such/file.json"));
+}
