@@ -121,3 +121,74 @@ fn a_bad_file_gets_one_line_naming_the_field() {
         .unwrap_err()
         .contains("no/such/file.json"));
 }
+
+/// A scene of an icosphere and a torus turned 70 degrees about x, in
+/// `colour`, written into a temporary folder.
+fn two_object_file(name: &str, colour: &str) -> (std::path::PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("quadshade-scene-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"camera": {{"eye": [0, 0.6, 3.6]}}, "ambient": [0.1, 0.1, 0.1],
+                "objects": [
+                  {{"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
+                    "material": {{"colour": {colour}, "kd": 0.6, "ks": 0.3, "shininess": 40}}}},
+                  {{"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
+                    "material": {{"colour": {colour}, "kd": 0.7, "ks": 0.4, "shininess": 80}}}}]}}"#
+        ),
+    )
+    .unwrap();
+    (dir, path.to_string_lossy().to_string())
+}
+
+fn max_err(r: &[quadshade_harness::scene_report::MethodAccuracy], m: &str) -> f64 {
+    r.iter().find(|a| a.method == m).unwrap().max_err
+}
+
+#[test]
+fn the_scene_report_measures_every_channel_against_f64() {
+    use quadshade_harness::scene_report;
+    let modes = [ShadingMode::Gouraud, ShadingMode::Phong];
+    // White materials: the core's model is the reference's.
+    let (dir, white) = two_object_file("white.json", "[1, 1, 1]");
+    let out = dir.join("white");
+    let r = scene_report::run(&white, (120, 90), &modes, &out).unwrap();
+    assert!(max_err(&r, "phong") <= 0.51, "{r:?}");
+    assert!(max_err(&r, "gouraud") > 2.0, "{r:?}");
+    assert!(r.iter().all(|a| a.pixels > 1000));
+    for f in [
+        "metrics.json",
+        "report.html",
+        "phong.png",
+        "phong-error.png",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    // A red material: the core tints highlights red, the reference keeps
+    // them white, and the report shows it.
+    let (dir, red) = two_object_file("red.json", "[0.9, 0.1, 0.1]");
+    let r = scene_report::run(&red, (120, 90), &modes, &dir.join("red")).unwrap();
+    assert!(max_err(&r, "phong") > 10.0, "{r:?}");
+}
+
+/// Fails today: on the turned torus (shininess 80) adaptive shading
+/// reaches 1.11 LSB at one pixel (0.92 before the output's rounding, so
+/// not per-pixel Phong's): a surface was accepted that strays further
+/// than the allowance. The sampled acceptance is a heuristic, and this is
+/// most likely a highlight it missed between its 13 samples.
+#[test]
+#[ignore = "adaptive reaches 1.11 LSB here; see above"]
+fn adaptive_stays_within_its_budget_on_the_turned_torus() {
+    use quadshade_harness::scene_report;
+    let (dir, white) = two_object_file("white-adaptive.json", "[1, 1, 1]");
+    let r = scene_report::run(
+        &white,
+        (120, 90),
+        &[ShadingMode::ADAPTIVE],
+        &dir.join("adaptive"),
+    )
+    .unwrap();
+    assert!(max_err(&r, "adaptive") <= 1.0, "{r:?}");
+}

@@ -109,6 +109,7 @@ pub mod parts {
     pub use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
     pub use crate::mode::ShadingMode;
     pub use crate::raster::Cull;
+    pub use crate::render::render_frames_onto;
     pub use crate::render::{
         ActiveSlot, ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats,
         RenderStorage, StripBuffers, Style,

@@ -20,6 +20,7 @@ pub mod reference;
 pub mod render;
 pub mod report;
 pub mod scene_file;
+pub mod scene_report;
 pub mod scenes;
 pub mod stability;
 pub mod stress;

@@ -8,7 +8,8 @@ use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
 use quadshade_harness::{
-    firmware_check, images, methods, ops, picture, render, scene_file, tri_render, trifile,
+    firmware_check, images, methods, ops, picture, render, scene_file, scene_report, tri_render,
+    trifile,
 };
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -98,6 +99,10 @@ enum Command {
         /// OBJ files to report on instead of the built-in scenes.
         #[arg(long)]
         mesh: Vec<String>,
+        /// A JSON scene file (several objects) to report on: errors per
+        /// channel, pictures and error maps per method.
+        #[arg(long, conflicts_with_all = ["mesh", "scene"])]
+        scene_file: Option<String>,
         /// Built-in scenes to report on (default: all, unless --mesh).
         #[arg(long)]
         scene: Vec<String>,
@@ -243,10 +248,40 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Report {
             mesh,
+            scene_file: Some(path),
+            size,
+            out,
+            ..
+        } if mesh.is_empty() => {
+            let size = parse_size(&size)?;
+            let modes = ["flat", "gouraud", "forward-diff", "adaptive", "phong"]
+                .map(methods::parse)
+                .into_iter()
+                .collect::<Result<Vec<_>, _>>()?;
+            let results = scene_report::run(&path, size, &modes, &out)?;
+            println!(
+                "{:<14} {:>8} {:>8} {:>8} {:>8}",
+                "method", "max", "p99", "mean", "ns/px"
+            );
+            for r in &results {
+                println!(
+                    "{:<14} {:>8.2} {:>8.2} {:>8.3} {:>8.1}",
+                    r.method, r.max_err, r.p99_err, r.mean_err, r.ns_per_px
+                );
+            }
+            println!(
+                "wrote {}/report.html and {}/metrics.json",
+                out.display(),
+                out.display()
+            );
+        }
+        Command::Report {
+            mesh,
             scene,
             size,
             out,
             reps,
+            ..
         } => {
             let size = parse_size(&size)?;
             let mut list: Vec<Scene> = Vec::new();

@@ -39,7 +39,7 @@ fn to_f64(v: [f32; 3]) -> Vec3 {
 
 /// A world direction in the screen frame, turned in f64 by the camera's
 /// rotation.
-fn screen_direction(camera: &Camera, d: [f32; 3]) -> Vec3 {
+pub fn screen_direction(camera: &Camera, d: [f32; 3]) -> Vec3 {
     camera.screen_rotation().map(|r| {
         (0..3)
             .map(|k| f64::from(r[k]) * f64::from(d[k]))

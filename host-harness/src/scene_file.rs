@@ -12,11 +12,17 @@
 //! Anything else is refused with the field's name.
 
 use crate::mesh::HostMesh;
+use crate::render::{RenderBuffers, HOST_ACTIVE};
 use crate::scenes;
-use quadshade::camera::Camera;
-use quadshade::light::{Material, ReflectionModel};
+use core::convert::Infallible;
+use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use quadshade::display::palette;
+use quadshade::mode::ShadingMode;
+use quadshade::parts::*;
 use quadshade::placement::Placement;
 use quadshade::projection::DepthRange;
+use quadshade::render::RenderStats;
+use quadshade::scene::ObjectView;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -163,6 +169,9 @@ pub struct SceneObject {
     pub mesh: HostMesh,
     /// Its material (ambient and light level folded in).
     pub material: Material,
+    /// The same material in `f32`, for the f64 reference: colour 0 to 1
+    /// per channel, and ka, kd, ks (folded) and shininess.
+    pub exact: ([f32; 3], [f32; 4]),
     /// Where it stands.
     pub placement: Placement,
 }
@@ -256,14 +265,10 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
                 field("material.colour")
             ));
         }
-        let material = Material::new(
-            m.ka * ambient,
-            m.kd * level,
-            m.ks * level,
-            m.shininess,
-            colour,
-        )
-        .map_err(|e| format!("{}: {e:?}", field("material")))?;
+        let coefficients = [m.ka * ambient, m.kd * level, m.ks * level, m.shininess];
+        let [ka, kd, ks, n] = coefficients;
+        let material = Material::new(ka, kd, ks, n, colour)
+            .map_err(|e| format!("{}: {e:?}", field("material")))?;
         if !(o.scale > 0.0 && o.scale.is_finite()) {
             return Err(format!("{}: {}: must be positive", field("scale"), o.scale));
         }
@@ -282,6 +287,7 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
         objects.push(SceneObject {
             mesh,
             material,
+            exact: (m.colour, coefficients),
             placement,
         });
     }
@@ -310,56 +316,39 @@ impl FileScene {
     /// A camera the core refuses (the eye on the target, say).
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
         let c = &self.camera;
-        let probe = Camera::builder()
-            .eye(c.eye)
-            .target(c.target)
-            .up(c.up)
-            .fov_y_deg(c.fov_y_deg)
-            .viewport(width, height)
-            .depth_range(1e-3, 1e6)
-            .build()
-            .map_err(|e| format!("camera: {e:?}"))?;
+        let build = |near: f32, far: f32| {
+            Camera::builder()
+                .eye(c.eye)
+                .target(c.target)
+                .up(c.up)
+                .fov_y_deg(c.fov_y_deg)
+                .viewport(width, height)
+                .depth_range(near, far)
+                .build()
+                .map_err(|e| format!("camera: {e:?}"))
+        };
+        let probe = build(1e-3, 1e6)?;
         let (near, far) = DepthRange::around(&probe, self.objects.iter().map(SceneObject::reach))
             .map_or((0.1, 100.0), |d| {
                 ((d.near * 0.9).max(1e-3), d.far * 1.1 + 1e-3)
             });
-        Camera::builder()
-            .eye(c.eye)
-            .target(c.target)
-            .up(c.up)
-            .fov_y_deg(c.fov_y_deg)
-            .viewport(width, height)
-            .depth_range(near, far)
-            .build()
-            .map_err(|e| format!("camera: {e:?}"))
+        build(near, far)
     }
 }
 
-/// Renders every object of `scene` for `camera` in `mode` through one
-/// depth test per strip of `rows`, into `background`.
+/// Projects every object of `scene` for `camera` with one shared depth
+/// range, sets up a frame renderer per object in `mode` with the map
+/// `maps[i]`, and hands them to `draw`.
 ///
 /// # Errors
 /// What the core refuses.
-pub fn render(
+pub fn with_renderers<M: ColourMap, R>(
     scene: &FileScene,
     camera: &Camera,
-    mode: quadshade::mode::ShadingMode,
-    background: embedded_graphics::pixelcolor::Rgb888,
-    rows: u32,
-) -> Result<
-    (
-        Vec<embedded_graphics::pixelcolor::Rgb888>,
-        quadshade::render::RenderStats,
-    ),
-    String,
-> {
-    use crate::framebuffer::FrameBuffer;
-    use crate::render::{RenderBuffers, HOST_ACTIVE};
-    use quadshade::display::palette;
-    use quadshade::parts::*;
-    use quadshade::scene::ObjectView;
-
-    let (w, h) = (camera.width(), camera.height());
+    mode: ShadingMode,
+    maps: &[M],
+    draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, '_, '_, M, ()>]) -> R,
+) -> Result<R, String> {
     let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
     let mut nodes: Vec<(Vec<VertexNode>, Vec<Intensity>)> = scene
         .objects
@@ -391,43 +380,80 @@ pub fn render(
             .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         let frame =
             Frame::prepare_placed(mesh, &view, scene.light, scene.model, o.material, storage)
-                .map_err(|e| format!("{e:?}"))?;
+                .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         frames.push(frame);
     }
-    let palettes: Vec<Palette<embedded_graphics::pixelcolor::Rgb888>> = scene
+    let mut buffers: Vec<RenderBuffers> = scene
+        .objects
+        .iter()
+        .map(|o| RenderBuffers::new(o.mesh.triangles.len(), camera.height(), HOST_ACTIVE))
+        .collect();
+    let mut renderers = Vec::new();
+    for ((frame, map), b) in frames.iter_mut().zip(maps).zip(&mut buffers) {
+        let style = Style {
+            mode,
+            cull: Cull::Back,
+            palette: map,
+        };
+        renderers.push(
+            FrameRenderer::new::<Infallible>(frame, style, b.storage(), ())
+                .map_err(|e| format!("{e:?}"))?,
+        );
+    }
+    Ok(draw(&mut renderers))
+}
+
+/// Renders every object of `scene` for `camera` in `mode` through one
+/// depth test per strip of `rows`, into `background`, through `maps`
+/// (one per object): the pixels row by row.
+///
+/// # Errors
+/// What the core refuses.
+pub fn render_mapped<M: ColourMap>(
+    scene: &FileScene,
+    camera: &Camera,
+    mode: ShadingMode,
+    maps: &[M],
+    background: M::Colour,
+    rows: u32,
+) -> Result<(Vec<M::Colour>, RenderStats), String> {
+    let w = camera.width();
+    let n = (w * rows.max(1)) as usize;
+    let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let mut out = Vec::with_capacity((w * camera.height()) as usize);
+    let stats = with_renderers(scene, camera, mode, maps, |renderers| {
+        let strip = StripBuffers {
+            colour: &mut colour,
+            depth: &mut depth_keys,
+            row: &mut row,
+        };
+        render_frames_onto(renderers, strip, background, |_, px| {
+            out.extend_from_slice(px);
+            Ok::<(), Infallible>(())
+        })
+    })?
+    .map_err(|e| format!("{e:?}"))?;
+    Ok((out, stats))
+}
+
+/// Renders `scene` in its materials' colours on `background`.
+///
+/// # Errors
+/// What the core refuses.
+pub fn render(
+    scene: &FileScene,
+    camera: &Camera,
+    mode: ShadingMode,
+    background: Rgb888,
+    rows: u32,
+) -> Result<(Vec<Rgb888>, RenderStats), String> {
+    let maps: Vec<Palette<Rgb888>> = scene
         .objects
         .iter()
         .map(|o| palette(o.material.colour, background))
         .collect();
-    let mut buffers: Vec<RenderBuffers> = scene
-        .objects
-        .iter()
-        .map(|o| RenderBuffers::new(o.mesh.triangles.len(), h, HOST_ACTIVE))
-        .collect();
-    let mut renderers = Vec::new();
-    for ((frame, palette), b) in frames.iter_mut().zip(&palettes).zip(&mut buffers) {
-        let style = Style {
-            mode,
-            cull: Cull::Back,
-            palette,
-        };
-        renderers.push(
-            FrameRenderer::new::<core::convert::Infallible>(frame, style, b.storage(), ())
-                .map_err(|e| format!("{e:?}"))?,
-        );
-    }
-    let mut fb = FrameBuffer::new(w, h, background);
-    let n = (w * rows.max(1)) as usize;
-    let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
-    let mut row = vec![Intensity::ZERO; w as usize];
-    let strip = StripBuffers {
-        colour: &mut colour,
-        depth: &mut depth_keys,
-        row: &mut row,
-    };
-    let stats = quadshade::parts::draw_frames_onto(&mut fb, &mut renderers, strip, background)
-        .map_err(|e| format!("{e:?}"))?;
-    Ok((fb.pixels, stats))
+    render_mapped(scene, camera, mode, &maps, background, rows)
 }
 
 /// Renders `scene` as an RGBA image: alpha 0 where no object covers a
@@ -439,10 +465,9 @@ pub fn render(
 pub fn render_rgba(
     scene: &FileScene,
     camera: &Camera,
-    mode: quadshade::mode::ShadingMode,
+    mode: ShadingMode,
     rows: u32,
 ) -> Result<image::RgbaImage, String> {
-    use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
     let (on_black, _) = render(scene, camera, mode, Rgb888::BLACK, rows)?;
     let (on_white, _) = render(scene, camera, mode, Rgb888::WHITE, rows)?;
     let (w, h) = (camera.width(), camera.height());

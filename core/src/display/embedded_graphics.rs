@@ -41,8 +41,8 @@ use super::palette::palette;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
 use crate::render::{
-    ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats, RenderStorage,
-    StripBuffers, Style,
+    render_frames_onto, ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats,
+    RenderStorage, StripBuffers, Style,
 };
 use crate::scene::Frame;
 
@@ -122,7 +122,7 @@ where
 pub fn draw_frames_onto<D, M, K>(
     target: &mut D,
     renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K>],
-    mut buffers: StripBuffers<'_, D::Color>,
+    buffers: StripBuffers<'_, D::Color>,
     background: D::Color,
 ) -> Result<RenderStats, RenderError<D::Error>>
 where
@@ -130,38 +130,9 @@ where
     M: ColourMap<Colour = D::Color>,
     K: PhaseClock,
 {
-    let Some(first) = renderers.first() else {
-        return Ok(RenderStats::default());
-    };
-    let (width, height) = (first.frame().width(), first.frame().height());
-    if renderers
-        .iter()
-        .any(|r| (r.frame().width(), r.frame().height()) != (width, height))
-    {
-        return Err(RenderError::MixedSizes);
-    }
-    let strip_rows = buffers.rows(width);
-    if strip_rows == 0 {
-        return Err(RenderError::BuffersTooSmall);
-    }
-    let mut y0 = 0;
-    while y0 < height {
-        let rows = strip_rows.min(height - y0);
-        let n = (width * rows) as usize;
-        buffers.colour[..n].fill(background);
-        buffers.depth[..n].fill(crate::render::DEPTH_CLEAR);
-        for r in renderers.iter_mut() {
-            r.next_strip_onto(&mut buffers);
-        }
-        let area = Rectangle::new(Point::new(0, y0 as i32), Size::new(width, rows));
-        target
-            .fill_contiguous(&area, buffers.colour[..n].iter().copied())
-            .map_err(RenderError::Display)?;
-        y0 += rows;
-    }
-    let mut stats = RenderStats::default();
-    for r in renderers.iter() {
-        stats += r.stats();
-    }
-    Ok(stats)
+    let width = renderers.first().map_or(0, |r| r.frame().width());
+    render_frames_onto(renderers, buffers, background, |strip, colours| {
+        let area = Rectangle::new(Point::new(0, strip.y0 as i32), Size::new(width, strip.rows));
+        target.fill_contiguous(&area, colours.iter().copied())
+    })
 }

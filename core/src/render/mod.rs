@@ -211,6 +211,58 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
     clock: K,
 }
 
+/// Renders several frames (the objects of one scene, prepared with one
+/// shared depth range) strip by strip through one depth test: each strip
+/// is cleared to `background`, every frame draws its rows onto it, and
+/// `sink` gets the strip's `width * rows` pixels.
+///
+/// # Errors
+/// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
+/// [`RenderError::MixedSizes`] when the frames differ in size;
+/// [`RenderError::Display`] passes the sink's error through.
+pub fn render_frames_onto<M, K, E>(
+    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K>],
+    mut buffers: StripBuffers<'_, M::Colour>,
+    background: M::Colour,
+    mut sink: impl FnMut(Strip, &[M::Colour]) -> Result<(), E>,
+) -> Result<RenderStats, RenderError<E>>
+where
+    M: ColourMap,
+    K: PhaseClock,
+{
+    let Some(first) = renderers.first() else {
+        return Ok(RenderStats::default());
+    };
+    let (width, height) = (first.frame().width(), first.frame().height());
+    if renderers
+        .iter()
+        .any(|r| (r.frame().width(), r.frame().height()) != (width, height))
+    {
+        return Err(RenderError::MixedSizes);
+    }
+    let strip_rows = buffers.rows(width);
+    if strip_rows == 0 {
+        return Err(RenderError::BuffersTooSmall);
+    }
+    let mut y0 = 0;
+    while y0 < height {
+        let rows = strip_rows.min(height - y0);
+        let n = (width * rows) as usize;
+        buffers.colour[..n].fill(background);
+        buffers.depth[..n].fill(DEPTH_CLEAR);
+        for r in renderers.iter_mut() {
+            r.next_strip_onto(&mut buffers);
+        }
+        sink(Strip { y0, rows }, &buffers.colour[..n]).map_err(RenderError::Display)?;
+        y0 += rows;
+    }
+    let mut stats = RenderStats::default();
+    for r in renderers.iter() {
+        stats += r.stats();
+    }
+    Ok(stats)
+}
+
 /// Whether every triangle in `mode` needs its edge midpoints lit
 /// (adaptive shading lights them when a decision or a surface asks).
 fn needs_midpoints(mode: ShadingMode) -> bool {

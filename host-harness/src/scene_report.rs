@@ -1,0 +1,240 @@
+//! The report of a scene file: every method drawn through one depth test,
+//! with errors per channel against the f64 reference of
+//! `I_c = ka amb col_c + kd max(0, N.L) col_c + ks max(0, N.H)^n`, the
+//! normal interpolated in screen space as Phong shading does.
+//!
+//! The reference of a pixel is the triangle of the object the core drew
+//! there (depth ties are the core's business). The core colours a pixel
+//! by one intensity times the material's colour, so highlights on a
+//! coloured material show as error here.
+
+use crate::images;
+use crate::metrics::screen_direction;
+use crate::reference::{self, Lighting, Model, ScreenTri};
+use crate::scene_file::{self, FileScene};
+use quadshade::camera::Camera;
+use quadshade::display::palette;
+use quadshade::light::ReflectionModel;
+use quadshade::mode::ShadingMode;
+use quadshade::parts::{ColourMap, Intensity};
+use serde::Serialize;
+use std::path::Path;
+use std::time::Instant;
+
+/// The probe of one object: its intensity, triangle and object number.
+#[derive(Debug, Clone, Copy)]
+struct ObjectProbe(u32);
+
+/// A probed pixel: intensity, triangle, object.
+type Probed = Option<(Intensity, u32, u32)>;
+
+impl ColourMap for ObjectProbe {
+    type Colour = Probed;
+    fn colour(&self, i: Intensity, triangle: u32, _x: u32, _y: u32) -> Probed {
+        Some((i, triangle, self.0))
+    }
+    fn background(&self) -> Probed {
+        None
+    }
+}
+
+/// The f64 reference of one object: its screen triangles and lightings.
+struct ObjectReference {
+    tris: Vec<Option<ScreenTri>>,
+    diffuse: Lighting,
+    specular: Lighting,
+    colour: [f64; 3],
+    shown: [[u8; 3]; 256],
+}
+
+/// One method's accuracy on the scene.
+#[derive(Debug, Clone, Serialize)]
+pub struct MethodAccuracy {
+    /// The method.
+    pub method: String,
+    /// Largest error over pixels and channels, LSB.
+    pub max_err: f64,
+    /// 99th percentile of the per-pixel largest channel error.
+    pub p99_err: f64,
+    /// Mean of the per-pixel largest channel error.
+    pub mean_err: f64,
+    /// Pixels whose largest channel error exceeds 1 LSB.
+    pub pixels_over_1lsb: usize,
+    /// Pixels drawn.
+    pub pixels: usize,
+    /// Host median of whole frames, ns per covered pixel.
+    pub ns_per_px: f64,
+}
+
+fn references(
+    file: &FileScene,
+    camera: &Camera,
+    frames: &[&quadshade::scene::Frame<'_, '_>],
+) -> Vec<ObjectReference> {
+    let light = reference::normalise(screen_direction(camera, file.light));
+    let model = match file.model {
+        ReflectionModel::Blinn => Model::Blinn,
+        ReflectionModel::Phong => Model::Phong,
+    };
+    file.objects
+        .iter()
+        .zip(frames)
+        .map(|(o, frame)| {
+            let (colour, [ka, kd, ks, n]) = o.exact;
+            let turn = o.placement.rotation();
+            let tris = o
+                .mesh
+                .triangles
+                .iter()
+                .map(|t| {
+                    let mut s = ScreenTri {
+                        p: [[0.0; 2]; 3],
+                        n: [[0.0; 3]; 3],
+                    };
+                    for (k, &index) in t.iter().enumerate() {
+                        let v = usize::from(index);
+                        let p = frame.vertices()[v].projected()?.position;
+                        s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
+                        let m = o.mesh.packed_normal(v);
+                        let world: [f32; 3] =
+                            core::array::from_fn(|i| (0..3).map(|j| turn[i][j] * m[j]).sum());
+                        s.n[k] = reference::normalise(screen_direction(camera, world));
+                    }
+                    Some(s)
+                })
+                .collect();
+            let lighting = |ka: f32, kd: f32, ks: f32| Lighting {
+                light,
+                model,
+                ka: f64::from(ka),
+                kd: f64::from(kd),
+                ks: f64::from(ks),
+                shininess: f64::from(n).round(),
+            };
+            let shown = palette(
+                o.material.colour,
+                embedded_graphics::pixelcolor::Rgb888::new(0, 0, 0),
+            );
+            ObjectReference {
+                tris,
+                diffuse: lighting(ka, kd, 0.0),
+                specular: lighting(0.0, 0.0, ks),
+                colour: colour.map(f64::from),
+                shown: shown.colours.map(|c| {
+                    use embedded_graphics::pixelcolor::RgbColor;
+                    [c.r(), c.g(), c.b()]
+                }),
+            }
+        })
+        .collect()
+}
+
+/// Renders `file` with every mode and measures each against the f64
+/// reference, writing `metrics.json`, one PNG and one error map per mode
+/// and `report.html` into `dir`.
+///
+/// # Errors
+/// What the core refuses, or a file that cannot be written.
+pub fn run(
+    path: &str,
+    (w, h): (u32, u32),
+    modes: &[ShadingMode],
+    dir: &Path,
+) -> Result<Vec<MethodAccuracy>, String> {
+    let file = scene_file::load(path)?;
+    let camera = file.camera(w, h).map_err(|e| format!("{path}: {e}"))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let maps: Vec<ObjectProbe> = (0..file.objects.len() as u32).map(ObjectProbe).collect();
+    let mut results = Vec::new();
+    for &mode in modes {
+        let name = crate::methods::name(mode);
+        // The references from the frames the render uses.
+        let refs = scene_file::with_renderers(&file, &camera, mode, &maps, |r| {
+            let frames: Vec<_> = r.iter().map(|r| r.frame()).collect();
+            references(&file, &camera, &frames)
+        })?;
+        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, &maps, None, 16)?;
+        let mut times = Vec::new();
+        for _ in 0..3 {
+            let t = Instant::now();
+            scene_file::render(
+                &file,
+                &camera,
+                mode,
+                embedded_graphics::pixelcolor::Rgb888::new(0, 0, 0),
+                16,
+            )?;
+            times.push(t.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        let errors: Vec<Option<f64>> = probe
+            .iter()
+            .enumerate()
+            .map(|(idx, p)| {
+                let (i, t, o) = (*p)?;
+                let r = &refs[o as usize];
+                let tri = r.tris[t as usize].as_ref()?;
+                let q = [(idx as u32 % w) as f64 + 0.5, (idx as u32 / w) as f64 + 0.5];
+                let d = reference::phong_value(tri, &r.diffuse, q)?;
+                let s = reference::phong_value(tri, &r.specular, q)?;
+                let shown = r.shown[usize::from(i.to_u8())];
+                Some(
+                    (0..3)
+                        .map(|c| {
+                            (f64::from(shown[c]) - 255.0 * (r.colour[c] * d + s).clamp(0.0, 1.0))
+                                .abs()
+                        })
+                        .fold(0.0, f64::max),
+                )
+            })
+            .collect();
+        let mut errs: Vec<f64> = errors.iter().flatten().copied().collect();
+        errs.sort_by(f64::total_cmp);
+        let n = errs.len().max(1);
+        let result = MethodAccuracy {
+            method: name.clone(),
+            max_err: errs.last().copied().unwrap_or(0.0),
+            p99_err: errs.get((n * 99 / 100).min(n - 1)).copied().unwrap_or(0.0),
+            mean_err: errs.iter().sum::<f64>() / n as f64,
+            pixels_over_1lsb: errs.iter().filter(|&&e| e > 1.0).count(),
+            pixels: errs.len(),
+            ns_per_px: times[1] * 1e9 / n as f64,
+        };
+        let save = |img: image::RgbaImage, file: String| {
+            let p = dir.join(file);
+            img.save(&p).map_err(|e| format!("{}: {e}", p.display()))
+        };
+        save(
+            scene_file::render_rgba(&file, &camera, mode, 16)?,
+            format!("{name}.png"),
+        )?;
+        let heat = images::heat_map(w, h, &errors);
+        let heat = image::DynamicImage::ImageRgb8(heat).to_rgba8();
+        save(heat, format!("{name}-error.png"))?;
+        results.push(result);
+    }
+    let json =
+        serde_json::json!({ "scene_file": path, "width": w, "height": h, "methods": results });
+    let p = dir.join("metrics.json");
+    std::fs::write(
+        &p,
+        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| format!("{}: {e}", p.display()))?;
+    let mut html = format!(
+        "<!doctype html><html><head><meta charset=\"utf-8\"><title>quadshade: {path}</title></head><body>\
+         <h1>{path}, {w}x{h}</h1><p>Errors in 8-bit LSB, the largest channel of each pixel, against f64 \
+         per-pixel Phong with white highlights. The core tints highlights with the material's colour.</p>\
+         <table border=\"1\"><tr><th>method</th><th>max</th><th>p99</th><th>mean</th><th>px &gt; 1 LSB</th><th>ns/px</th><th>picture</th><th>error</th></tr>"
+    );
+    for r in &results {
+        html += &format!(
+            "<tr><td>{m}</td><td>{:.2}</td><td>{:.2}</td><td>{:.3}</td><td>{}</td><td>{:.1}</td><td><img src=\"{m}.png\"></td><td><img src=\"{m}-error.png\"></td></tr>",
+            r.max_err, r.p99_err, r.mean_err, r.pixels_over_1lsb, r.ns_per_px, m = r.method
+        );
+    }
+    html += "</table></body></html>\n";
+    let p = dir.join("report.html");
+    std::fs::write(&p, html).map_err(|e| format!("{}: {e}", p.display()))?;
+    Ok(results)
+}
