@@ -38,13 +38,15 @@ fn the_sample_scene_draws_both_objects_over_a_clear_background() {
 
 #[test]
 fn one_object_draws_what_the_single_object_path_draws() {
-    let s = built_in("icosphere-2").unwrap();
+    // White: one layer, so the single-object path is the reference.
+    let mut s = built_in("icosphere-2").unwrap();
+    s.colour = [255; 3];
     let file = scene_file::from_spec(
         &spec(
             r#"{"camera": {"eye": [0.3, 0.5, 3.2]}, "ambient": [1, 1, 1],
                 "lights": [{"directional": [0.5, 0.6, 1.0]}],
                 "objects": [{"mesh": "builtin:icosphere-2",
-                  "material": {"colour": [1, 0.7686275, 0.5019608], "ka": 0.1, "kd": 0.6, "ks": 0.3, "shininess": 40}}]}"#,
+                  "material": {"colour": [1, 1, 1], "ka": 0.1, "kd": 0.6, "ks": 0.3, "shininess": 40}}]}"#,
         ),
         Path::new("."),
     )
@@ -166,11 +168,20 @@ fn the_scene_report_measures_every_channel_against_f64() {
     ] {
         assert!(out.join(f).exists(), "{f}");
     }
-    // A red material: the core tints highlights red, the reference keeps
-    // them white, and the report shows it.
+    // A red material: drawn in two layers, the red diffuse light and the
+    // white highlight over it, each rounded once.
     let (dir, red) = two_object_file("red.json", "[0.9, 0.1, 0.1]");
-    let r = scene_report::run(&red, (120, 90), &modes, &dir.join("red")).unwrap();
-    assert!(max_err(&r, "phong") > 10.0, "{r:?}");
+    let out = dir.join("red");
+    let r = scene_report::run(&red, (120, 90), &modes, &out).unwrap();
+    assert!(max_err(&r, "phong") <= 2.0, "{r:?}");
+    // Green comes from the highlight alone: 0.1 of the diffuse light is
+    // at most 26.
+    let img = image::open(out.join("phong.png")).unwrap().to_rgba8();
+    let white_ish = img
+        .pixels()
+        .filter(|p| p.0[3] == 255 && p.0[1] > 60)
+        .count();
+    assert!(white_ish > 20, "{white_ish} highlight pixels");
 }
 
 /// Fails today: on the turned torus (shininess 80) adaptive shading

@@ -100,6 +100,29 @@ impl Material {
         })
     }
 
+    /// The ambient and diffuse terms alone (`ks = 0`): the diffuse layer
+    /// of white highlights ([`crate::display::highlight`]).
+    #[must_use]
+    pub const fn diffuse_part(&self) -> Material {
+        Material { ks: 0, ..*self }
+    }
+
+    /// The specular term alone (`ka = kd = 0`): the specular layer.
+    #[must_use]
+    pub const fn specular_part(&self) -> Material {
+        Material {
+            ka: 0,
+            kd: 0,
+            ..*self
+        }
+    }
+
+    /// Whether the material has a specular term.
+    #[must_use]
+    pub const fn is_shiny(&self) -> bool {
+        self.ks > 0
+    }
+
     /// The specular exponent.
     #[must_use]
     pub const fn shininess(&self) -> u16 {

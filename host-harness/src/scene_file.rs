@@ -7,16 +7,18 @@
 //! y, z (degrees) and `translate`. Every field but `mesh` has a default.
 //!
 //! What the core draws today, and so what a file may say: one directional
-//! light, white or grey, and a grey ambient. The colour is one intensity
-//! times the material's colour, so highlights take the material's colour.
-//! Anything else is refused with the field's name.
+//! light, white or grey, and a grey ambient. A shiny object is drawn in two
+//! layers ([`quadshade::display::highlight`]): its colour times the
+//! ambient and diffuse light, and the highlight in white over it. Anything
+//! else is refused with the field's name.
 
 use crate::mesh::HostMesh;
 use crate::render::{RenderBuffers, HOST_ACTIVE};
 use crate::scenes;
 use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
-use quadshade::display::palette;
+use quadshade::display::highlight::{Layer, LayerMap};
+use quadshade::light::{Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
 use quadshade::parts::*;
 use quadshade::placement::Placement;
@@ -336,9 +338,32 @@ impl FileScene {
     }
 }
 
-/// Projects every object of `scene` for `camera` with one shared depth
-/// range, sets up a frame renderer per object in `mode` with the map
-/// `maps[i]`, and hands them to `draw`.
+/// One frame of a scene: an object drawn in one layer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FrameOf {
+    /// The object's index.
+    pub object: usize,
+    /// The layer.
+    pub layer: Layer,
+}
+
+/// The frames of `scene`: each object's diffuse layer, and its specular
+/// layer right after it if it is shiny (white highlights).
+#[must_use]
+pub fn frames_of(scene: &FileScene) -> Vec<(FrameOf, Material)> {
+    scene
+        .objects
+        .iter()
+        .enumerate()
+        .flat_map(|(object, o)| {
+            Layer::of(o.material).map(move |(layer, m)| (FrameOf { object, layer }, m))
+        })
+        .collect()
+}
+
+/// Projects every frame of `scene` ([`frames_of`]) for `camera` with one
+/// shared depth range, sets up a frame renderer per frame in `mode` with
+/// the map `map_of` gives it, and hands them to `draw`.
 ///
 /// # Errors
 /// What the core refuses.
@@ -346,22 +371,24 @@ pub fn with_renderers<M: ColourMap, R>(
     scene: &FileScene,
     camera: &Camera,
     mode: ShadingMode,
-    maps: &[M],
+    map_of: impl Fn(FrameOf) -> M,
     draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, '_, '_, M, ()>]) -> R,
 ) -> Result<R, String> {
     let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
-    let mut nodes: Vec<(Vec<VertexNode>, Vec<Intensity>)> = scene
-        .objects
+    let list = frames_of(scene);
+    let mut nodes: Vec<(Vec<VertexNode>, Vec<Intensity>)> = list
         .iter()
-        .map(|o| {
+        .map(|(f, _)| {
+            let mesh = &scene.objects[f.object].mesh;
             (
-                vec![VertexNode::default(); o.mesh.positions.len()],
-                vec![Intensity::ZERO; o.mesh.edges],
+                vec![VertexNode::default(); mesh.positions.len()],
+                vec![Intensity::ZERO; mesh.edges],
             )
         })
         .collect();
     let mut frames = Vec::new();
-    for (o, (vertices, midpoints)) in scene.objects.iter().zip(&mut nodes) {
+    for ((f, material), (vertices, midpoints)) in list.iter().zip(&mut nodes) {
+        let o = &scene.objects[f.object];
         let view = ObjectView {
             camera,
             placement: o.placement,
@@ -379,17 +406,20 @@ pub fn with_renderers<M: ColourMap, R>(
             .core()
             .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         let frame =
-            Frame::prepare_placed(mesh, &view, scene.light, scene.model, o.material, storage)
+            Frame::prepare_placed(mesh, &view, scene.light, scene.model, *material, storage)
                 .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         frames.push(frame);
     }
-    let mut buffers: Vec<RenderBuffers> = scene
-        .objects
+    let maps: Vec<M> = list.iter().map(|(f, _)| map_of(*f)).collect();
+    let mut buffers: Vec<RenderBuffers> = list
         .iter()
-        .map(|o| RenderBuffers::new(o.mesh.triangles.len(), camera.height(), HOST_ACTIVE))
+        .map(|(f, _)| {
+            let mesh = &scene.objects[f.object].mesh;
+            RenderBuffers::new(mesh.triangles.len(), camera.height(), HOST_ACTIVE)
+        })
         .collect();
     let mut renderers = Vec::new();
-    for ((frame, map), b) in frames.iter_mut().zip(maps).zip(&mut buffers) {
+    for ((frame, map), b) in frames.iter_mut().zip(&maps).zip(&mut buffers) {
         let style = Style {
             mode,
             cull: Cull::Back,
@@ -403,9 +433,9 @@ pub fn with_renderers<M: ColourMap, R>(
     Ok(draw(&mut renderers))
 }
 
-/// Renders every object of `scene` for `camera` in `mode` through one
-/// depth test per strip of `rows`, into `background`, through `maps`
-/// (one per object): the pixels row by row.
+/// Renders every frame of `scene` for `camera` in `mode` through one
+/// depth test per strip of `rows`, into `background`, through the maps
+/// `map_of` gives: the pixels row by row.
 ///
 /// # Errors
 /// What the core refuses.
@@ -413,7 +443,7 @@ pub fn render_mapped<M: ColourMap>(
     scene: &FileScene,
     camera: &Camera,
     mode: ShadingMode,
-    maps: &[M],
+    map_of: impl Fn(FrameOf) -> M,
     background: M::Colour,
     rows: u32,
 ) -> Result<(Vec<M::Colour>, RenderStats), String> {
@@ -422,7 +452,7 @@ pub fn render_mapped<M: ColourMap>(
     let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
     let mut row = vec![Intensity::ZERO; w as usize];
     let mut out = Vec::with_capacity((w * camera.height()) as usize);
-    let stats = with_renderers(scene, camera, mode, maps, |renderers| {
+    let stats = with_renderers(scene, camera, mode, map_of, |renderers| {
         let strip = StripBuffers {
             colour: &mut colour,
             depth: &mut depth_keys,
@@ -437,7 +467,8 @@ pub fn render_mapped<M: ColourMap>(
     Ok((out, stats))
 }
 
-/// Renders `scene` in its materials' colours on `background`.
+/// Renders `scene` on `background`: each material's colour times its
+/// diffuse light, and white highlights over it.
 ///
 /// # Errors
 /// What the core refuses.
@@ -448,12 +479,9 @@ pub fn render(
     background: Rgb888,
     rows: u32,
 ) -> Result<(Vec<Rgb888>, RenderStats), String> {
-    let maps: Vec<Palette<Rgb888>> = scene
-        .objects
-        .iter()
-        .map(|o| palette(o.material.colour, background))
-        .collect();
-    render_mapped(scene, camera, mode, &maps, background, rows)
+    let map_of =
+        |f: FrameOf| LayerMap::of(f.layer, scene.objects[f.object].material.colour, background);
+    render_mapped(scene, camera, mode, map_of, background, rows)
 }
 
 /// Renders `scene` as an RGBA image: alpha 0 where no object covers a

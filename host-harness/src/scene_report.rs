@@ -4,16 +4,19 @@
 //! normal interpolated in screen space as Phong shading does.
 //!
 //! The reference of a pixel is the triangle of the object the core drew
-//! there (depth ties are the core's business). The core colours a pixel
-//! by one intensity times the material's colour, so highlights on a
-//! coloured material show as error here.
+//! there (depth ties are the core's business). The core draws a shiny
+//! object in two layers, the tinted diffuse light and the white highlight
+//! over it ([`quadshade::display::highlight`]).
 
 use crate::images;
 use crate::metrics::screen_direction;
 use crate::reference::{self, Lighting, Model, ScreenTri};
+use crate::scene_file::FrameOf;
 use crate::scene_file::{self, FileScene};
+use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::camera::Camera;
-use quadshade::display::palette;
+use quadshade::display::highlight::{highlight, Layer};
+use quadshade::display::{palette, Palette};
 use quadshade::light::ReflectionModel;
 use quadshade::mode::ShadingMode;
 use quadshade::parts::{ColourMap, Intensity};
@@ -21,20 +24,30 @@ use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
 
-/// The probe of one object: its intensity, triangle and object number.
+/// The probe of one frame: the diffuse layer stores its intensity,
+/// triangle and object; the specular layer adds its intensity over it.
 #[derive(Debug, Clone, Copy)]
-struct ObjectProbe(u32);
+struct ObjectProbe(FrameOf);
 
-/// A probed pixel: intensity, triangle, object.
-type Probed = Option<(Intensity, u32, u32)>;
+/// A probed pixel: diffuse and specular intensity, triangle, object.
+type Probed = Option<(Intensity, Intensity, u32, u32)>;
 
 impl ColourMap for ObjectProbe {
     type Colour = Probed;
     fn colour(&self, i: Intensity, triangle: u32, _x: u32, _y: u32) -> Probed {
-        Some((i, triangle, self.0))
+        Some((i, Intensity::ZERO, triangle, self.0.object as u32))
     }
     fn background(&self) -> Probed {
         None
+    }
+    fn draws_over(&self) -> bool {
+        self.0.layer == Layer::Specular
+    }
+    fn over(&self, below: Probed, i: Intensity, triangle: u32, x: u32, y: u32) -> Probed {
+        match self.0.layer {
+            Layer::Diffuse => self.colour(i, triangle, x, y),
+            Layer::Specular => below.map(|(d, _, t, o)| (d, i, t, o)),
+        }
     }
 }
 
@@ -44,7 +57,7 @@ struct ObjectReference {
     diffuse: Lighting,
     specular: Lighting,
     colour: [f64; 3],
-    shown: [[u8; 3]; 256],
+    palette: Palette<Rgb888>,
 }
 
 /// One method's accuracy on the scene.
@@ -111,19 +124,12 @@ fn references(
                 ks: f64::from(ks),
                 shininess: f64::from(n).round(),
             };
-            let shown = palette(
-                o.material.colour,
-                embedded_graphics::pixelcolor::Rgb888::new(0, 0, 0),
-            );
             ObjectReference {
                 tris,
                 diffuse: lighting(ka, kd, 0.0),
                 specular: lighting(0.0, 0.0, ks),
                 colour: colour.map(f64::from),
-                shown: shown.colours.map(|c| {
-                    use embedded_graphics::pixelcolor::RgbColor;
-                    [c.r(), c.g(), c.b()]
-                }),
+                palette: palette(o.material.colour, Rgb888::BLACK),
             }
         })
         .collect()
@@ -144,16 +150,24 @@ pub fn run(
     let file = scene_file::load(path)?;
     let camera = file.camera(w, h).map_err(|e| format!("{path}: {e}"))?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let maps: Vec<ObjectProbe> = (0..file.objects.len() as u32).map(ObjectProbe).collect();
+    let white = highlight(Rgb888::BLACK);
     let mut results = Vec::new();
     for &mode in modes {
         let name = crate::methods::name(mode);
         // The references from the frames the render uses.
-        let refs = scene_file::with_renderers(&file, &camera, mode, &maps, |r| {
-            let frames: Vec<_> = r.iter().map(|r| r.frame()).collect();
+        // The references from the frames the render uses (each object's
+        // diffuse layer: both layers project alike).
+        let refs = scene_file::with_renderers(&file, &camera, mode, ObjectProbe, |r| {
+            let list = scene_file::frames_of(&file);
+            let frames: Vec<_> = r
+                .iter()
+                .zip(&list)
+                .filter(|(_, (f, _))| f.layer == Layer::Diffuse)
+                .map(|(r, _)| r.frame())
+                .collect();
             references(&file, &camera, &frames)
         })?;
-        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, &maps, None, 16)?;
+        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, ObjectProbe, None, 16)?;
         let mut times = Vec::new();
         for _ in 0..3 {
             let t = Instant::now();
@@ -171,13 +185,14 @@ pub fn run(
             .iter()
             .enumerate()
             .map(|(idx, p)| {
-                let (i, t, o) = (*p)?;
+                let (i, spec, t, o) = (*p)?;
                 let r = &refs[o as usize];
                 let tri = r.tris[t as usize].as_ref()?;
                 let q = [(idx as u32 % w) as f64 + 0.5, (idx as u32 / w) as f64 + 0.5];
                 let d = reference::phong_value(tri, &r.diffuse, q)?;
                 let s = reference::phong_value(tri, &r.specular, q)?;
-                let shown = r.shown[usize::from(i.to_u8())];
+                let c = white.over(r.palette.colours[usize::from(i.to_u8())], spec, t, 0, 0);
+                let shown = [c.r(), c.g(), c.b()];
                 Some(
                     (0..3)
                         .map(|c| {
@@ -224,7 +239,7 @@ pub fn run(
     let mut html = format!(
         "<!doctype html><html><head><meta charset=\"utf-8\"><title>quadshade: {path}</title></head><body>\
          <h1>{path}, {w}x{h}</h1><p>Errors in 8-bit LSB, the largest channel of each pixel, against f64 \
-         per-pixel Phong with white highlights. The core tints highlights with the material's colour.</p>\
+         per-pixel Phong with white highlights.</p>\
          <table border=\"1\"><tr><th>method</th><th>max</th><th>p99</th><th>mean</th><th>px &gt; 1 LSB</th><th>ns/px</th><th>picture</th><th>error</th></tr>"
     );
     for r in &results {

@@ -7,6 +7,8 @@ pub mod dither;
 pub mod embedded_graphics;
 #[cfg(feature = "hash-target")]
 pub mod hash;
+#[cfg(feature = "embedded-graphics")]
+pub mod highlight;
 mod palette;
 
 #[cfg(feature = "embedded-graphics")]

@@ -15,4 +15,27 @@ pub trait ColourMap {
     fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> Self::Colour;
     /// The value where no triangle covers a pixel.
     fn background(&self) -> Self::Colour;
+
+    /// Whether this map draws over a layer below rather than replacing
+    /// it: a pixel is then written only where the depth key equals the
+    /// strip's (the same triangle at the same depth is on top), through
+    /// [`ColourMap::over`]. A second pass of the same geometry (the
+    /// specular layer over the diffuse one) uses it. Asked once per span.
+    fn draws_over(&self) -> bool {
+        false
+    }
+
+    /// The stored value of a pixel that held `below`; replaces it unless
+    /// the map says otherwise.
+    fn over(
+        &self,
+        below: Self::Colour,
+        i: Intensity,
+        triangle: u32,
+        x: u32,
+        y: u32,
+    ) -> Self::Colour {
+        let _ = below;
+        self.colour(i, triangle, x, y)
+    }
 }

@@ -1,4 +1,5 @@
-//! The depth test of one span: the smaller key wins.
+//! The depth test of one span: the smaller key wins (or, for a map that
+//! draws over a layer, the equal key).
 //!
 //! A key is the pixel's depth (Q15.15 cut to 16 bits) above the
 //! triangle's number: of two triangles at the same depth the lower number
@@ -22,13 +23,29 @@ pub(super) fn write_span<M: ColourMap>(
 ) {
     let mut z = depth0;
     let id = u32::from(triangle);
-    for (x, ((i, c), d)) in (x0..).zip(intensity.iter().zip(colour).zip(depth)) {
-        // Inside the triangle the depth stays in 0..2^30: 15 bits above.
-        let key = ((z >> 15).clamp(0, 0xfffe) as u32) << 16 | id;
-        if key < *d {
-            *d = key;
-            *c = palette.colour(*i, u32::from(triangle), x, y);
+    let pixels = (x0..).zip(intensity.iter().zip(colour).zip(depth));
+    if palette.draws_over() {
+        for (x, ((i, c), d)) in pixels {
+            if key(z, id) == *d {
+                *c = palette.over(*c, *i, id, x, y);
+            }
+            z = z.wrapping_add(depth_step);
         }
-        z = z.wrapping_add(depth_step);
+    } else {
+        for (x, ((i, c), d)) in pixels {
+            let key = key(z, id);
+            if key < *d {
+                *d = key;
+                *c = palette.colour(*i, id, x, y);
+            }
+            z = z.wrapping_add(depth_step);
+        }
     }
+}
+
+/// The depth key of triangle `id` at depth `z`: inside the triangle the
+/// depth stays in 0..2^30, 15 bits above the 16 of the triangle.
+#[inline(always)]
+fn key(z: i32, id: u32) -> u32 {
+    ((z >> 15).clamp(0, 0xfffe) as u32) << 16 | id
 }

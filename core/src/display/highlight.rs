@@ -1,0 +1,181 @@
+//! White highlights: the specular layer drawn over the diffuse one.
+//!
+//! With white lights, channel `c` of a pixel is `col_c D + S`: the
+//! diffuse intensity `D` (ambient and diffuse) tinted by the material, and
+//! the specular intensity `S` in white. The diffuse layer is drawn with
+//! the material's [`super::palette`]; the specular layer, the same
+//! geometry lit by the specular term alone, is drawn over it with a
+//! [`Highlight`]: a table of `S` in each channel's own units and a
+//! saturating add, no multiply per pixel.
+
+use super::Palette;
+use crate::intensity::Intensity;
+use crate::light::Material;
+use crate::render::ColourMap;
+use embedded_graphics::pixelcolor::{Bgr565, Bgr888, Rgb565, Rgb888, RgbColor};
+
+/// A colour whose channels can be added to one by one.
+pub trait Channels: RgbColor {
+    /// The colour of channel values `[r, g, b]` (each at most its
+    /// maximum).
+    fn from_channels(c: [u8; 3]) -> Self;
+}
+
+macro_rules! channels {
+    ($($t:ty),*) => {$(
+        impl Channels for $t {
+            fn from_channels(c: [u8; 3]) -> Self {
+                <$t>::new(c[0], c[1], c[2])
+            }
+        }
+    )*};
+}
+channels!(Rgb565, Bgr565, Rgb888, Bgr888);
+
+/// The specular layer's map: adds white `S` to the pixel below,
+/// saturating each channel.
+#[derive(Clone, Debug)]
+pub struct Highlight<C> {
+    /// `add[s]`: white intensity `s` in each channel's units.
+    add: [[u8; 3]; 256],
+    background: C,
+}
+
+/// The highlight map of colour type `C`.
+///
+/// ```
+/// use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+/// use quadshade::display::highlight::highlight;
+/// use quadshade::parts::{ColourMap, Intensity};
+/// let h = highlight(Rgb565::BLACK);
+/// let below = Rgb565::new(20, 10, 2);
+/// // Half white on top: 16 of 31, 32 of 63; red saturates.
+/// let c = h.over(below, Intensity::from_lsb(128), 0, 0, 0);
+/// assert_eq!((c.r(), c.g(), c.b()), (31, 42, 18));
+/// ```
+#[must_use]
+pub fn highlight<C: Channels>(background: C) -> Highlight<C> {
+    let max = [C::MAX_R, C::MAX_G, C::MAX_B];
+    Highlight {
+        add: core::array::from_fn(|s| max.map(|m| ((u32::from(m) * s as u32 + 127) / 255) as u8)),
+        background,
+    }
+}
+
+impl<C: Channels> ColourMap for Highlight<C> {
+    type Colour = C;
+
+    fn draws_over(&self) -> bool {
+        true
+    }
+
+    fn colour(&self, i: Intensity, _triangle: u32, _x: u32, _y: u32) -> C {
+        C::from_channels(self.add[usize::from(i.to_u8())])
+    }
+
+    fn background(&self) -> C {
+        self.background
+    }
+
+    #[inline(always)]
+    fn over(&self, below: C, i: Intensity, _triangle: u32, _x: u32, _y: u32) -> C {
+        let add = self.add[usize::from(i.to_u8())];
+        let sum = |b: u8, a: u8, m: u8| b.saturating_add(a).min(m);
+        C::from_channels([
+            sum(below.r(), add[0], C::MAX_R),
+            sum(below.g(), add[1], C::MAX_G),
+            sum(below.b(), add[2], C::MAX_B),
+        ])
+    }
+}
+
+/// Which layer of a shiny material a frame draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layer {
+    /// Ambient and diffuse, tinted by the material: replaces what is
+    /// below where nearer.
+    Diffuse,
+    /// The specular term in white, added over the diffuse layer.
+    Specular,
+}
+
+/// The map of either layer, so that the frames of several objects and
+/// layers share one type.
+// Both are tables of 256 entries; a palette's entry is a colour (2 or 3
+// bytes), a highlight's three channel values.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+pub enum LayerMap<C> {
+    /// The diffuse layer's palette.
+    Diffuse(Palette<C>),
+    /// The specular layer's highlight.
+    Specular(Highlight<C>),
+}
+
+impl<C: Channels> ColourMap for LayerMap<C> {
+    type Colour = C;
+
+    #[inline(always)]
+    fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> C {
+        match self {
+            LayerMap::Diffuse(p) => p.colour(i, triangle, x, y),
+            LayerMap::Specular(h) => h.colour(i, triangle, x, y),
+        }
+    }
+
+    fn background(&self) -> C {
+        match self {
+            LayerMap::Diffuse(p) => p.background(),
+            LayerMap::Specular(h) => h.background(),
+        }
+    }
+
+    fn draws_over(&self) -> bool {
+        matches!(self, LayerMap::Specular(_))
+    }
+
+    #[inline(always)]
+    fn over(&self, below: C, i: Intensity, triangle: u32, x: u32, y: u32) -> C {
+        match self {
+            LayerMap::Diffuse(p) => p.colour(i, triangle, x, y),
+            LayerMap::Specular(h) => h.over(below, i, triangle, x, y),
+        }
+    }
+}
+
+impl<C: Channels + From<Rgb888>> LayerMap<C> {
+    /// The map of `layer` for a material colour, on `background`.
+    #[must_use]
+    pub fn of(layer: Layer, colour: [u8; 3], background: C) -> LayerMap<C> {
+        match layer {
+            Layer::Diffuse => LayerMap::Diffuse(super::palette(colour, background)),
+            Layer::Specular => LayerMap::Specular(highlight(background)),
+        }
+    }
+}
+
+impl Layer {
+    /// The layers a material is drawn in, each with its part of the
+    /// material: two for a shiny coloured one; one, the whole material,
+    /// for a dull one or a white one (`col_c D + S = col_c (D + S)` when
+    /// `col_c = 1`, with one rounding instead of two).
+    ///
+    /// ```
+    /// use quadshade::display::highlight::Layer;
+    /// use quadshade::light::Material;
+    /// let red = Material::builder().colour([230, 20, 20]).specular(0.3).build().unwrap();
+    /// assert_eq!(Layer::of(red).count(), 2);
+    /// let white = Material::builder().colour([255; 3]).specular(0.3).build().unwrap();
+    /// assert_eq!(Layer::of(white).count(), 1);
+    /// ```
+    pub fn of(material: Material) -> impl Iterator<Item = (Layer, Material)> {
+        let two = material.is_shiny() && material.colour != [255; 3];
+        let diffuse = if two {
+            material.diffuse_part()
+        } else {
+            material
+        };
+        let specular = two.then(|| (Layer::Specular, material.specular_part()));
+        core::iter::once((Layer::Diffuse, diffuse)).chain(specular)
+    }
+}
