@@ -27,6 +27,9 @@ struct Board {
     memory: &'static str,
     shots: &'static [Shot],
     ram_bytes: usize,
+    /// Whether the board also draws white highlights in two layers (a
+    /// second set of nodes, bins and plans).
+    layered: bool,
 }
 
 /// The micro:bit's frames: what its 16 KiB hold.
@@ -82,13 +85,14 @@ const RP2040_EXAMPLE: Shot = Shot {
     active: 64,
 };
 
-fn board(target: &str, an385: bool) -> Board {
+fn board(target: &str, an385: bool, layered: bool) -> Board {
     if target.starts_with("thumbv6m") && !an385 {
         // BBC micro:bit (nRF51822): 256 KiB flash, 16 KiB RAM.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
             shots: &SMALL,
             ram_bytes: 16 << 10,
+            layered: false,
         }
     } else if target.starts_with("thumbv6m") {
         // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
@@ -98,6 +102,7 @@ fn board(target: &str, an385: bool) -> Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
             shots: &[SMALL[1], LARGE[3], RP2040_EXAMPLE],
             ram_bytes: 4 << 20,
+            layered,
         }
     } else {
         // MPS2 AN386 (Cortex-M4F): 4 MiB code SRAM, 4 MiB data SRAM.
@@ -105,6 +110,7 @@ fn board(target: &str, an385: bool) -> Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
             shots: &LARGE,
             ram_bytes: 4 << 20,
+            layered: true,
         }
     }
 }
@@ -120,8 +126,9 @@ fn v3(v: [f32; 3]) -> String {
 fn main() {
     let target = std::env::var("TARGET").unwrap_or_default();
     let an385 = std::env::var_os("CARGO_FEATURE_AN385").is_some();
+    let layered = std::env::var_os("CARGO_FEATURE_LAYERED").is_some();
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    let b = board(&target, an385);
+    let b = board(&target, an385, layered);
     std::fs::write(out.join("memory.x"), b.memory).expect("write memory.x");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=build.rs");
@@ -217,6 +224,17 @@ fn main() {
     let _ = writeln!(src, "pub const STRIP_ROWS: u32 = {max_rows};");
     let _ = writeln!(src, "pub const ACTIVE: usize = {max_active};");
     let _ = writeln!(src, "pub const RAM_BYTES: usize = {};", b.ram_bytes);
+    let layer = |n: usize| if b.layered { n } else { 0 };
+    let _ = writeln!(
+        src,
+        "pub const LAYERED: bool = {};\npub const LAYER_VERTICES: usize = {};\npub const LAYER_EDGES: usize = {};\n\
+         pub const LAYER_TRIANGLES: usize = {};\npub const LAYER_HEIGHT: usize = {};",
+        b.layered,
+        layer(max_v),
+        layer(max_e),
+        layer(max_t),
+        layer(max_h as usize)
+    );
     let _ = writeln!(
         src,
         "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};"

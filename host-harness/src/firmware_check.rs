@@ -20,6 +20,9 @@ pub struct FrameLine {
     pub scene: String,
     /// Mode name.
     pub mode: String,
+    /// Layers: 1, or 2 for white highlights (the specular layer over the
+    /// diffuse one).
+    pub layers: u32,
     /// Target size.
     pub size: (u32, u32),
     /// Strip rows.
@@ -124,6 +127,10 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
             frames.push(FrameLine {
                 scene: get("scene")?.to_string(),
                 mode: get("mode")?.to_string(),
+                layers: match f.get("layers") {
+                    None => 1,
+                    Some(l) => l.parse().map_err(|_| at("bad layers"))?,
+                },
                 size: (
                     w.parse().map_err(|_| at("bad size"))?,
                     h.parse().map_err(|_| at("bad size"))?,
@@ -199,6 +206,9 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     let scene = scenes::built_in(&f.scene)?;
     let mode = methods::parse(&f.mode)?;
     let camera = scene.camera(f.size.0, f.size.1);
+    if f.layers == 2 {
+        return Ok(crate::render::layered_hash(&scene, &camera, mode, f.rows));
+    }
     let mut storage = HostStorage::for_scene(&scene);
     let mut frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
     let n = (f.size.0 * f.rows) as usize;
@@ -233,7 +243,7 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     let mut out = format!(
         "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
          whole frames (prepare + draw), instructions per shaded pixel, and per phase\n\
-         {:<12} {:<13} {:>8} {:>7} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
+         {:<12} {:<18} {:>8} {:>7} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
         log.instructions_per_tick,
         "scene",
         "mode",
@@ -253,7 +263,7 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     let find = |f: &FrameLine, mode: &str| {
         log.frames
             .iter()
-            .find(|g| g.scene == f.scene && g.size == f.size && g.mode == mode)
+            .find(|g| g.scene == f.scene && g.size == f.size && g.mode == mode && g.layers == 1)
             .map(|g| insns(g.frame_ticks()))
     };
     for f in &log.frames {
@@ -268,9 +278,13 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         let per = |t: u64| format!("{:.1}", insns(t) / px);
         let _ = writeln!(
             out,
-            "{:<12} {:<13} {:>8} {:>7} {:>8.2}M {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
+            "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
             f.scene,
-            f.mode,
+            if f.layers == 2 {
+                format!("{}+white", f.mode)
+            } else {
+                f.mode.clone()
+            },
             format!("{}x{}", f.size.0, f.size.1),
             f.rows,
             frame / 1e6,
@@ -386,6 +400,7 @@ pub fn same_counts(a: &Log, b: &Log, names: (&str, &str)) -> (String, usize) {
         let Some(g) = b.frames.iter().find(|g| {
             g.scene == f.scene
                 && g.mode == f.mode
+                && g.layers == f.layers
                 && g.size == f.size
                 && g.rows == f.rows
                 && g.active == f.active

@@ -169,3 +169,80 @@ pub fn render_frame<M: ColourMap>(
     let stats = render_strips(frame, mode, map, strip_rows, |s| out.extend_from_slice(s));
     (out, stats)
 }
+
+/// The hash of `scene` drawn with white highlights in two layers
+/// ([`quadshade::display::highlight`]): the diffuse layer, then the
+/// specular one over it, strip by strip, into Rgb565, as the firmware
+/// draws it.
+///
+/// # Panics
+/// Never for a built-in scene (its storage is sized from it).
+#[must_use]
+pub fn layered_hash(scene: &Scene, camera: &Camera, mode: ShadingMode, rows: u32) -> u32 {
+    use embedded_graphics::pixelcolor::Rgb565;
+    use embedded_graphics::prelude::*;
+    use embedded_graphics::primitives::Rectangle;
+    use quadshade::display::hash::HashTarget;
+    use quadshade::display::highlight::{Layer, LayerMap};
+    let mesh = scene.mesh.core().expect("a built-in mesh is valid");
+    let layers: Vec<(Layer, Material)> = Layer::of(scene.material()).collect();
+    let mut storage: Vec<HostStorage> = layers
+        .iter()
+        .map(|_| HostStorage::for_scene(scene))
+        .collect();
+    let mut frames: Vec<Frame<'_, '_>> = layers
+        .iter()
+        .zip(&mut storage)
+        .map(|((_, m), st)| {
+            Frame::prepare(
+                mesh,
+                camera,
+                scene.light,
+                scene.model,
+                *m,
+                FrameStorage {
+                    vertices: &mut st.vertices,
+                    edges: Some(EdgeCache {
+                        map: &scene.mesh.edge_map,
+                        midpoints: &mut st.midpoints,
+                    }),
+                },
+            )
+            .expect("a built-in scene prepares")
+        })
+        .collect();
+    let maps: Vec<LayerMap<Rgb565>> = layers
+        .iter()
+        .map(|(l, _)| LayerMap::of(*l, scene.colour, Rgb565::BLACK))
+        .collect();
+    let mut buffers: Vec<RenderBuffers> = frames.iter().map(RenderBuffers::for_frame).collect();
+    let mut renderers: Vec<_> = frames
+        .iter_mut()
+        .zip(&maps)
+        .zip(&mut buffers)
+        .map(|((f, m), b)| {
+            let style = Style {
+                mode,
+                cull: Cull::Back,
+                palette: m,
+            };
+            FrameRenderer::new::<()>(f, style, b.storage(), ()).expect("storage fits")
+        })
+        .collect();
+    let (w, h) = (camera.width(), camera.height());
+    let n = (w * rows.max(1)) as usize;
+    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let strip = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+    };
+    let mut target = HashTarget::new(w, h);
+    render_frames_onto(&mut renderers, strip, Rgb565::BLACK, |s, px| {
+        let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(w, s.rows));
+        target.fill_contiguous(&area, px.iter().copied())
+    })
+    .expect("infallible target");
+    target.hash
+}
