@@ -151,6 +151,8 @@ fn the_memory_tables_hold() {
     assert_eq!(Object::<16, 8, 8>::BYTES - base, 8 * 40);
     assert_eq!(Object::<8, 16, 8>::BYTES - base, 8 * 22);
     assert_eq!(Object::<8, 8, 16>::BYTES - base, 8 * 4);
+    // A second layer: nodes, midpoints, bins and plans again.
+    assert_eq!(Object::<8, 8, 8, 2>::BYTES - base, 8 * (28 + 4 + 4));
 }
 
 /// Where the ray through pixel `(x, y)` of the test camera (at `(0, 0,
@@ -249,4 +251,60 @@ fn objects_of_one_scene_share_one_depth_test() {
             "{checked} pixels checked, {both} in front of another"
         );
     }
+}
+
+#[test]
+fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
+    use quadshade::display::hash::HashTarget;
+    use quadshade_harness::render::layered_hash;
+    let scene = built_in("icosphere-2").unwrap();
+    let [ka, kd, ks, n] = scene.coefficients;
+    let material = Material::builder()
+        .colour(scene.colour)
+        .ambient(ka)
+        .diffuse(kd)
+        .specular(ks)
+        .shininess(n)
+        .build()
+        .unwrap();
+    let mut ball = Object::<162, 320, 480, 2>::new(
+        &scene.mesh.positions,
+        &scene.mesh.normals,
+        &scene.mesh.triangles,
+        material,
+    )
+    .unwrap();
+    let camera = scene.camera(SIZE, SIZE);
+    let light = Light::directional(scene.light).with_model(scene.model);
+    let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
+    for mode in [
+        ShadingMode::Gouraud,
+        ShadingMode::ADAPTIVE,
+        ShadingMode::Phong,
+    ] {
+        renderer.set_mode(mode);
+        let mut target = HashTarget::new(SIZE, SIZE);
+        renderer
+            .draw(&mut target, &camera, &light, &mut ball)
+            .unwrap();
+        assert_eq!(
+            target.hash,
+            layered_hash(&scene, &camera, mode, 16),
+            "{mode:?}"
+        );
+        // One layer of storage: the highlights tinted, another picture.
+        let mut tinted = object::<162, 320, 480>(&scene).unwrap();
+        let mut one = HashTarget::new(SIZE, SIZE);
+        renderer
+            .draw(&mut one, &camera, &light, &mut tinted)
+            .unwrap();
+        assert_ne!(one.hash, target.hash, "{mode:?}");
+    }
+    // Two layers need two frames of renderer storage.
+    let mut small = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 1>::new(Rgb565::BLACK));
+    let mut target = HashTarget::new(SIZE, SIZE);
+    assert_eq!(
+        small.draw(&mut target, &camera, &light, &mut ball),
+        Err(Error::StorageTooSmall)
+    );
 }

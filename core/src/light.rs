@@ -101,7 +101,7 @@ impl Material {
     }
 
     /// The ambient and diffuse terms alone (`ks = 0`): the diffuse layer
-    /// of white highlights ([`crate::display::highlight`]).
+    /// of white highlights (the display's `highlight` module).
     #[must_use]
     pub const fn diffuse_part(&self) -> Material {
         Material { ks: 0, ..*self }
@@ -351,5 +351,41 @@ impl Light {
     #[must_use]
     pub const fn with_model(self, model: ReflectionModel) -> Light {
         Light { model, ..self }
+    }
+}
+
+/// Which layer of a shiny material a frame draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layer {
+    /// Ambient and diffuse, tinted by the material: replaces what is
+    /// below where nearer.
+    Diffuse,
+    /// The specular term in white, added over the diffuse layer.
+    Specular,
+}
+
+impl Layer {
+    /// The layers a material is drawn in, each with its part of the
+    /// material: two for a shiny coloured one; one, the whole material,
+    /// for a dull one or a white one (`col_c D + S = col_c (D + S)` when
+    /// `col_c = 1`, with one rounding instead of two).
+    ///
+    /// ```
+    /// use quadshade::light::Layer;
+    /// use quadshade::light::Material;
+    /// let red = Material::builder().colour([230, 20, 20]).specular(0.3).build().unwrap();
+    /// assert_eq!(Layer::of(red).count(), 2);
+    /// let white = Material::builder().colour([255; 3]).specular(0.3).build().unwrap();
+    /// assert_eq!(Layer::of(white).count(), 1);
+    /// ```
+    pub fn of(material: Material) -> impl Iterator<Item = (Layer, Material)> {
+        let two = material.is_shiny() && material.colour != [255; 3];
+        let diffuse = if two {
+            material.diffuse_part()
+        } else {
+            material
+        };
+        let specular = two.then(|| (Layer::Specular, material.specular_part()));
+        core::iter::once((Layer::Diffuse, diffuse)).chain(specular)
     }
 }

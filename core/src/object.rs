@@ -1,6 +1,9 @@
 //! A mesh with its material and every buffer a frame of it needs, owned
 //! and sized by const generics: `V` vertices, `T` triangles, `E` edges at
-//! most.
+//! most, and `LAYERS` (1 or 2) layers of per-frame storage: with two, a
+//! shiny coloured material is drawn with white highlights (its diffuse
+//! and its specular layer, [`Layer::of`]); with one, its highlights take
+//! the material's colour.
 //!
 //! | what | per | bytes |
 //! |---|---|---:|
@@ -9,8 +12,9 @@
 //! | triangle, its edge map, bin and adaptive plan | triangle | 22 |
 //! | lit midpoint | edge | 4 |
 //!
-//! [`Object::BYTES`] is the exact total, `40 V + 22 T + 4 E` and a few
-//! bytes: 172 KiB for the bunny (1,839 vertices, 3,674 triangles, 5,511
+//! A second layer adds its nodes, midpoints, bins and plans, `28 V +
+//! 4 T + 4 E` bytes. [`Object::BYTES`] is the exact total, `40 V + 22 T +
+//! 4 E` and a few bytes for one layer: 172 KiB for the bunny (1,839 vertices, 3,674 triangles, 5,511
 //! edges), 15 KiB for icosphere-2 (162, 320, 480). Firmware short of RAM
 //! keeps the packed mesh and its edge map in flash and uses the
 //! caller-storage [`crate::parts`] instead: 28 bytes per vertex, 4 per
@@ -19,12 +23,13 @@
 use crate::camera::Camera;
 use crate::error::Error;
 use crate::intensity::Intensity;
-use crate::light::{Light, Material};
+use crate::light::{Layer, Light, Material};
 use crate::mesh::{
     build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh, SceneError,
 };
 use crate::placement::Placement;
 use crate::scene::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
+use heapless::Vec;
 
 /// A mesh of at most `V` vertices, `T` triangles and `E` edges, packed,
 /// with its material and its per-frame storage.
@@ -41,7 +46,7 @@ use crate::scene::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 /// # Ok::<(), Error>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Object<const V: usize, const T: usize, const E: usize> {
+pub struct Object<const V: usize, const T: usize, const E: usize, const LAYERS: usize = 1> {
     positions: [[i16; 3]; V],
     normals: [[i16; 3]; V],
     triangles: [[u16; 3]; T],
@@ -50,14 +55,30 @@ pub struct Object<const V: usize, const T: usize, const E: usize> {
     triangle_count: usize,
     edge_count: usize,
     bounds: Bounds,
-    nodes: [VertexNode; V],
-    midpoints: [Intensity; E],
-    bins: [u16; T],
-    plans: [u16; T],
+    layers: [LayerStorage<V, T, E>; LAYERS],
     /// The object's material.
     pub material: Material,
     /// Where the object stands in the world.
     pub placement: Placement,
+}
+
+/// What one layer of an object's frame keeps: its lit nodes, and its
+/// render's bins and plans.
+#[derive(Clone, Debug)]
+struct LayerStorage<const V: usize, const T: usize, const E: usize> {
+    nodes: [VertexNode; V],
+    midpoints: [Intensity; E],
+    bins: [u16; T],
+    plans: [u16; T],
+}
+
+impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
+    const EMPTY: Self = LayerStorage {
+        nodes: [VertexNode::EMPTY; V],
+        midpoints: [Intensity::ZERO; E],
+        bins: [0; T],
+        plans: [0; T],
+    };
 }
 
 /// One frame of an object, projected: the frame, and the per-triangle
@@ -74,7 +95,7 @@ pub struct PreparedObject<'a> {
     pub plans: &'a mut [u16],
 }
 
-impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
+impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object<V, T, E, LAYERS> {
     /// The exact size of an object, in bytes.
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
@@ -108,10 +129,7 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
             triangle_count: triangles.len(),
             edge_count: 0,
             bounds: Bounds::default(),
-            nodes: [VertexNode::EMPTY; V],
-            midpoints: [Intensity::ZERO; E],
-            bins: [0; T],
-            plans: [0; T],
+            layers: [const { LayerStorage::EMPTY }; LAYERS],
             material,
             placement: Placement::IDENTITY,
         };
@@ -158,11 +176,13 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
     }
 
     /// Projects the object, placed by [`Object::placement`], for `camera`
-    /// under `light`, its depth keys over its own depth range: the frame,
-    /// and the render's per-triangle storage.
+    /// under `light`, its depth keys over its own depth range, in one
+    /// layer with the whole material: the frame, and the render's
+    /// per-triangle storage.
     ///
     /// # Errors
-    /// [`SceneError::BadLight`] for a zero or non-finite light direction.
+    /// [`SceneError::BadLight`] for a zero or non-finite light direction;
+    /// [`SceneError::StorageTooSmall`] for an object of no layers.
     pub fn prepare(
         &mut self,
         camera: &Camera,
@@ -173,7 +193,51 @@ impl<const V: usize, const T: usize, const E: usize> Object<V, T, E> {
             placement: self.placement,
             depth: None,
         };
-        self.prepare_in(&view, light)
+        let (nv, nt) = (self.vertex_count, self.triangle_count);
+        let mesh = Mesh::new(
+            &self.positions[..nv],
+            &self.normals[..nv],
+            &self.triangles[..nt],
+            self.bounds,
+        )?;
+        let storage = self.layers.first_mut().ok_or(SceneError::StorageTooSmall)?;
+        storage.prepare(
+            mesh,
+            &self.edge_map[..nt],
+            self.edge_count,
+            &view,
+            light,
+            self.material,
+        )
+    }
+}
+
+impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
+    /// This layer's frame of `mesh` lit with `material`.
+    fn prepare<'a>(
+        &'a mut self,
+        mesh: Mesh<'a>,
+        edge_map: &'a [[u32; 3]],
+        edges: usize,
+        view: &ObjectView<'_>,
+        light: &Light,
+        material: Material,
+    ) -> Result<PreparedObject<'a>, SceneError> {
+        let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
+        let storage = FrameStorage {
+            vertices: &mut self.nodes[..nv],
+            edges: Some(EdgeCache {
+                map: edge_map,
+                midpoints: &mut self.midpoints[..edges],
+            }),
+        };
+        let frame =
+            Frame::prepare_placed(mesh, view, light.direction, light.model, material, storage)?;
+        Ok(PreparedObject {
+            frame,
+            bins: &mut self.bins[..nt],
+            plans: &mut self.plans[..nt],
+        })
     }
 }
 
@@ -187,18 +251,24 @@ pub trait SceneObject {
     /// radius.
     fn reach(&self) -> ([f32; 3], f32);
 
-    /// Projects the object as `view` says, under `light`.
+    /// Projects the object as `view` says, under `light`, in the layers
+    /// its storage and material call for: one with the whole material,
+    /// or, with two layers of storage and a shiny coloured material, the
+    /// diffuse and the specular layer ([`Layer::of`]).
     ///
     /// # Errors
-    /// [`SceneError::BadLight`] for a zero or non-finite light direction.
-    fn prepare_in(
+    /// [`SceneError::BadLight`] for a zero or non-finite light direction;
+    /// [`SceneError::StorageTooSmall`] for an object of no layers.
+    fn prepare_layers(
         &mut self,
         view: &ObjectView<'_>,
         light: &Light,
-    ) -> Result<PreparedObject<'_>, SceneError>;
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError>;
 }
 
-impl<const V: usize, const T: usize, const E: usize> SceneObject for Object<V, T, E> {
+impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> SceneObject
+    for Object<V, T, E, LAYERS>
+{
     fn material(&self) -> Material {
         self.material
     }
@@ -212,11 +282,16 @@ impl<const V: usize, const T: usize, const E: usize> SceneObject for Object<V, T
         )
     }
 
-    fn prepare_in(
+    fn prepare_layers(
         &mut self,
         view: &ObjectView<'_>,
         light: &Light,
-    ) -> Result<PreparedObject<'_>, SceneError> {
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
+        let view = ObjectView {
+            placement: self.placement,
+            ..*view
+        };
+        let material = self.material;
         let (nv, nt) = (self.vertex_count, self.triangle_count);
         let mesh = Mesh::new(
             &self.positions[..nv],
@@ -224,29 +299,19 @@ impl<const V: usize, const T: usize, const E: usize> SceneObject for Object<V, T
             &self.triangles[..nt],
             self.bounds,
         )?;
-        let storage = FrameStorage {
-            vertices: &mut self.nodes[..nv],
-            edges: Some(EdgeCache {
-                map: &self.edge_map[..nt],
-                midpoints: &mut self.midpoints[..self.edge_count],
-            }),
+        let (edge_map, edges) = (&self.edge_map[..nt], self.edge_count);
+        let mut out = Vec::new();
+        let parts: Vec<(Layer, Material), 2> = if LAYERS >= 2 {
+            Layer::of(material).collect()
+        } else {
+            Vec::from_iter([(Layer::Diffuse, material)])
         };
-        let view = ObjectView {
-            placement: self.placement,
-            ..*view
-        };
-        let frame = Frame::prepare_placed(
-            mesh,
-            &view,
-            light.direction,
-            light.model,
-            self.material,
-            storage,
-        )?;
-        Ok(PreparedObject {
-            frame,
-            bins: &mut self.bins[..nt],
-            plans: &mut self.plans[..nt],
-        })
+        let mut storage = self.layers.iter_mut();
+        for (layer, m) in parts {
+            let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+            let p = s.prepare(mesh, edge_map, edges, &view, light, m)?;
+            let _ = out.push((layer, p));
+        }
+        Ok(out)
     }
 }

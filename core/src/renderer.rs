@@ -43,8 +43,8 @@ use embedded_graphics::pixelcolor::Rgb888;
 use embedded_graphics::prelude::*;
 
 use crate::camera::Camera;
-use crate::display::embedded_graphics::{draw_frame, draw_frames_onto};
-use crate::display::{palette, Palette};
+use crate::display::embedded_graphics::draw_frames_onto;
+use crate::display::highlight::{Channels, LayerMap};
 use crate::error::Error;
 use crate::intensity::Intensity;
 use crate::light::Light;
@@ -62,7 +62,8 @@ use heapless::Vec;
 
 /// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
 /// time, keeping up to `ACTIVE` triangles set up from strip to strip, up
-/// to `OBJECTS` objects in one frame.
+/// to `OBJECTS` frames at once: one per object, two for an object drawn
+/// with white highlights.
 #[derive(Clone, Debug)]
 pub struct Renderer<
     C,
@@ -91,7 +92,7 @@ impl<
         const OBJECTS: usize,
     > Renderer<C, W, H, ROWS, ACTIVE, OBJECTS>
 where
-    C: PixelColor + From<Rgb888>,
+    C: Channels + From<Rgb888>,
 {
     /// The exact size of a renderer, in bytes.
     pub const BYTES: usize = core::mem::size_of::<Self>();
@@ -138,42 +139,17 @@ where
     /// camera's viewport is not `W x H` at the origin; the object's
     /// [`Error::Scene`] (a zero light); [`Error::Display`] passes the
     /// target's error through.
-    pub fn draw<D, const V: usize, const T: usize, const E: usize>(
+    pub fn draw<D, const V: usize, const T: usize, const E: usize, const LAYERS: usize>(
         &mut self,
         target: &mut D,
         camera: &Camera,
         light: &Light,
-        object: &mut Object<V, T, E>,
+        object: &mut Object<V, T, E, LAYERS>,
     ) -> Result<RenderStats, Error<D::Error>>
     where
         D: DrawTarget<Color = C>,
     {
-        check_size::<D, W, H>(target, camera)?;
-        let Some(heads) = self.heads.first_mut() else {
-            return Err(Error::StorageTooSmall);
-        };
-        let mut prepared = object.prepare(camera, light)?;
-        let buffers = StripBuffers {
-            colour: self.colour.as_flattened_mut(),
-            depth: self.depth.as_flattened_mut(),
-            row: &mut self.row,
-        };
-        let storage = RenderStorage {
-            bins: prepared.bins,
-            heads,
-            active: &mut self.active,
-            plans: Some(prepared.plans),
-        };
-        let stats = draw_frame(
-            target,
-            &mut prepared.frame,
-            self.mode,
-            self.cull,
-            buffers,
-            storage,
-            self.background,
-        )?;
-        Ok(stats)
+        self.draw_objects(target, camera, light, &mut [object], None)
     }
 
     /// Draws one frame of several objects, each with its own mesh,
@@ -223,32 +199,49 @@ where
     where
         D: DrawTarget<Color = C>,
     {
+        let depth = DepthRange::around(camera, objects.iter().map(|o| o.reach()));
+        self.draw_objects(target, camera, light, objects, depth)
+    }
+
+    /// Draws `objects` with their depth keys over `depth` (each its own
+    /// when `None`), every layer a frame of its own.
+    fn draw_objects<D>(
+        &mut self,
+        target: &mut D,
+        camera: &Camera,
+        light: &Light,
+        objects: &mut [&mut dyn SceneObject],
+        depth: Option<DepthRange>,
+    ) -> Result<RenderStats, Error<D::Error>>
+    where
+        D: DrawTarget<Color = C>,
+    {
         check_size::<D, W, H>(target, camera)?;
-        if objects.len() > OBJECTS {
-            return Err(Error::StorageTooSmall);
-        }
         let view = ObjectView {
             camera,
             placement: Placement::IDENTITY,
-            depth: DepthRange::around(camera, objects.iter().map(|o| o.reach())),
+            depth,
         };
-        let per = ACTIVE / objects.len().max(1);
-        let mut palettes: Vec<Palette<C>, OBJECTS> = Vec::new();
+        let mut maps: Vec<LayerMap<C>, OBJECTS> = Vec::new();
         let mut prepared: Vec<PreparedObject<'_>, OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
-            let _ = palettes.push(palette(object.material().colour, self.background));
-            let p = object.prepare_in(&view, light)?;
-            let _ = prepared.push(p);
+            let colour = object.material().colour;
+            for (layer, p) in object.prepare_layers(&view, light)? {
+                maps.push(LayerMap::of(layer, colour, self.background))
+                    .map_err(|_| Error::StorageTooSmall)?;
+                prepared.push(p).map_err(|_| Error::StorageTooSmall)?;
+            }
         }
+        let per = ACTIVE / prepared.len().max(1);
         let style = |palette| Style {
             mode: self.mode,
             cull: self.cull,
             palette,
         };
         let mut rest: &mut [ActiveSlot] = &mut self.active;
-        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, Palette<C>, ()>, OBJECTS> =
+        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, LayerMap<C>, ()>, OBJECTS> =
             Vec::new();
-        for ((p, palette), heads) in prepared.iter_mut().zip(&palettes).zip(&mut self.heads) {
+        for ((p, map), heads) in prepared.iter_mut().zip(&maps).zip(&mut self.heads) {
             let (active, more) = core::mem::take(&mut rest).split_at_mut(per);
             rest = more;
             let storage = RenderStorage {
@@ -257,7 +250,7 @@ where
                 active,
                 plans: Some(&mut *p.plans),
             };
-            let r = FrameRenderer::new::<D::Error>(&mut p.frame, style(palette), storage, ())?;
+            let r = FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, ())?;
             let _ = renderers.push(r);
         }
         let buffers = StripBuffers {

@@ -10,7 +10,7 @@
 
 use super::Palette;
 use crate::intensity::Intensity;
-use crate::light::Material;
+pub use crate::light::Layer;
 use crate::render::ColourMap;
 use embedded_graphics::pixelcolor::{Bgr565, Bgr888, Rgb565, Rgb888, RgbColor};
 
@@ -89,16 +89,6 @@ impl<C: Channels> ColourMap for Highlight<C> {
     }
 }
 
-/// Which layer of a shiny material a frame draws.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Layer {
-    /// Ambient and diffuse, tinted by the material: replaces what is
-    /// below where nearer.
-    Diffuse,
-    /// The specular term in white, added over the diffuse layer.
-    Specular,
-}
-
 /// The map of either layer, so that the frames of several objects and
 /// layers share one type.
 // Both are tables of 256 entries; a palette's entry is a colour (2 or 3
@@ -151,31 +141,5 @@ impl<C: Channels + From<Rgb888>> LayerMap<C> {
             Layer::Diffuse => LayerMap::Diffuse(super::palette(colour, background)),
             Layer::Specular => LayerMap::Specular(highlight(background)),
         }
-    }
-}
-
-impl Layer {
-    /// The layers a material is drawn in, each with its part of the
-    /// material: two for a shiny coloured one; one, the whole material,
-    /// for a dull one or a white one (`col_c D + S = col_c (D + S)` when
-    /// `col_c = 1`, with one rounding instead of two).
-    ///
-    /// ```
-    /// use quadshade::display::highlight::Layer;
-    /// use quadshade::light::Material;
-    /// let red = Material::builder().colour([230, 20, 20]).specular(0.3).build().unwrap();
-    /// assert_eq!(Layer::of(red).count(), 2);
-    /// let white = Material::builder().colour([255; 3]).specular(0.3).build().unwrap();
-    /// assert_eq!(Layer::of(white).count(), 1);
-    /// ```
-    pub fn of(material: Material) -> impl Iterator<Item = (Layer, Material)> {
-        let two = material.is_shiny() && material.colour != [255; 3];
-        let diffuse = if two {
-            material.diffuse_part()
-        } else {
-            material
-        };
-        let specular = two.then(|| (Layer::Specular, material.specular_part()));
-        core::iter::once((Layer::Diffuse, diffuse)).chain(specular)
     }
 }
