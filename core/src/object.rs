@@ -193,6 +193,26 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
             placement: self.placement,
             depth: None,
         };
+        let whole = Vec::from_iter([(Layer::Diffuse, self.material)]);
+        let mut frames = self.prepare_parts(&view, light, whole)?;
+        frames
+            .pop()
+            .map(|(_, p)| p)
+            .ok_or(SceneError::StorageTooSmall)
+    }
+
+    /// One frame per `(layer, material)` of `parts`, each in a layer of
+    /// storage, placed by [`Object::placement`].
+    fn prepare_parts(
+        &mut self,
+        view: &ObjectView<'_>,
+        light: &Light,
+        parts: Vec<(Layer, Material), 2>,
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
+        let view = ObjectView {
+            placement: self.placement,
+            ..*view
+        };
         let (nv, nt) = (self.vertex_count, self.triangle_count);
         let mesh = Mesh::new(
             &self.positions[..nv],
@@ -200,15 +220,15 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
             &self.triangles[..nt],
             self.bounds,
         )?;
-        let storage = self.layers.first_mut().ok_or(SceneError::StorageTooSmall)?;
-        storage.prepare(
-            mesh,
-            &self.edge_map[..nt],
-            self.edge_count,
-            &view,
-            light,
-            self.material,
-        )
+        let (edge_map, edges) = (&self.edge_map[..nt], self.edge_count);
+        let mut storage = self.layers.iter_mut();
+        let mut out = Vec::new();
+        for (layer, m) in parts {
+            let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+            let p = s.prepare(mesh, edge_map, edges, &view, light, m)?;
+            let _ = out.push((layer, p));
+        }
+        Ok(out)
     }
 }
 
@@ -287,31 +307,11 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> SceneO
         view: &ObjectView<'_>,
         light: &Light,
     ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
-        let view = ObjectView {
-            placement: self.placement,
-            ..*view
-        };
-        let material = self.material;
-        let (nv, nt) = (self.vertex_count, self.triangle_count);
-        let mesh = Mesh::new(
-            &self.positions[..nv],
-            &self.normals[..nv],
-            &self.triangles[..nt],
-            self.bounds,
-        )?;
-        let (edge_map, edges) = (&self.edge_map[..nt], self.edge_count);
-        let mut out = Vec::new();
-        let parts: Vec<(Layer, Material), 2> = if LAYERS >= 2 {
-            Layer::of(material).collect()
+        let parts = if LAYERS >= 2 {
+            Layer::of(self.material).collect()
         } else {
-            Vec::from_iter([(Layer::Diffuse, material)])
+            Vec::from_iter([(Layer::Diffuse, self.material)])
         };
-        let mut storage = self.layers.iter_mut();
-        for (layer, m) in parts {
-            let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
-            let p = s.prepare(mesh, edge_map, edges, &view, light, m)?;
-            let _ = out.push((layer, p));
-        }
-        Ok(out)
+        self.prepare_parts(view, light, parts)
     }
 }
