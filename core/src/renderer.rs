@@ -6,12 +6,15 @@
 //! |---|---|---:|
 //! | strip colour `C` and depth key (`u32`) | pixel of a strip (`W ROWS`) | `size_of::<C>() + 4` (6 for Rgb565) |
 //! | row of intensities | column (`W`) | 4 |
-//! | first triangle of each row's bin | row (`H`) | 2 |
+//! | first triangle of each row's bin | row (`H`), per frame (`OBJECTS`) | 2 |
 //! | active triangle ([`ActiveSlot`]) | `ACTIVE` | `size_of::<ActiveSlot>()` |
 //!
 //! [`Renderer::BYTES`] is the exact total. The depth key holds 16 bits of
-//! depth (the camera's range, `near .. far`, in 65536 steps of `1 / w`)
-//! and the triangle's index. A 240 x 240 Rgb565 renderer in 16-row strips
+//! depth, affine in `1 / w` over the object's own range of depths
+//! ([`Renderer::draw`]) or the range around every object
+//! ([`Renderer::draw_scene`]), and the triangle's index. The colour is
+//! Rgb565, Bgr565, Rgb888 or Bgr888 (what white highlights can add to);
+//! [`crate::parts::draw_frame`] draws into any other. A 240 x 240 Rgb565 renderer in 16-row strips
 //! with 64 active triangles takes 36 KiB; `ACTIVE` can be as small
 //! as 0 (each strip then sets its triangles up again, the same picture).
 //!
@@ -49,8 +52,7 @@ use crate::error::Error;
 use crate::intensity::Intensity;
 use crate::light::Light;
 use crate::mode::ShadingMode;
-use crate::object::Object;
-use crate::object::{PreparedObject, SceneObject};
+use crate::object::{Object, PreparedObject, SceneObject};
 use crate::placement::Placement;
 use crate::projection::DepthRange;
 use crate::raster::Cull;
