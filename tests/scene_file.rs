@@ -101,11 +101,15 @@ fn a_bad_file_gets_one_line_naming_the_field() {
         ),
         (r#"{"lights": [{"point": [1, 2, 3]}]}"#, "lights[0].point"),
         (
-            r#"{"lights": [{"directional": [1, 0, 0], "colour": [1, 0, 0]}]}"#,
+            r#"{"lights": [{"directional": [1, 0, 0], "colour": [1, 2, 0]}]}"#,
             "lights[0].colour",
         ),
+        (
+            r#"{"lights": [{"directional": [1, 0, 0]}, {"colour": [1, 1, 1]}]}"#,
+            "lights[1]",
+        ),
         (r#"{"lights": []}"#, "lights"),
-        (r#"{"ambient": [0.1, 0.2, 0.3]}"#, "ambient"),
+        (r#"{"ambient": [0.1, 2, 0.3]}"#, "ambient"),
         (r#"{"model": "toon"}"#, "model"),
         (r#"{"camera": {"fov": 40}}"#, "camera.fov"),
         (r#"{"objects": [ }"#, "line 1 column"),
@@ -202,4 +206,36 @@ fn adaptive_stays_within_its_budget_on_the_turned_torus() {
     )
     .unwrap();
     assert!(max_err(&r, "adaptive") <= 1.0, "{r:?}");
+}
+
+#[test]
+fn coloured_lights_and_ambient_add_up_per_channel() {
+    use quadshade_harness::scene_report;
+    let dir = std::env::temp_dir().join(format!("quadshade-scene-colour-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("colour.json");
+    std::fs::write(
+        &path,
+        r#"{"camera": {"eye": [0, 0.6, 3.6]}, "ambient": [0.06, 0.06, 0.12],
+            "lights": [{"directional": [-0.5, 0.8, 1.0], "colour": [1, 0.9, 0.8]},
+                       {"directional": [0.8, 0.2, 0.6], "colour": [0.3, 0.4, 0.9]}],
+            "objects": [
+              {"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
+               "material": {"colour": [0.9, 0.2, 0.1], "kd": 0.6, "ks": 0.3, "shininess": 40}},
+              {"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
+               "material": {"colour": [0.2, 0.6, 0.9], "kd": 0.5, "ks": 0.4, "shininess": 30}}]}"#,
+    )
+    .unwrap();
+    let path = path.to_string_lossy().to_string();
+    let file = scene_file::load(&path).unwrap();
+    // Per object: the ambient and the first light's diffuse term, the
+    // second light's diffuse term, and each light's highlight.
+    let plans = scene_file::frames_of(&file);
+    assert_eq!(plans.len(), 8);
+    let modes = [ShadingMode::Gouraud, ShadingMode::Phong];
+    let r = scene_report::run(&path, (160, 120), &modes, &dir.join("out")).unwrap();
+    // Four layers: each rounds its intensity to 8 bits (at most 1/2 LSB
+    // times its tint) and its table (1/2), the ambient base once (1/2).
+    assert!(max_err(&r, "phong") <= 4.5, "{r:?}");
+    assert!(max_err(&r, "gouraud") > max_err(&r, "phong"), "{r:?}");
 }

@@ -6,18 +6,22 @@
 //! scales it into the unit sphere, then come `scale`, rotations about x,
 //! y, z (degrees) and `translate`. Every field but `mesh` has a default.
 //!
-//! What the core draws today, and so what a file may say: one directional
-//! light, white or grey, and a grey ambient. A shiny object is drawn in two
-//! layers ([`quadshade::display::highlight`]): its colour times the
-//! ambient and diffuse light, and the highlight in white over it. Anything
-//! else is refused with the field's name.
+//! Lights are directional, any number, each with a colour; the ambient
+//! has a colour. Each object is drawn in layers through one depth test
+//! ([`frames_of`]): with one grey light under a grey ambient, its
+//! diffuse layer and, if shiny and coloured, a white specular layer;
+//! otherwise the ambient and the first light's diffuse term in one layer,
+//! and one more additive layer for every further light's diffuse term and
+//! for every light's highlight. Point lights are refused with the
+//! field's name.
 
 use crate::mesh::HostMesh;
 use crate::render::{RenderBuffers, HOST_ACTIVE};
 use crate::scenes;
 use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
-use quadshade::display::highlight::{Layer, LayerMap};
+use quadshade::display::highlight::{tinted, Channels, Layer, LayerMap};
+use quadshade::display::lit_palette;
 use quadshade::light::{Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
 use quadshade::parts::*;
@@ -171,8 +175,8 @@ pub struct SceneObject {
     pub mesh: HostMesh,
     /// Its material (ambient and light level folded in).
     pub material: Material,
-    /// The same material in `f32`, for the f64 reference: colour 0 to 1
-    /// per channel, and ka, kd, ks (folded) and shininess.
+    /// The material as the file gives it, for the f64 reference and the
+    /// layers: colour 0 to 1 per channel, and ka, kd, ks and shininess.
     pub exact: ([f32; 3], [f32; 4]),
     /// Where it stands.
     pub placement: Placement,
@@ -183,8 +187,10 @@ pub struct SceneObject {
 pub struct FileScene {
     /// The camera's parameters.
     pub camera: CameraSpec,
-    /// Direction towards the light.
-    pub light: [f32; 3],
+    /// The ambient light, 0 to 1 per channel.
+    pub ambient: [f32; 3],
+    /// The lights: direction towards each, and its colour.
+    pub lights: Vec<([f32; 3], [f32; 3])>,
     /// The specular model.
     pub model: ReflectionModel,
     /// The objects.
@@ -230,20 +236,31 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
         "phong" => ReflectionModel::Phong,
         other => return Err(format!("model: '{other}': expected blinn or phong")),
     };
-    let ambient = grey(spec.ambient)
-        .ok_or("ambient: only a grey ambient, equal channels in 0..=1, is drawn yet")?;
-    let [light] = spec.lights.as_slice() else {
-        return Err(format!(
-            "lights: {} lights; only one directional light is drawn yet",
-            spec.lights.len()
-        ));
-    };
-    if light.point.is_some() {
-        return Err("lights[0].point: point lights are not drawn yet".into());
+    let unit = |c: [f32; 3]| c.iter().all(|x| (0.0..=1.0).contains(x));
+    if !unit(spec.ambient) {
+        return Err("ambient: each channel in 0..=1".into());
     }
-    let direction = light.directional.ok_or("lights[0]: needs `directional`")?;
-    let level =
-        grey(light.colour).ok_or("lights[0].colour: only white or grey lights are drawn yet")?;
+    if spec.lights.is_empty() {
+        return Err("lights: at least one directional light".into());
+    }
+    let mut lights = Vec::new();
+    for (i, light) in spec.lights.iter().enumerate() {
+        if light.point.is_some() {
+            return Err(format!("lights[{i}].point: point lights are not drawn yet"));
+        }
+        let direction = light
+            .directional
+            .ok_or_else(|| format!("lights[{i}]: needs `directional`"))?;
+        if !unit(light.colour) {
+            return Err(format!("lights[{i}].colour: each channel in 0..=1"));
+        }
+        lights.push((direction, light.colour));
+    }
+    // One grey light under a grey ambient folds into the material.
+    let (ambient, level) = match (grey(spec.ambient), &lights[..]) {
+        (Some(a), [(_, c)]) => (a, grey(*c).unwrap_or(1.0)),
+        _ => (1.0, 1.0),
+    };
     let mut objects = Vec::new();
     for (i, o) in spec.objects.iter().enumerate() {
         let field = |f: &str| format!("objects[{i}].{f}");
@@ -289,13 +306,14 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
         objects.push(SceneObject {
             mesh,
             material,
-            exact: (m.colour, coefficients),
+            exact: (m.colour, [m.ka, m.kd, m.ks, m.shininess]),
             placement,
         });
     }
     Ok(FileScene {
         camera: spec.camera.clone(),
-        light: direction,
+        ambient: spec.ambient,
+        lights,
         model,
         objects,
     })
@@ -338,27 +356,142 @@ impl FileScene {
     }
 }
 
-/// One frame of a scene: an object drawn in one layer.
+/// One frame of a scene: an object drawn in one layer under one light.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FrameOf {
     /// The object's index.
     pub object: usize,
-    /// The layer.
+    /// The layer: the first diffuse layer replaces what is below, every
+    /// other layer adds to it.
     pub layer: Layer,
+    /// The light's index.
+    pub light: usize,
 }
 
-/// The frames of `scene`: each object's diffuse layer, and its specular
-/// layer right after it if it is shiny (white highlights).
+/// How a frame's intensities become colours.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Colouring {
+    /// Replaces what is below with `base + tint i / 255`.
+    Palette {
+        /// The constant part (ambient light on the material).
+        base: [u8; 3],
+        /// The lit part.
+        tint: [u8; 3],
+    },
+    /// Adds `tint i / 255` to what is below.
+    Add {
+        /// The light on the material (diffuse) or the light (specular).
+        tint: [u8; 3],
+    },
+}
+
+impl Colouring {
+    /// The colour map of this colouring.
+    #[must_use]
+    pub fn map<C: Channels + From<Rgb888>>(self, background: C) -> LayerMap<C> {
+        match self {
+            Colouring::Palette { base, tint } => {
+                LayerMap::Diffuse(lit_palette(base, tint, background))
+            }
+            Colouring::Add { tint } => LayerMap::Specular(tinted(tint, background)),
+        }
+    }
+}
+
+/// A frame to draw: which, lit how, with which light, coloured how.
+#[derive(Clone, Copy, Debug)]
+pub struct FramePlan {
+    /// Which frame.
+    pub of: FrameOf,
+    /// The material part it is lit with.
+    pub material: Material,
+    /// Direction towards its light.
+    pub light: [f32; 3],
+    /// How its intensities become colours.
+    pub colouring: Colouring,
+}
+
+fn byte(x: f32) -> u8 {
+    (x.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// The frames of `scene`. One grey light under a grey ambient: each
+/// object's diffuse layer and, if it is shiny and coloured, its white
+/// specular layer (its material folds the light's level and the ambient
+/// in). Otherwise, per object: the ambient and the first light's diffuse
+/// term in one replacing layer, every further light's diffuse term and
+/// every light's specular term in additive layers, each tinted by the
+/// light's colour (and the material's, for diffuse light).
 #[must_use]
-pub fn frames_of(scene: &FileScene) -> Vec<(FrameOf, Material)> {
-    scene
-        .objects
-        .iter()
-        .enumerate()
-        .flat_map(|(object, o)| {
-            Layer::of(o.material).map(move |(layer, m)| (FrameOf { object, layer }, m))
-        })
-        .collect()
+pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
+    let mut plans = Vec::new();
+    let simple = scene.lights.len() == 1
+        && grey(scene.ambient).is_some()
+        && grey(scene.lights[0].1).is_some();
+    for (object, o) in scene.objects.iter().enumerate() {
+        if simple {
+            for (layer, material) in Layer::of(o.material) {
+                let colouring = match layer {
+                    Layer::Diffuse => Colouring::Palette {
+                        base: [0; 3],
+                        tint: o.material.colour,
+                    },
+                    Layer::Specular => Colouring::Add { tint: [255; 3] },
+                };
+                plans.push(FramePlan {
+                    of: FrameOf {
+                        object,
+                        layer,
+                        light: 0,
+                    },
+                    material,
+                    light: scene.lights[0].0,
+                    colouring,
+                });
+            }
+            continue;
+        }
+        let (col, [ka, kd, ks, n]) = o.exact;
+        let part = |kd: f32, ks: f32| {
+            Material::new(0.0, kd, ks, n, o.material.colour).expect("a checked material")
+        };
+        for (l, &(direction, lcol)) in scene.lights.iter().enumerate() {
+            let tint = core::array::from_fn(|c| byte(col[c] * lcol[c]));
+            let colouring = if l == 0 {
+                let base = core::array::from_fn(|c| byte(ka * scene.ambient[c] * col[c]));
+                Colouring::Palette { base, tint }
+            } else {
+                Colouring::Add { tint }
+            };
+            plans.push(FramePlan {
+                of: FrameOf {
+                    object,
+                    layer: Layer::Diffuse,
+                    light: l,
+                },
+                material: part(kd, 0.0),
+                light: direction,
+                colouring,
+            });
+        }
+        if ks > 0.0 {
+            for (l, &(direction, lcol)) in scene.lights.iter().enumerate() {
+                plans.push(FramePlan {
+                    of: FrameOf {
+                        object,
+                        layer: Layer::Specular,
+                        light: l,
+                    },
+                    material: part(0.0, ks),
+                    light: direction,
+                    colouring: Colouring::Add {
+                        tint: lcol.map(byte),
+                    },
+                });
+            }
+        }
+    }
+    plans
 }
 
 /// Projects every frame of `scene` ([`frames_of`]) for `camera` with one
@@ -371,15 +504,15 @@ pub fn with_renderers<M: ColourMap, R>(
     scene: &FileScene,
     camera: &Camera,
     mode: ShadingMode,
-    map_of: impl Fn(FrameOf) -> M,
+    map_of: impl Fn(&FramePlan) -> M,
     draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, '_, '_, M, ()>]) -> R,
 ) -> Result<R, String> {
     let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
     let list = frames_of(scene);
     let mut nodes: Vec<(Vec<VertexNode>, Vec<Intensity>)> = list
         .iter()
-        .map(|(f, _)| {
-            let mesh = &scene.objects[f.object].mesh;
+        .map(|f| {
+            let mesh = &scene.objects[f.of.object].mesh;
             (
                 vec![VertexNode::default(); mesh.positions.len()],
                 vec![Intensity::ZERO; mesh.edges],
@@ -387,8 +520,8 @@ pub fn with_renderers<M: ColourMap, R>(
         })
         .collect();
     let mut frames = Vec::new();
-    for ((f, material), (vertices, midpoints)) in list.iter().zip(&mut nodes) {
-        let o = &scene.objects[f.object];
+    for (plan, (vertices, midpoints)) in list.iter().zip(&mut nodes) {
+        let o = &scene.objects[plan.of.object];
         let view = ObjectView {
             camera,
             placement: o.placement,
@@ -406,15 +539,15 @@ pub fn with_renderers<M: ColourMap, R>(
             .core()
             .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         let frame =
-            Frame::prepare_placed(mesh, &view, scene.light, scene.model, *material, storage)
+            Frame::prepare_placed(mesh, &view, plan.light, scene.model, plan.material, storage)
                 .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         frames.push(frame);
     }
-    let maps: Vec<M> = list.iter().map(|(f, _)| map_of(*f)).collect();
+    let maps: Vec<M> = list.iter().map(&map_of).collect();
     let mut buffers: Vec<RenderBuffers> = list
         .iter()
-        .map(|(f, _)| {
-            let mesh = &scene.objects[f.object].mesh;
+        .map(|f| {
+            let mesh = &scene.objects[f.of.object].mesh;
             RenderBuffers::new(mesh.triangles.len(), camera.height(), HOST_ACTIVE)
         })
         .collect();
@@ -443,7 +576,7 @@ pub fn render_mapped<M: ColourMap>(
     scene: &FileScene,
     camera: &Camera,
     mode: ShadingMode,
-    map_of: impl Fn(FrameOf) -> M,
+    map_of: impl Fn(&FramePlan) -> M,
     background: M::Colour,
     rows: u32,
 ) -> Result<(Vec<M::Colour>, RenderStats), String> {
@@ -479,8 +612,7 @@ pub fn render(
     background: Rgb888,
     rows: u32,
 ) -> Result<(Vec<Rgb888>, RenderStats), String> {
-    let map_of =
-        |f: FrameOf| LayerMap::of(f.layer, scene.objects[f.object].material.colour, background);
+    let map_of = |f: &FramePlan| f.colouring.map(background);
     render_mapped(scene, camera, mode, map_of, background, rows)
 }
 

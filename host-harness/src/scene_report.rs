@@ -11,12 +11,10 @@
 use crate::images;
 use crate::metrics::screen_direction;
 use crate::reference::{self, Lighting, Model, ScreenTri};
-use crate::scene_file::FrameOf;
-use crate::scene_file::{self, FileScene};
+use crate::scene_file::{self, FileScene, FramePlan};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::camera::Camera;
-use quadshade::display::highlight::{highlight, Layer};
-use quadshade::display::{palette, Palette};
+use quadshade::display::highlight::LayerMap;
 use quadshade::light::ReflectionModel;
 use quadshade::mode::ShadingMode;
 use quadshade::parts::{ColourMap, Intensity};
@@ -24,40 +22,40 @@ use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
 
-/// The probe of one frame: the diffuse layer stores its intensity,
-/// triangle and object; the specular layer adds its intensity over it.
-#[derive(Debug, Clone, Copy)]
-struct ObjectProbe(FrameOf);
+/// The probe of one frame: what the display map shows, with the
+/// triangle and object the first layer drew.
+#[derive(Debug, Clone)]
+struct ObjectProbe {
+    map: LayerMap<Rgb888>,
+    object: u32,
+}
 
-/// A probed pixel: diffuse and specular intensity, triangle, object.
-type Probed = Option<(Intensity, Intensity, u32, u32)>;
+/// A probed pixel: its colour, triangle, object.
+type Probed = Option<(Rgb888, u32, u32)>;
 
 impl ColourMap for ObjectProbe {
     type Colour = Probed;
-    fn colour(&self, i: Intensity, triangle: u32, _x: u32, _y: u32) -> Probed {
-        Some((i, Intensity::ZERO, triangle, self.0.object as u32))
+    fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> Probed {
+        Some((self.map.colour(i, triangle, x, y), triangle, self.object))
     }
     fn background(&self) -> Probed {
         None
     }
     fn draws_over(&self) -> bool {
-        self.0.layer == Layer::Specular
+        self.map.draws_over()
     }
     fn over(&self, below: Probed, i: Intensity, triangle: u32, x: u32, y: u32) -> Probed {
-        match self.0.layer {
-            Layer::Diffuse => self.colour(i, triangle, x, y),
-            Layer::Specular => below.map(|(d, _, t, o)| (d, i, t, o)),
-        }
+        below.map(|(c, t, o)| (self.map.over(c, i, triangle, x, y), t, o))
     }
 }
 
-/// The f64 reference of one object: its screen triangles and lightings.
+/// The f64 reference of one object: its screen triangles, and per light
+/// its diffuse and specular lighting and colour.
 struct ObjectReference {
     tris: Vec<Option<ScreenTri>>,
-    diffuse: Lighting,
-    specular: Lighting,
+    lights: Vec<(Lighting, Lighting, [f64; 3])>,
+    ambient: [f64; 3],
     colour: [f64; 3],
-    palette: Palette<Rgb888>,
 }
 
 /// One method's accuracy on the scene.
@@ -84,7 +82,6 @@ fn references(
     camera: &Camera,
     frames: &[&quadshade::scene::Frame<'_, '_>],
 ) -> Vec<ObjectReference> {
-    let light = reference::normalise(screen_direction(camera, file.light));
     let model = match file.model {
         ReflectionModel::Blinn => Model::Blinn,
         ReflectionModel::Phong => Model::Phong,
@@ -116,20 +113,31 @@ fn references(
                     Some(s)
                 })
                 .collect();
-            let lighting = |ka: f32, kd: f32, ks: f32| Lighting {
+            let lighting = |light, kd: f32, ks: f32| Lighting {
                 light,
                 model,
-                ka: f64::from(ka),
+                ka: 0.0,
                 kd: f64::from(kd),
                 ks: f64::from(ks),
                 shininess: f64::from(n).round(),
             };
+            let lights = file
+                .lights
+                .iter()
+                .map(|&(direction, lcol)| {
+                    let l = reference::normalise(screen_direction(camera, direction));
+                    (
+                        lighting(l, kd, 0.0),
+                        lighting(l, 0.0, ks),
+                        lcol.map(f64::from),
+                    )
+                })
+                .collect();
             ObjectReference {
                 tris,
-                diffuse: lighting(ka, kd, 0.0),
-                specular: lighting(0.0, 0.0, ks),
+                lights,
+                ambient: file.ambient.map(|a| f64::from(ka) * f64::from(a)),
                 colour: colour.map(f64::from),
-                palette: palette(o.material.colour, Rgb888::BLACK),
             }
         })
         .collect()
@@ -150,24 +158,27 @@ pub fn run(
     let file = scene_file::load(path)?;
     let camera = file.camera(w, h).map_err(|e| format!("{path}: {e}"))?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let white = highlight(Rgb888::BLACK);
     let mut results = Vec::new();
     for &mode in modes {
         let name = crate::methods::name(mode);
-        // The references from the frames the render uses.
         // The references from the frames the render uses (each object's
-        // diffuse layer: both layers project alike).
-        let refs = scene_file::with_renderers(&file, &camera, mode, ObjectProbe, |r| {
-            let list = scene_file::frames_of(&file);
+        // first frame: all its frames project alike).
+        let plans = scene_file::frames_of(&file);
+        let probe_of = |f: &FramePlan| ObjectProbe {
+            map: f.colouring.map(Rgb888::BLACK),
+            object: f.of.object as u32,
+        };
+        let refs = scene_file::with_renderers(&file, &camera, mode, probe_of, |r| {
+            let mut seen = vec![false; file.objects.len()];
             let frames: Vec<_> = r
                 .iter()
-                .zip(&list)
-                .filter(|(_, (f, _))| f.layer == Layer::Diffuse)
+                .zip(&plans)
+                .filter(|(_, p)| !std::mem::replace(&mut seen[p.of.object], true))
                 .map(|(r, _)| r.frame())
                 .collect();
             references(&file, &camera, &frames)
         })?;
-        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, ObjectProbe, None, 16)?;
+        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, probe_of, None, 16)?;
         let mut times = Vec::new();
         for _ in 0..3 {
             let t = Instant::now();
@@ -185,20 +196,22 @@ pub fn run(
             .iter()
             .enumerate()
             .map(|(idx, p)| {
-                let (i, spec, t, o) = (*p)?;
+                let (shown, t, o) = (*p)?;
                 let r = &refs[o as usize];
                 let tri = r.tris[t as usize].as_ref()?;
                 let q = [(idx as u32 % w) as f64 + 0.5, (idx as u32 / w) as f64 + 0.5];
-                let d = reference::phong_value(tri, &r.diffuse, q)?;
-                let s = reference::phong_value(tri, &r.specular, q)?;
-                let c = white.over(r.palette.colours[usize::from(i.to_u8())], spec, t, 0, 0);
-                let shown = [c.r(), c.g(), c.b()];
+                let mut truth: [f64; 3] = core::array::from_fn(|c| r.ambient[c] * r.colour[c]);
+                for (diffuse, specular, lcol) in &r.lights {
+                    let d = reference::phong_value(tri, diffuse, q)?;
+                    let s = reference::phong_value(tri, specular, q)?;
+                    for ((t, l), col) in truth.iter_mut().zip(lcol).zip(&r.colour) {
+                        *t += l * (col * d + s);
+                    }
+                }
+                let shown = [shown.r(), shown.g(), shown.b()];
                 Some(
                     (0..3)
-                        .map(|c| {
-                            (f64::from(shown[c]) - 255.0 * (r.colour[c] * d + s).clamp(0.0, 1.0))
-                                .abs()
-                        })
+                        .map(|c| (f64::from(shown[c]) - 255.0 * truth[c].clamp(0.0, 1.0)).abs())
                         .fold(0.0, f64::max),
                 )
             })

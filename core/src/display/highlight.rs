@@ -62,6 +62,24 @@ pub fn highlight<C: Channels>(background: C) -> Highlight<C> {
     }
 }
 
+/// The additive map of a light of colour `tint`: intensity `s` adds
+/// `tint s / 255` in each channel's units (a coloured light's highlight,
+/// or its diffuse light on a material, tint = material times light).
+/// White is [`highlight`].
+#[must_use]
+pub fn tinted<C: Channels>(tint: [u8; 3], background: C) -> Highlight<C> {
+    let max = [C::MAX_R, C::MAX_G, C::MAX_B];
+    Highlight {
+        add: core::array::from_fn(|s| {
+            core::array::from_fn(|k| {
+                let m = u32::from(max[k]) * u32::from(tint[k]);
+                ((m * s as u32 + 255 * 127) / (255 * 255)) as u8
+            })
+        }),
+        background,
+    }
+}
+
 impl<C: Channels> ColourMap for Highlight<C> {
     type Colour = C;
 

@@ -11,6 +11,6 @@ pub mod hash;
 pub mod highlight;
 mod palette;
 
-#[cfg(feature = "embedded-graphics")]
-pub use palette::palette;
 pub use palette::Palette;
+#[cfg(feature = "embedded-graphics")]
+pub use palette::{lit_palette, palette};

@@ -32,15 +32,26 @@ pub fn palette<C>(colour: [u8; 3], background: C) -> Palette<C>
 where
     C: embedded_graphics::pixelcolor::PixelColor + From<embedded_graphics::pixelcolor::Rgb888>,
 {
+    lit_palette([0; 3], colour, background)
+}
+
+/// The palette of `base + tint i / 255` for every 8-bit intensity `i`,
+/// each channel rounded and saturated: a constant light (a coloured
+/// ambient, say) under a tinted one.
+#[cfg(feature = "embedded-graphics")]
+#[must_use]
+pub fn lit_palette<C>(base: [u8; 3], tint: [u8; 3], background: C) -> Palette<C>
+where
+    C: embedded_graphics::pixelcolor::PixelColor + From<embedded_graphics::pixelcolor::Rgb888>,
+{
     use embedded_graphics::pixelcolor::Rgb888;
-    let scale = |c: u8, i: usize| ((u32::from(c) * i as u32 + 127) / 255) as u8;
+    let scale = |k: usize, i: usize| {
+        let lit = (u32::from(tint[k]) * i as u32 + 127) / 255;
+        (u32::from(base[k]) + lit).min(255) as u8
+    };
     Palette {
         colours: core::array::from_fn(|i| {
-            C::from(Rgb888::new(
-                scale(colour[0], i),
-                scale(colour[1], i),
-                scale(colour[2], i),
-            ))
+            C::from(Rgb888::new(scale(0, i), scale(1, i), scale(2, i)))
         }),
         background,
     }
