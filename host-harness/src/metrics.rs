@@ -11,11 +11,13 @@
 //! The reference for a pixel is the triangle the core drew there (depth
 //! ties are the core's business; shading error is what is measured).
 
+use crate::mesh::HostMesh;
 use crate::reference::{self, Lighting, Model, ScreenTri, Vec3};
 use crate::render::Probe;
 use crate::scenes::Scene;
 use quadshade::camera::Camera;
 use quadshade::light::ReflectionModel;
+use quadshade::placement::Placement;
 use quadshade::scene::Frame;
 use serde::Serialize;
 
@@ -47,6 +49,40 @@ pub fn screen_direction(camera: &Camera, d: [f32; 3]) -> Vec3 {
     })
 }
 
+/// Per triangle of `mesh`, placed by `placement`, its snapped screen
+/// triangle as `frame` projected it and its normals as the core reads
+/// them (packed), turned by the placement in `f32` (exact for the
+/// identity) and into the screen frame in f64; `None` for a triangle
+/// with a vertex the core cannot draw.
+#[must_use]
+pub fn screen_triangles(
+    mesh: &HostMesh,
+    placement: &Placement,
+    camera: &Camera,
+    frame: &Frame<'_, '_>,
+) -> Vec<Option<ScreenTri>> {
+    let turn = placement.rotation();
+    mesh.triangles
+        .iter()
+        .map(|t| {
+            let mut s = ScreenTri {
+                p: [[0.0; 2]; 3],
+                n: [[0.0; 3]; 3],
+            };
+            for (k, &index) in t.iter().enumerate() {
+                let v = usize::from(index);
+                let p = frame.vertices()[v].projected()?.position;
+                s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
+                let m = mesh.packed_normal(v);
+                let world: [f32; 3] =
+                    core::array::from_fn(|i| (0..3).map(|j| turn[i][j] * m[j]).sum());
+                s.n[k] = reference::normalise(screen_direction(camera, world));
+            }
+            Some(s)
+        })
+        .collect()
+}
+
 impl FrameReference {
     /// Builds the references of a prepared frame.
     #[must_use]
@@ -63,25 +99,7 @@ impl FrameReference {
             ks: f64::from(ks),
             shininess: f64::from(n).round(),
         };
-        let mesh = &scene.mesh;
-        let tris = mesh
-            .triangles
-            .iter()
-            .map(|t| {
-                let mut s = ScreenTri {
-                    p: [[0.0; 2]; 3],
-                    n: [[0.0; 3]; 3],
-                };
-                for (k, &index) in t.iter().enumerate() {
-                    let v = usize::from(index);
-                    let p = frame.vertices()[v].projected()?.position;
-                    s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
-                    // The mesh's normal as the core reads it, turned in f64.
-                    s.n[k] = reference::normalise(screen_direction(camera, mesh.packed_normal(v)));
-                }
-                Some(s)
-            })
-            .collect();
+        let tris = screen_triangles(&scene.mesh, &Placement::IDENTITY, camera, frame);
         FrameReference {
             width: frame.width(),
             height: frame.height(),

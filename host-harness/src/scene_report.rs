@@ -9,7 +9,7 @@
 //! over it ([`quadshade::display::highlight`]).
 
 use crate::images;
-use crate::metrics::screen_direction;
+use crate::metrics::{screen_direction, screen_triangles};
 use crate::reference::{self, Lighting, Model, ScreenTri};
 use crate::scene_file::{self, FileScene, FramePlan};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
@@ -91,28 +91,7 @@ fn references(
         .zip(frames)
         .map(|(o, frame)| {
             let (colour, [ka, kd, ks, n]) = o.exact;
-            let turn = o.placement.rotation();
-            let tris = o
-                .mesh
-                .triangles
-                .iter()
-                .map(|t| {
-                    let mut s = ScreenTri {
-                        p: [[0.0; 2]; 3],
-                        n: [[0.0; 3]; 3],
-                    };
-                    for (k, &index) in t.iter().enumerate() {
-                        let v = usize::from(index);
-                        let p = frame.vertices()[v].projected()?.position;
-                        s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
-                        let m = o.mesh.packed_normal(v);
-                        let world: [f32; 3] =
-                            core::array::from_fn(|i| (0..3).map(|j| turn[i][j] * m[j]).sum());
-                        s.n[k] = reference::normalise(screen_direction(camera, world));
-                    }
-                    Some(s)
-                })
-                .collect();
+            let tris = screen_triangles(&o.mesh, &o.placement, camera, frame);
             let lighting = |light, kd: f32, ks: f32| Lighting {
                 light,
                 model,
