@@ -39,9 +39,9 @@ fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderSta
     (fb, stats)
 }
 
-fn object<const V: usize, const T: usize, const E: usize>(
+fn object<const V: usize, const T: usize, const E: usize, const L: usize>(
     scene: &Scene,
-) -> Result<Object<V, T, E>, Error> {
+) -> Result<Object<V, T, E, L>, Error> {
     let [ka, kd, ks, n] = scene.coefficients;
     let material = Material::builder()
         .colour(scene.colour)
@@ -61,7 +61,7 @@ fn object<const V: usize, const T: usize, const E: usize>(
 #[test]
 fn the_renderer_draws_the_parts_bits_in_every_mode() {
     let scene = built_in("icosphere-2").unwrap();
-    let mut ball = object::<162, 320, 480>(&scene).unwrap();
+    let mut ball = object::<162, 320, 480, 1>(&scene).unwrap();
     assert_eq!(
         (ball.vertices(), ball.triangles(), ball.edges()),
         (162, 320, 480)
@@ -88,7 +88,7 @@ fn the_renderer_draws_the_parts_bits_in_every_mode() {
 #[test]
 fn sizes_it_was_not_made_for_are_refused() {
     let scene = built_in("icosphere-1").unwrap();
-    let mut ball = object::<42, 80, 120>(&scene).unwrap();
+    let mut ball = object::<42, 80, 120, 1>(&scene).unwrap();
     let light = Light::directional(scene.light);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 4, 8>::new(Rgb565::BLACK));
     let camera = scene.camera(SIZE, SIZE);
@@ -122,15 +122,15 @@ fn sizes_it_was_not_made_for_are_refused() {
     ));
 
     assert_eq!(
-        object::<41, 80, 120>(&scene).err(),
+        object::<41, 80, 120, 1>(&scene).err(),
         Some(Error::StorageTooSmall)
     );
     assert_eq!(
-        object::<42, 79, 120>(&scene).err(),
+        object::<42, 79, 120, 1>(&scene).err(),
         Some(Error::StorageTooSmall)
     );
     assert_eq!(
-        object::<42, 80, 119>(&scene).err(),
+        object::<42, 80, 119, 1>(&scene).err(),
         Some(Error::StorageTooSmall)
     );
 }
@@ -179,7 +179,7 @@ fn objects_of_one_scene_share_one_depth_test() {
     let paint = |colour| {
         let mut s = scene.clone();
         s.colour = colour;
-        object::<642, 1280, 1920>(&s).unwrap()
+        object::<642, 1280, 1920, 1>(&s).unwrap()
     };
     let (red_at, blue_at) = ([0.5f32, 0.0, 0.6], [-0.5f32, 0.2, -0.6]);
     let f64s = |v: [f32; 3]| v.map(f64::from);
@@ -258,22 +258,7 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
     use quadshade::display::hash::HashTarget;
     use quadshade_harness::render::layered_hash;
     let scene = built_in("icosphere-2").unwrap();
-    let [ka, kd, ks, n] = scene.coefficients;
-    let material = Material::builder()
-        .colour(scene.colour)
-        .ambient(ka)
-        .diffuse(kd)
-        .specular(ks)
-        .shininess(n)
-        .build()
-        .unwrap();
-    let mut ball = Object::<162, 320, 480, 2>::new(
-        &scene.mesh.positions,
-        &scene.mesh.normals,
-        &scene.mesh.triangles,
-        material,
-    )
-    .unwrap();
+    let mut ball = object::<162, 320, 480, 2>(&scene).unwrap();
     let camera = scene.camera(SIZE, SIZE);
     let light = Light::directional(scene.light).with_model(scene.model);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
@@ -293,7 +278,7 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
             "{mode:?}"
         );
         // One layer of storage: the highlights tinted, another picture.
-        let mut tinted = object::<162, 320, 480>(&scene).unwrap();
+        let mut tinted = object::<162, 320, 480, 1>(&scene).unwrap();
         let mut one = HashTarget::new(SIZE, SIZE);
         renderer
             .draw(&mut one, &camera, &light, &mut tinted)
