@@ -1,7 +1,7 @@
 //! Edge walkers: each edge's bound on the columns of a row, stepped from
 //! row to row by adds and one compare (see [`super`]).
 
-use core::ops::{Add, Mul, Neg, Shl, Sub};
+use core::ops::{Add, Div, Mul, Neg, Shl, Sub};
 
 /// The integer an edge is walked in: `i32` for narrow triangles, `i64`
 /// for the rest. Every operation is exact under the bounds of
@@ -12,6 +12,7 @@ pub(super) trait Lane:
     + Add<Output = Self>
     + Sub<Output = Self>
     + Mul<Output = Self>
+    + Div<Output = Self>
     + Neg<Output = Self>
     + Shl<u32, Output = Self>
 {
@@ -21,7 +22,16 @@ pub(super) trait Lane:
     fn to_column(self) -> i32;
     /// `(floor(k / s), k - s floor(k / s))` for `s > 0`: one truncating
     /// division and a correction.
-    fn floor_div_rem(self, s: Self) -> (Self, Self);
+    #[inline(always)]
+    fn floor_div_rem(self, s: Self) -> (Self, Self) {
+        let q = self / s;
+        let r = self - q * s;
+        if r < Self::from_i64(0) {
+            (q - Self::from_i64(1), r + s)
+        } else {
+            (q, r)
+        }
+    }
 }
 
 impl Lane for i32 {
@@ -33,16 +43,6 @@ impl Lane for i32 {
     fn to_column(self) -> i32 {
         self
     }
-    #[inline(always)]
-    fn floor_div_rem(self, s: i32) -> (i32, i32) {
-        let q = self / s;
-        let r = self - q * s;
-        if r < 0 {
-            (q - 1, r + s)
-        } else {
-            (q, r)
-        }
-    }
 }
 
 impl Lane for i64 {
@@ -53,16 +53,6 @@ impl Lane for i64 {
     #[inline(always)]
     fn to_column(self) -> i32 {
         self.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
-    }
-    #[inline(always)]
-    fn floor_div_rem(self, s: i64) -> (i64, i64) {
-        let q = self / s;
-        let r = self - q * s;
-        if r < 0 {
-            (q - 1, r + s)
-        } else {
-            (q, r)
-        }
     }
 }
 
