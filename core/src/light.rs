@@ -161,6 +161,11 @@ pub fn power(c: i32, n: u16) -> i32 {
     acc
 }
 
+/// How far, Q4.28, every normal of a dark triangle faces away
+/// ([`Lighting::is_dark_over`]): 2^-10, far above the 2^-20 steps of the
+/// interpolated normals.
+pub const DARK_MARGIN: i32 = VEC_ONE >> 10;
+
 /// One frame's lighting: the light, the half vector, the material.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Lighting {
@@ -231,6 +236,41 @@ impl Lighting {
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
         let shift = VEC_FRAC - FRAC_BITS;
         Intensity::from_bits(((i * 255 + (1 << (shift - 1))) >> shift) as i32)
+    }
+
+    /// Whether formula (1) is 0 at every normal between `normals`: at
+    /// their normalised convex combinations, which is what every surface
+    /// of a triangle is built from (its midpoints, its Phong planes, the
+    /// pieces of a split). True only without an ambient term, when every
+    /// normal faces away from the light, or (Blinn, no diffuse term,
+    /// `n > 0`) away from the half vector, by at least [`DARK_MARGIN`]:
+    /// a dot product is linear in the normal, so the combinations face
+    /// away too, and the margin covers the rounding of the interpolated
+    /// normals. An additive layer skips such triangles
+    /// ([`crate::render::ColourMap::keeps_below_at_zero`]).
+    ///
+    /// ```
+    /// use quadshade::light::{Lighting, Material, ReflectionModel};
+    /// use quadshade::vector::{Vec3q, VEC_ONE};
+    /// let shiny = Material::new(0.1, 0.6, 0.4, 30.0, [255; 3]).unwrap();
+    /// let towards_z = Vec3q([0, 0, VEC_ONE]);
+    /// let lit = Lighting::new(towards_z, ReflectionModel::Blinn, shiny.specular_part()).unwrap();
+    /// let away = [Vec3q([0, 0, -VEC_ONE]), Vec3q([VEC_ONE, 0, -VEC_ONE]), Vec3q([0, VEC_ONE, -VEC_ONE])];
+    /// assert!(lit.is_dark_over(&away.map(|n| n.normalised().unwrap())));
+    /// assert!(!lit.is_dark_over(&[towards_z; 3]));
+    /// // With an ambient term nothing is dark.
+    /// let ambient = Lighting::new(towards_z, ReflectionModel::Blinn, shiny).unwrap();
+    /// assert!(!ambient.is_dark_over(&away.map(|n| n.normalised().unwrap())));
+    /// ```
+    #[must_use]
+    pub fn is_dark_over(&self, normals: &[Vec3q; 3]) -> bool {
+        let m = &self.material;
+        if m.ka != 0 {
+            return false;
+        }
+        let away = |d: Vec3q| normals.iter().all(|n| n.dot(d) <= -DARK_MARGIN);
+        let highlight_only = m.kd == 0 && m.shininess > 0 && self.model == ReflectionModel::Blinn;
+        away(self.light) || (highlight_only && away(self.half))
     }
 
     /// The intensity at an edge midpoint: the normal is the normalised sum

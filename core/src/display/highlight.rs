@@ -87,6 +87,11 @@ impl<C: Channels> ColourMap for Highlight<C> {
         true
     }
 
+    /// Intensity 0 adds `add[0] = 0` to every channel.
+    fn keeps_below_at_zero(&self) -> bool {
+        true
+    }
+
     fn colour(&self, i: Intensity, _triangle: u32, _x: u32, _y: u32) -> C {
         C::from_channels(self.add[usize::from(i.to_u8())])
     }
@@ -140,6 +145,10 @@ impl<C: Channels> ColourMap for LayerMap<C> {
 
     fn draws_over(&self) -> bool {
         matches!(self, LayerMap::Specular(_))
+    }
+
+    fn keeps_below_at_zero(&self) -> bool {
+        matches!(self, LayerMap::Specular(h) if h.keeps_below_at_zero())
     }
 
     #[inline(always)]

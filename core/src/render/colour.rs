@@ -25,6 +25,15 @@ pub trait ColourMap {
         false
     }
 
+    /// Whether a pixel of intensity 0 drawn over leaves the pixel below as
+    /// it was (an additive layer: a highlight, a further light). The
+    /// renderer then draws no triangle whose light is 0 everywhere: no
+    /// setup, no span, the same picture. Only for maps that
+    /// [`ColourMap::draws_over`].
+    fn keeps_below_at_zero(&self) -> bool {
+        false
+    }
+
     /// The stored value of a pixel that held `below`; replaces it unless
     /// the map says otherwise.
     fn over(

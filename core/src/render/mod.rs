@@ -129,6 +129,9 @@ pub struct RenderStats {
     pub spans: u32,
     /// Pixels shaded (before the depth test).
     pub pixels: u64,
+    /// Triangles of an additive layer not drawn because their light is 0
+    /// at every pixel ([`ColourMap::keeps_below_at_zero`]), once per frame.
+    pub dark: u32,
     /// Adaptive mode: what it chose.
     pub adaptive: AdaptiveCounts,
 }
@@ -143,6 +146,7 @@ impl core::ops::AddAssign for RenderStats {
         self.guarded_spans += o.guarded_spans;
         self.spans += o.spans;
         self.pixels += o.pixels;
+        self.dark += o.dark;
         self.adaptive += o.adaptive;
     }
 }
@@ -269,6 +273,26 @@ fn needs_midpoints(mode: ShadingMode) -> bool {
     matches!(mode.rule(), SurfaceRule::Fixed(Surface::Quadric(_)))
 }
 
+/// Whether triangle `t` (its vertices lit, and its midpoints when `mode`
+/// needs them) is shaded 0 at every pixel in `mode`: every node 0 under
+/// a surface built from the nodes alone (Gouraud, the quadric), or, in
+/// any mode, a light that is 0 over all its normals
+/// ([`Lighting::is_dark_over`]).
+fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
+    let Some(nodes) = frame.triangle(t) else {
+        return false;
+    };
+    let zero = |i: &[Intensity]| i.iter().all(|&i| i == Intensity::ZERO);
+    let from_nodes = match mode.rule() {
+        SurfaceRule::Fixed(Surface::Gouraud) => zero(&nodes.vertex),
+        SurfaceRule::Fixed(Surface::Quadric(_)) => {
+            zero(&nodes.vertex) && zero(&frame.midpoints(t, &nodes))
+        }
+        _ => false,
+    };
+    from_nodes || frame.lighting().is_dark_over(&nodes.normal)
+}
+
 impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
     /// A render of `frame` in `style`: culls and bins every triangle and
     /// lights what the survivors need. `clock` is told each phase as it
@@ -322,14 +346,27 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
 
         clock.enter(Phase::Lighting);
         let midpoints = needs_midpoints(style.mode);
-        for &head in heads.iter() {
-            let mut t = head;
+        let skip_dark = style.palette.draws_over() && style.palette.keeps_below_at_zero();
+        for head in heads.iter_mut() {
+            // The last triangle kept in this bin, to unlink a dark one.
+            let mut kept = NONE;
+            let mut t = *head;
             while t != NONE {
+                let next = bins[usize::from(t)];
                 frame.light_vertices(usize::from(t));
                 if midpoints {
                     frame.light_midpoints(usize::from(t));
                 }
-                t = bins[usize::from(t)];
+                if skip_dark && is_dark(frame, usize::from(t), style.mode) {
+                    stats.dark += 1;
+                    match kept {
+                        NONE => *head = next,
+                        k => bins[usize::from(k)] = next,
+                    }
+                } else {
+                    kept = t;
+                }
+                t = next;
             }
         }
         Ok(FrameRenderer {

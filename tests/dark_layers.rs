@@ -1,0 +1,92 @@
+//! An additive layer (a highlight, a further light) draws no triangle
+//! whose light is 0 at every pixel, and the picture stays the same bits.
+
+use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use quadshade::display::highlight::LayerMap;
+use quadshade::mode::ShadingMode;
+use quadshade::parts::{ColourMap, Intensity};
+use quadshade_harness::methods;
+use quadshade_harness::scene_file::{self, FramePlan};
+
+/// A layer map that draws every triangle: the render before the skip.
+struct DrawsAll(LayerMap<Rgb888>);
+
+impl ColourMap for DrawsAll {
+    type Colour = Rgb888;
+    fn colour(&self, i: Intensity, t: u32, x: u32, y: u32) -> Rgb888 {
+        self.0.colour(i, t, x, y)
+    }
+    fn background(&self) -> Rgb888 {
+        self.0.background()
+    }
+    fn draws_over(&self) -> bool {
+        self.0.draws_over()
+    }
+    fn over(&self, below: Rgb888, i: Intensity, t: u32, x: u32, y: u32) -> Rgb888 {
+        self.0.over(below, i, t, x, y)
+    }
+}
+
+fn same_bits_fewer_triangles(path: &str, size: (u32, u32)) {
+    let file = scene_file::load(path).unwrap();
+    let camera = file.camera(size.0, size.1).unwrap();
+    let bg = Rgb888::new(10, 20, 30);
+    let names = [
+        "flat",
+        "gouraud",
+        "forward-diff",
+        "segments-3",
+        "bisection-3",
+        "wide",
+        "adaptive",
+        "adaptive-0.25",
+        "phong",
+    ];
+    for name in names {
+        let mode: ShadingMode = methods::parse(name).unwrap();
+        let skip = |f: &FramePlan| f.colouring.map(bg);
+        let all = |f: &FramePlan| DrawsAll(f.colouring.map(bg));
+        let (fast, fast_stats) =
+            scene_file::render_mapped(&file, &camera, mode, skip, bg, 8).unwrap();
+        let (slow, slow_stats) =
+            scene_file::render_mapped(&file, &camera, mode, all, bg, 8).unwrap();
+        assert_eq!(slow_stats.dark, 0, "{name}");
+        assert!(fast_stats.dark > 0, "{path} {name}: nothing skipped");
+        assert!(fast_stats.setups < slow_stats.setups, "{name}");
+        let differ = fast.iter().zip(&slow).filter(|(a, b)| a != b).count();
+        assert_eq!(differ, 0, "{path} {name}: {differ} pixels differ");
+        // The highlights are there: the skip did not blank the layers.
+        if name == "phong" {
+            let whitish = fast
+                .iter()
+                .filter(|c| c.r().min(c.g()).min(c.b()) > 80)
+                .count();
+            assert!(whitish > 0, "{path} {name}: no highlight");
+        }
+    }
+}
+
+#[test]
+fn white_highlights_skip_their_dark_triangles() {
+    same_bits_fewer_triangles("assets/scenes/two-objects.json", (160, 120));
+}
+
+#[test]
+fn coloured_lights_skip_their_dark_triangles() {
+    let dir = std::env::temp_dir().join(format!("quadshade-dark-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("two-lights.json");
+    std::fs::write(
+        &path,
+        r#"{"camera": {"eye": [0, 0.6, 3.6]}, "ambient": [0.06, 0.06, 0.12],
+            "lights": [{"directional": [-0.5, 0.8, 1.0], "colour": [1, 1, 1]},
+                       {"directional": [0.9, -0.2, -0.4], "colour": [0.3, 0.4, 0.9]}],
+            "objects": [
+              {"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
+               "material": {"colour": [0.9, 0.2, 0.1], "kd": 0.6, "ks": 0.3, "shininess": 40}},
+              {"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
+               "material": {"colour": [0.2, 0.6, 0.9], "kd": 0.5, "ks": 0.4, "shininess": 30}}]}"#,
+    )
+    .unwrap();
+    same_bits_fewer_triangles(&path.to_string_lossy(), (160, 120));
+}
