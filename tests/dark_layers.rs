@@ -90,3 +90,58 @@ fn coloured_lights_skip_their_dark_triangles() {
     .unwrap();
     same_bits_fewer_triangles(&path.to_string_lossy(), (160, 120));
 }
+
+mod faint_nodes {
+    use proptest::prelude::*;
+    use quadshade::light::{Lighting, Material, ReflectionModel};
+    use quadshade::mode::{ShadingMode, Surface, SurfaceRule};
+    use quadshade::parts::{Cull, Intensity};
+    use quadshade::render::DARK_EXTENT_PX;
+    use quadshade::scene::TriangleNodes;
+    use quadshade::shade::{ShadedTriangle, Window};
+    use quadshade::vector::{Vec3q, VEC_ONE};
+    use quadshade::SubpixelPoint;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+        /// Nodes of at most 1/8 LSB on a triangle under the dark extent
+        /// shade every pixel below 1/2 LSB, in Gouraud and every quadric
+        /// method: such a triangle of an additive layer changes nothing.
+        #[test]
+        fn faint_nodes_shade_below_half_an_lsb(
+            corners in proptest::array::uniform3((0i32..DARK_EXTENT_PX * 256 - 1, 0i32..DARK_EXTENT_PX * 256 - 1)),
+            values in proptest::array::uniform6(0i32..=(1 << 13)),
+        ) {
+            let position = corners.map(|(x, y)| SubpixelPoint::new(x + 256, y + 256));
+            let vertex = [0, 1, 2].map(|k| Intensity::from_bits(values[k]));
+            let midpoint = [3, 4, 5].map(|k| Intensity::from_bits(values[k]));
+            let nodes = TriangleNodes {
+                position,
+                depth: [1 << 20; 3],
+                normal: [Vec3q([0, 0, VEC_ONE]); 3],
+                vertex,
+            };
+            let material = Material::new(0.0, 0.0, 0.5, 40.0, [255; 3]).unwrap();
+            let lighting = Lighting::new(Vec3q([0, 0, VEC_ONE]), ReflectionModel::Blinn, material).unwrap();
+            let window = Window { size: (DARK_EXTENT_PX as u32 + 2, DARK_EXTENT_PX as u32 + 2), cull: Cull::None, rows: (0, i32::MAX) };
+            let mut row = [Intensity::ZERO; DARK_EXTENT_PX as usize + 2];
+            for mode in ShadingMode::NAMED {
+                let surface = match mode.rule() {
+                    SurfaceRule::Fixed(s @ (Surface::Gouraud | Surface::Quadric(_))) => s,
+                    _ => continue,
+                };
+                let Ok(mut shaded) = ShadedTriangle::new(&nodes, || midpoint, &lighting, surface, window) else {
+                    continue;
+                };
+                while !shaded.is_done() {
+                    if let Some(r) = shaded.shade_row(&lighting, &mut row) {
+                        for i in &row[..r.len] {
+                            prop_assert_eq!(i.to_u8(), 0, "{} {:?}", mode, i);
+                        }
+                    }
+                    shaded.advance();
+                }
+            }
+        }
+    }
+}

@@ -178,6 +178,13 @@ impl Corners {
     }
 }
 
+/// The mean of three intensities, rounded down (no multiply: a division
+/// by 3 once per triangle).
+fn mean_intensity(i: &[Intensity; 3]) -> Intensity {
+    let sum: i64 = i.iter().map(|x| i64::from(x.to_bits())).sum();
+    Intensity::from_bits((sum.div_euclid(3)) as i32)
+}
+
 fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
     let sum = n[0].saturating_add(n[1]).saturating_add(n[2]);
     lighting.intensity(sum.normalised().unwrap_or(Vec3q::ZERO))
@@ -197,10 +204,14 @@ fn build_fill(
         raster.y_last - raster.y_first,
     );
     let flat = || Fill::Flat(flat_intensity(&c.normal, lighting));
+    // A surface through the nodes falls back to their mean, so that it
+    // stays within the nodes' range (an additive layer relies on it).
+    let mean = || Fill::Flat(mean_intensity(&c.vertex));
     let Ok(frame) = frame else {
         return match surface {
             Surface::Flat => (flat(), Fallback::None),
-            _ => (flat(), Fallback::Flat),
+            Surface::Phong => (flat(), Fallback::Flat),
+            Surface::Gouraud | Surface::Quadric(_) => (mean(), Fallback::Flat),
         };
     };
     let gouraud = || {
@@ -210,13 +221,13 @@ fn build_fill(
     };
     let gouraud_or_flat = || match gouraud() {
         Some(q) => (Fill::Gouraud(q), Fallback::Gouraud),
-        None => (flat(), Fallback::Flat),
+        None => (mean(), Fallback::Flat),
     };
     match surface {
         Surface::Flat => (flat(), Fallback::None),
         Surface::Gouraud => match gouraud() {
             Some(q) => (Fill::Gouraud(q), Fallback::None),
-            None => (flat(), Fallback::Flat),
+            None => (mean(), Fallback::Flat),
         },
         Surface::Phong => {
             // Planes of Q4.20 normals: 2^8 more gradient range than Q4.28,

@@ -17,7 +17,7 @@
 
 use crate::mesh::HostMesh;
 use crate::render::{RenderBuffers, HOST_ACTIVE};
-use crate::scenes;
+use crate::scenes::{self, CameraParams};
 use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::display::highlight::{tinted, Channels, Layer, LayerMap};
@@ -201,13 +201,38 @@ fn grey(c: [f32; 3]) -> Option<f32> {
     (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
 }
 
-/// Loads and checks a scene file.
+/// The built-in scene files, by name: `--scene-file builtin:NAME`.
+pub const BUILT_IN: [&str; 1] = ["two-objects"];
+
+/// The built-in scene file `name`: a red bunny and a blue torus under one
+/// white light, with white highlights (`assets/scenes/two-objects.json`).
+///
+/// # Errors
+/// An unknown name, with the list.
+pub fn built_in(name: &str) -> Result<FileScene, String> {
+    let text = match name {
+        "two-objects" => include_str!("../../assets/scenes/two-objects.json"),
+        _ => {
+            return Err(format!(
+                "unknown built-in scene file '{name}' (known: {})",
+                BUILT_IN.join(", ")
+            ))
+        }
+    };
+    let spec = parse(text).map_err(|e| format!("builtin:{name}: {e}"))?;
+    from_spec(&spec, Path::new(".")).map_err(|e| format!("builtin:{name}: {e}"))
+}
+
+/// Loads and checks a scene file, or a built-in one (`builtin:NAME`).
 ///
 /// # Errors
 /// One line naming the file and the field: bad JSON, a wrong type, an
 /// unknown field, a value out of range, a mesh that does not load, or
 /// what the core cannot draw yet.
 pub fn load(path: &str) -> Result<FileScene, String> {
+    if let Some(name) = path.strip_prefix("builtin:") {
+        return built_in(name);
+    }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
     let spec = parse(&text).map_err(|e| format!("{path}: {e}"))?;
     from_spec(&spec, Path::new(path).parent().unwrap_or(Path::new(".")))
@@ -322,9 +347,16 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
 impl SceneObject {
     /// The placed mesh's bounding sphere in world space.
     #[must_use]
+    /// The same sphere as the core's [`quadshade::object::SceneObject::reach`]:
+    /// around the packed mesh's box, so that a scene drawn here and by
+    /// [`quadshade::Renderer::draw_scene`] shares its depth keys.
     pub fn reach(&self) -> ([f32; 3], f32) {
-        let (c, r) = self.mesh.bounds();
-        (self.placement.apply(c), r * self.placement.scale())
+        let Bounds { centre, half } = self.mesh.packing;
+        let radius = libm::sqrtf(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+        (
+            self.placement.apply(centre),
+            radius * self.placement.scale(),
+        )
     }
 }
 
@@ -335,7 +367,24 @@ impl FileScene {
     /// # Errors
     /// A camera the core refuses (the eye on the target, say).
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
-        let c = &self.camera;
+        self.camera_seen_from(&self.camera, width, height)
+            .map(|p| p.camera(width, height))
+    }
+
+    /// The arguments of [`Camera::look_at`] for the camera `spec` (the
+    /// file's, or one turned about its target) on a `width x height`
+    /// target, its depth range around the objects: what firmware needs to
+    /// build the same camera.
+    ///
+    /// # Errors
+    /// A camera the core refuses (the eye on the target, say).
+    pub fn camera_seen_from(
+        &self,
+        spec: &CameraSpec,
+        width: u32,
+        height: u32,
+    ) -> Result<CameraParams, String> {
+        let c = spec;
         let build = |near: f32, far: f32| {
             Camera::builder()
                 .eye(c.eye)
@@ -352,7 +401,16 @@ impl FileScene {
             .map_or((0.1, 100.0), |d| {
                 ((d.near * 0.9).max(1e-3), d.far * 1.1 + 1e-3)
             });
-        build(near, far)
+        build(near, far)?;
+        Ok(CameraParams {
+            eye: c.eye,
+            target: c.target,
+            up: c.up,
+            // As the builder turns degrees into radians.
+            fov_y: c.fov_y_deg * (core::f32::consts::PI / 180.0),
+            near,
+            far,
+        })
     }
 }
 

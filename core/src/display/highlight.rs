@@ -87,7 +87,7 @@ impl<C: Channels> ColourMap for Highlight<C> {
         true
     }
 
-    /// Intensity 0 adds `add[0] = 0` to every channel.
+    /// An intensity that rounds to 0 adds `add[0] = 0` to every channel.
     fn keeps_below_at_zero(&self) -> bool {
         true
     }

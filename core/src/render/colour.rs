@@ -25,11 +25,11 @@ pub trait ColourMap {
         false
     }
 
-    /// Whether a pixel of intensity 0 drawn over leaves the pixel below as
-    /// it was (an additive layer: a highlight, a further light). The
-    /// renderer then draws no triangle whose light is 0 everywhere: no
-    /// setup, no span, the same picture. Only for maps that
-    /// [`ColourMap::draws_over`].
+    /// Whether a pixel whose intensity rounds to 0 (below 1/2 LSB), drawn
+    /// over, leaves the pixel below as it was (an additive layer: a
+    /// highlight, a further light). The renderer then draws no triangle
+    /// that shows 0 at every pixel: no setup, no span, the same picture.
+    /// Only for maps that [`ColourMap::draws_over`].
     fn keeps_below_at_zero(&self) -> bool {
         false
     }
