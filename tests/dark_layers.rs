@@ -145,3 +145,52 @@ mod faint_nodes {
         }
     }
 }
+
+mod faint_highlights {
+    use proptest::prelude::*;
+    use quadshade::light::{Lighting, Material, ReflectionModel};
+    use quadshade::parts::Intensity;
+    use quadshade::vector::Vec3q;
+
+    fn unit(v: [f32; 3]) -> Option<Vec3q> {
+        Vec3q::from_f32(v).and_then(Vec3q::normalised)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+        /// When the highlight is proven faint over three normals, every
+        /// normalised convex combination of them lights at most the limit.
+        #[test]
+        fn a_faint_highlight_is_faint_between_its_normals(
+            centre in proptest::array::uniform3(-1.0f32..1.0),
+            offsets in proptest::array::uniform3(proptest::array::uniform3(-0.4f32..0.4)),
+            light in proptest::array::uniform3(-1.0f32..1.0),
+            shininess in 1.0f32..200.0,
+            ks in 0.05f32..1.0,
+            weights in proptest::collection::vec(proptest::array::uniform3(0.0f32..1.0), 16),
+        ) {
+            let Some(c) = unit(centre) else { return Ok(()) };
+            let normals = offsets.map(|o| [c.0[0] as f32 / (1 << 28) as f32 + o[0], c.0[1] as f32 / (1 << 28) as f32 + o[1], c.0[2] as f32 / (1 << 28) as f32 + o[2]]);
+            let Some(n) = normals.iter().map(|&v| unit(v)).collect::<Option<Vec<_>>>() else { return Ok(()) };
+            let n = [n[0], n[1], n[2]];
+            let Some(l) = unit(light) else { return Ok(()) };
+            let material = Material::new(0.0, 0.0, ks, shininess, [255; 3]).unwrap();
+            let lighting = Lighting::new(l, ReflectionModel::Blinn, material).unwrap();
+            let limit = Intensity::from_bits(1 << 13);
+            if !lighting.is_faint_over(&n, limit) {
+                return Ok(());
+            }
+            for w in weights.iter().chain([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter()) {
+                let s: f32 = w.iter().sum();
+                if s <= 0.0 {
+                    continue;
+                }
+                let m = [0, 1, 2].map(|k| (0..3).map(|i| w[i] / s * n[i].0[k] as f32 / (1 << 28) as f32).sum::<f32>());
+                let Some(m) = unit(m) else { continue };
+                let i = lighting.intensity(m);
+                // The lighting's own rounding: 0.003 LSB (light.rs).
+                prop_assert!(i.to_bits() <= limit.to_bits() + 200, "{:?} at {:?}", i, w);
+            }
+        }
+    }
+}

@@ -273,6 +273,37 @@ impl Lighting {
         away(self.light) || (highlight_only && away(self.half))
     }
 
+    /// Whether the specular term alone (no ambient, no diffuse term, Blinn,
+    /// `n > 0`) stays at most `limit` at every normal between `normals`:
+    /// at a normalised convex combination `m` of unit normals, `N.H <=
+    /// max(n_i.H) / |m|` and `|m|^2 >= min(n_i.n_j)`, so `N.H <= c =
+    /// max(n_i.H) / min(n_i.n_j)` (as `|m| <= 1`); true when `ks c^n` is at
+    /// most `limit`. The corners must be within 60 degrees of each other.
+    #[must_use]
+    pub fn is_faint_over(&self, normals: &[Vec3q; 3], limit: Intensity) -> bool {
+        let m = &self.material;
+        if m.ka != 0 || m.kd != 0 || m.shininess == 0 || self.model != ReflectionModel::Blinn {
+            return false;
+        }
+        let c_max = normals.iter().map(|n| n.dot(self.half)).max().unwrap_or(0);
+        if c_max <= 0 {
+            return true;
+        }
+        let [a, b, c] = normals;
+        let spread = a.dot(*b).min(b.dot(*c)).min(c.dot(*a));
+        if spread < VEC_ONE / 2 {
+            return false;
+        }
+        // Rounded up: a bound.
+        let bound = ((i64::from(c_max) << VEC_FRAC) + i64::from(spread) - 1) / i64::from(spread);
+        let bound = bound.min(i64::from(VEC_ONE)) as i32;
+        let s = mul_full(m.ks, power(bound, m.shininess)) >> VEC_FRAC;
+        let shift = VEC_FRAC - FRAC_BITS;
+        // Rounded up too, into Q16.16 LSB units.
+        let lsb = (s * 255 + (1 << shift) - 1) >> shift;
+        lsb <= i64::from(limit.to_bits())
+    }
+
     /// The intensity at an edge midpoint: the normal is the normalised sum
     /// of the two vertex normals (docs/method.md section 2).
     #[must_use]

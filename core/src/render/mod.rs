@@ -289,8 +289,12 @@ pub const DARK_EXTENT_PX: i32 = 64;
 /// Whether triangle `t` (its vertices lit, and its midpoints when `mode`
 /// needs them) shows 0 at every pixel in `mode`: every node at most
 /// [`DARK_NODE`] under a surface built from the nodes alone (Gouraud,
-/// the quadric) on a triangle under [`DARK_EXTENT_PX`], or, in any mode,
-/// a light that is 0 over all its normals ([`Lighting::is_dark_over`]).
+/// the quadric) on a triangle under [`DARK_EXTENT_PX`]; in any mode, a
+/// light that is 0 over all its normals ([`Lighting::is_dark_over`]), or
+/// on a triangle under [`DARK_EXTENT_PX`] a highlight at most
+/// [`DARK_NODE`] over all its normals ([`Lighting::is_faint_over`]): per
+/// pixel (Phong), at the nodes and so over any surface through them
+/// (adaptive shading's pieces).
 fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
     let Some(nodes) = frame.triangle(t) else {
         return false;
@@ -314,7 +318,10 @@ fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
             }
             _ => false,
         };
-    from_nodes || frame.lighting().is_dark_over(&nodes.normal)
+    let lighting = frame.lighting();
+    from_nodes
+        || lighting.is_dark_over(&nodes.normal)
+        || (small && lighting.is_faint_over(&nodes.normal, DARK_NODE))
 }
 
 impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
