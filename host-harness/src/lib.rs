@@ -4,6 +4,7 @@
 //! reports, charts and the command line. Everything measured here runs the
 //! core's own code; the references are written once, in f64, here.
 
+pub mod animate;
 pub mod baseline;
 pub mod charts;
 pub mod firmware_check;

@@ -8,8 +8,8 @@ use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
 use quadshade_harness::{
-    firmware_check, images, methods, ops, picture, render, scene_file, scene_report, tri_render,
-    trifile,
+    animate, firmware_check, images, methods, ops, picture, render, scene_file, scene_report,
+    tri_render, trifile,
 };
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -91,6 +91,35 @@ enum Command {
         #[arg(long, default_value = "200x200")]
         size: String,
         /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// A turning camera as a looping GIF: one panel per method, side by
+    /// side.
+    Animate {
+        /// A built-in scene (icosphere-N, torus, bunny).
+        #[arg(
+            long,
+            conflicts_with = "scene_file",
+            required_unless_present = "scene_file"
+        )]
+        scene: Option<String>,
+        /// A JSON scene file, or builtin:two-objects.
+        #[arg(long)]
+        scene_file: Option<String>,
+        /// Shading method; give it again for panels side by side.
+        #[arg(long, default_values_t = ["adaptive".to_string()])]
+        method: Vec<String>,
+        /// Frames in one full turn.
+        #[arg(long, default_value_t = 36)]
+        frames: u32,
+        /// Panel size, WxH.
+        #[arg(long, default_value = "160x120")]
+        size: String,
+        /// Milliseconds per frame.
+        #[arg(long, default_value_t = 80)]
+        delay_ms: u32,
+        /// Output GIF.
         #[arg(long)]
         out: PathBuf,
     },
@@ -209,6 +238,32 @@ fn run(cli: Cli) -> Result<(), String> {
                 .map_err(|e| format!("{}: {e}", out.display()))?;
             println!("wrote {}", out.display());
         }
+        Command::Animate {
+            scene,
+            scene_file: file,
+            method,
+            frames,
+            size,
+            delay_ms,
+            out,
+        } => {
+            let size = parse_size(&size)?;
+            if !(1..=720).contains(&frames) {
+                return Err(format!("--frames {frames}: 1..=720"));
+            }
+            let modes = method
+                .iter()
+                .map(|m| methods::parse(m))
+                .collect::<Result<Vec<_>, _>>()?;
+            let source = match (scene, file) {
+                (Some(name), None) => animate::Source::Scene(scenes::built_in(&name)?),
+                (None, Some(path)) => animate::Source::File(scene_file::load(&path)?),
+                _ => return Err("give one of --scene or --scene-file".into()),
+            };
+            let pictures = animate::frames(&source, &modes, size, frames)?;
+            animate::write_gif(&out, pictures, delay_ms)?;
+            println!("wrote {}", out.display());
+        }
         Command::FirmwareCheck {
             log,
             machine,
@@ -288,7 +343,8 @@ fn run(cli: Cli) -> Result<(), String> {
             for p in &mesh {
                 list.push(Scene::standard(HostMesh::load(p)?));
             }
-            let names: Vec<String> = if scene.is_empty() && mesh.is_empty() {
+            let everything = scene.is_empty() && mesh.is_empty();
+            let names: Vec<String> = if everything {
                 scenes::BUILT_IN.iter().map(|s| s.to_string()).collect()
             } else {
                 scene
@@ -318,7 +374,38 @@ fn run(cli: Cli) -> Result<(), String> {
             bar.finish_and_clear();
             let curves = report::stability_curves();
             let stress = quadshade_harness::stress::all()?;
-            report::write(&out, &results, &curves, &stress, &opts.ks)?;
+            // The built-in scene of several objects, and its animation:
+            // adaptive beside Gouraud.
+            let mut files = Vec::new();
+            if everything {
+                for name in scene_file::BUILT_IN {
+                    let path = format!("builtin:{name}");
+                    let modes = ["flat", "gouraud", "forward-diff", "adaptive", "phong"]
+                        .map(methods::parse)
+                        .into_iter()
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let methods = scene_report::run(&path, size, &modes, &out.join(name))?;
+                    let source = animate::Source::File(scene_file::load(&path)?);
+                    let turn = [modes[1], modes[3]];
+                    let gif = format!("{name}/spin.gif");
+                    animate::write_gif(
+                        &out.join(&gif),
+                        animate::frames(&source, &turn, (160, 120), 24)?,
+                        100,
+                    )?;
+                    files.push(report::FileSection {
+                        name: name.to_string(),
+                        dir: name.to_string(),
+                        size,
+                        methods,
+                        animation: Some((
+                            gif,
+                            "gouraud (left) and adaptive (right), 160x120".into(),
+                        )),
+                    });
+                }
+            }
+            report::write(&out, &results, &files, &curves, &stress, &opts.ks)?;
             for (r, _) in &results {
                 println!("{}", report::summary(r));
             }

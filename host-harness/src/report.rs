@@ -350,6 +350,22 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// A scene of several objects in the report: its accuracy per method and
+/// a turning animation.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct FileSection {
+    /// The scene's name.
+    pub name: String,
+    /// Its directory, relative to the report's.
+    pub dir: String,
+    /// Target size.
+    pub size: (u32, u32),
+    /// Accuracy and speed per method.
+    pub methods: Vec<crate::scene_report::MethodAccuracy>,
+    /// An animation (path relative to the report, caption).
+    pub animation: Option<(String, String)>,
+}
+
 /// Writes `metrics.json`, the pictures and `report.html` into `dir`.
 ///
 /// # Errors
@@ -357,6 +373,7 @@ fn escape(s: &str) -> String {
 pub fn write(
     dir: &Path,
     scenes: &[(SceneResult, Pictures)],
+    files: &[FileSection],
     curves: &[Curve],
     stress: &[Outcome],
     ks: &[u8],
@@ -364,7 +381,9 @@ pub fn write(
     let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
     std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
     let metrics: Vec<&SceneResult> = scenes.iter().map(|(r, _)| r).collect();
-    let json = serde_json::json!({ "scenes": metrics, "stability": curves, "stress": stress });
+    let json = serde_json::json!({
+        "scenes": metrics, "scene_files": files, "stability": curves, "stress": stress
+    });
     let path = dir.join("metrics.json");
     std::fs::write(
         &path,
@@ -423,6 +442,34 @@ pub fn write(
             );
         }
         html += "</div>";
+    }
+    for f in files {
+        let _ = write!(
+            html,
+            "<h2>{name}: several objects</h2><p>{w}x{h}; errors per channel against f64 Phong with white \
+             highlights, the largest channel of each pixel (<a href=\"{dir}/report.html\">pictures and error maps</a>).</p>\
+             <table><tr><th>method</th><th>max</th><th>p99</th><th>mean</th><th>&gt;1 LSB</th><th>ns/px</th></tr>",
+            name = escape(&f.name),
+            w = f.size.0,
+            h = f.size.1,
+            dir = escape(&f.dir)
+        );
+        for m in &f.methods {
+            let _ = write!(
+                html,
+                "<tr><td>{}</td><td>{:.3}</td><td>{:.3}</td><td>{:.4}</td><td>{}</td><td>{:.1}</td></tr>",
+                m.method, m.max_err, m.p99_err, m.mean_err, m.pixels_over_1lsb, m.ns_per_px
+            );
+        }
+        html += "</table>";
+        if let Some((gif, caption)) = &f.animation {
+            let _ = write!(
+                html,
+                "<figure><img src=\"{}\"><figcaption>{}</figcaption></figure>",
+                escape(gif),
+                escape(caption)
+            );
+        }
     }
     html += "<h2>Stability along long spans</h2><p>Arithmetic error of each recurrence against span length, for parabolas \
              along a row of a 4096 px triangle, seeds computed exactly from the quantised coefficients (thick) and rounded \
