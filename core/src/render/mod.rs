@@ -310,18 +310,18 @@ fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
     let limit = DARK_EXTENT_PX << crate::point::SUBPIXEL_BITS;
     let small = extent(|q| q.x) < limit && extent(|q| q.y) < limit;
     let faint = |i: &[Intensity]| i.iter().all(|&i| i <= DARK_NODE);
-    let from_nodes = small
-        && match mode.rule() {
-            SurfaceRule::Fixed(Surface::Gouraud) => faint(&nodes.vertex),
-            SurfaceRule::Fixed(Surface::Quadric(_)) => {
-                faint(&nodes.vertex) && faint(&frame.midpoints(t, &nodes))
-            }
-            _ => false,
-        };
     let lighting = frame.lighting();
-    from_nodes
-        || lighting.is_dark_over(&nodes.normal)
-        || (small && lighting.is_faint_over(&nodes.normal, DARK_NODE))
+    // The nodes decide a node surface (the bound on the normals would
+    // cost a lighting and find no more); the normals decide the others.
+    let by_nodes = match mode.rule() {
+        SurfaceRule::Fixed(Surface::Gouraud) => Some(small && faint(&nodes.vertex)),
+        SurfaceRule::Fixed(Surface::Quadric(_)) => {
+            Some(small && faint(&nodes.vertex) && faint(&frame.midpoints(t, &nodes)))
+        }
+        _ => None,
+    };
+    lighting.is_dark_over(&nodes.normal)
+        || by_nodes.unwrap_or_else(|| small && lighting.is_faint_over(&nodes.normal, DARK_NODE))
 }
 
 impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
