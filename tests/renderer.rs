@@ -293,3 +293,58 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
         Err(Error::StorageTooSmall)
     );
 }
+
+/// The built-in scene of two objects drawn by `Renderer::draw_scene`
+/// (what the firmware runs) hashes as the scene-file path draws it.
+#[test]
+fn the_renderer_draws_the_scene_file_path_bits() {
+    use quadshade::display::hash::HashTarget;
+    use quadshade::object::SceneObject;
+    use quadshade_harness::scene_file;
+    // The objects are large: a thread with room for them on its stack.
+    let run = || {
+        let file = scene_file::load("builtin:two-objects").unwrap();
+        let object = |k: usize| {
+            let o = &file.objects[k];
+            let mut obj = Box::new(
+                Object::<2600, 5000, 7500, 2>::new(
+                    &o.mesh.positions,
+                    &o.mesh.normals,
+                    &o.mesh.triangles,
+                    o.material,
+                )
+                .unwrap(),
+            );
+            obj.placement = o.placement;
+            obj
+        };
+        let (mut bunny, mut torus) = (object(0), object(1));
+        let camera = file.camera(120, 120).unwrap();
+        let light = Light::directional(file.lights[0].0).with_model(file.model);
+        let mut renderer = Box::new(Renderer::<Rgb565, 120, 120, 8, 32, 4>::new(Rgb565::BLACK));
+        for mode in [
+            ShadingMode::Gouraud,
+            ShadingMode::ADAPTIVE,
+            ShadingMode::Phong,
+        ] {
+            renderer.set_mode(mode);
+            let mut target = HashTarget::new(120, 120);
+            let objects: &mut [&mut dyn SceneObject] = &mut [&mut *bunny, &mut *torus];
+            let stats = renderer
+                .draw_scene(&mut target, &camera, &light, objects)
+                .unwrap();
+            assert!(stats.pixels > 2000 && stats.dark > 0, "{mode:?} {stats:?}");
+            assert_eq!(
+                target.hash,
+                scene_file::hash(&file, &camera, mode, 16).unwrap(),
+                "{mode:?}"
+            );
+        }
+    };
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(run)
+        .unwrap()
+        .join()
+        .unwrap();
+}

@@ -38,6 +38,30 @@ impl Placement {
         translation: [0.0; 3],
     };
 
+    /// The placement of these parts: the rows of a rotation, a uniform
+    /// scale and a translation, as [`Placement::parts`] gives them (data
+    /// made on a host for firmware to place its objects with the same
+    /// bits). `None` unless every part is finite and the scale positive.
+    #[must_use]
+    pub fn from_parts(
+        rotation: [[f32; 3]; 3],
+        scale: f32,
+        translation: [f32; 3],
+    ) -> Option<Placement> {
+        let p = Placement {
+            rotation,
+            scale,
+            translation,
+        };
+        (scale > 0.0 && p.is_valid()).then_some(p)
+    }
+
+    /// The rows of the rotation, the scale and the translation.
+    #[must_use]
+    pub const fn parts(&self) -> ([[f32; 3]; 3], f32, [f32; 3]) {
+        (self.rotation, self.scale, self.translation)
+    }
+
     /// This placement, then a uniform scale by `s` about the origin.
     #[must_use]
     pub fn scaled(self, s: f32) -> Placement {

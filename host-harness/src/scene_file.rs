@@ -180,6 +180,10 @@ pub struct SceneObject {
     pub exact: ([f32; 3], [f32; 4]),
     /// Where it stands.
     pub placement: Placement,
+    /// The coefficients its material is made of (ka, kd, ks with the
+    /// ambient and light level folded in, and n): what firmware passes to
+    /// [`Material::new`] for the same bits.
+    pub coefficients: [f32; 4],
 }
 
 /// A scene file, loaded: what the core can draw of it.
@@ -333,6 +337,7 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
             material,
             exact: (m.colour, [m.ka, m.kd, m.ks, m.shininess]),
             placement,
+            coefficients,
         });
     }
     Ok(FileScene {
@@ -698,4 +703,31 @@ pub fn render_rgba(
             image::Rgba([0, 0, 0, 0])
         }
     }))
+}
+
+/// The hash of `scene` drawn for `camera` in `mode` in Rgb565 on black
+/// ([`quadshade::display::hash::HashTarget`]): what firmware drawing the
+/// same scene through [`quadshade::Renderer::draw_scene`] prints.
+///
+/// # Errors
+/// What the core refuses.
+pub fn hash(
+    scene: &FileScene,
+    camera: &Camera,
+    mode: ShadingMode,
+    rows: u32,
+) -> Result<u32, String> {
+    use embedded_graphics::pixelcolor::Rgb565;
+    use embedded_graphics::prelude::*;
+    use quadshade::display::hash::HashTarget;
+    let black = Rgb565::BLACK;
+    let map_of = |f: &FramePlan| f.colouring.map(black);
+    let (px, _) = render_mapped(scene, camera, mode, map_of, black, rows)?;
+    let mut target = HashTarget::new(camera.width(), camera.height());
+    let area = embedded_graphics::primitives::Rectangle::new(
+        Point::zero(),
+        Size::new(camera.width(), camera.height()),
+    );
+    let Ok(()) = target.fill_contiguous(&area, px);
+    Ok(target.hash)
 }
