@@ -239,5 +239,83 @@ fn main() {
         src,
         "pub const MAX_VERTICES: usize = {max_v};\npub const MAX_EDGES: usize = {max_e};\npub const MAX_TRIANGLES: usize = {max_t};"
     );
+    file_scene(&mut src, b.layered);
     std::fs::write(out.join("scenes.rs"), src).expect("write scenes.rs");
+}
+
+/// The built-in scene of several objects, at 240 x 240, on boards that
+/// draw layers: each object's world mesh in f32 (the firmware builds its
+/// `Object` from it), material coefficients, placement parts; the
+/// camera's `look_at` arguments and the light. Without layers, none
+/// (and no `file_scene` cfg).
+fn file_scene(src: &mut String, layered: bool) {
+    const NAME: &str = "two-objects";
+    const SIZE: (u32, u32) = (240, 240);
+    println!("cargo:rustc-check-cfg=cfg(file_scene)");
+    if !layered {
+        return;
+    }
+    println!("cargo:rustc-cfg=file_scene");
+    let file = quadshade_harness::scene_file::built_in(NAME).expect("a built-in scene file");
+    assert_eq!(file.objects.len(), 2, "the firmware draws two objects");
+    let c = file
+        .camera_seen_from(&file.camera, SIZE.0, SIZE.1)
+        .expect("its camera");
+    let mut objects = String::new();
+    let mut types = Vec::new();
+    for (k, o) in file.objects.iter().enumerate() {
+        let m = &o.mesh;
+        let floats = |v: &[[f32; 3]]| v.iter().map(|&p| v3(p)).collect::<Vec<_>>().join(", ");
+        let _ = writeln!(
+            src,
+            "static OBJECT_POSITIONS_{k}: [[f32; 3]; {}] = [{}];\nstatic OBJECT_NORMALS_{k}: [[f32; 3]; {}] = [{}];\n\
+             static OBJECT_TRIANGLES_{k}: [[u16; 3]; {}] = [{}];",
+            m.positions.len(),
+            floats(&m.positions),
+            m.normals.len(),
+            floats(&m.normals),
+            m.triangles.len(),
+            m.triangles.iter().map(|t| format!("{t:?}")).collect::<Vec<_>>().join(", ")
+        );
+        let (rotation, scale, translation) = o.placement.parts();
+        let [ka, kd, ks, n] = o.coefficients;
+        let _ = writeln!(
+            objects,
+            "        ObjectData {{ positions: &OBJECT_POSITIONS_{k}, normals: &OBJECT_NORMALS_{k}, triangles: &OBJECT_TRIANGLES_{k}, \
+             coefficients: [{}, {}, {}, {}], colour: {:?}, rotation: [{}, {}, {}], scale: {}, translation: {} }},",
+            f(ka),
+            f(kd),
+            f(ks),
+            f(n),
+            o.material.colour,
+            v3(rotation[0]),
+            v3(rotation[1]),
+            v3(rotation[2]),
+            f(scale),
+            v3(translation)
+        );
+        types.push(format!(
+            "quadshade::object::Object<{}, {}, {}, 2>",
+            m.positions.len(),
+            m.triangles.len(),
+            m.edges
+        ));
+    }
+    let (direction, _) = file.lights[0];
+    let _ = writeln!(
+        src,
+        "pub const FILE_SCENE: FileSceneData = FileSceneData {{ name: {NAME:?}, width: {}, height: {}, \
+         eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {}, light: {}, blinn: {}, objects: [\n{objects}    ] }};",
+        SIZE.0,
+        SIZE.1,
+        v3(c.eye),
+        v3(c.target),
+        v3(c.up),
+        f(c.fov_y),
+        f(c.near),
+        f(c.far),
+        v3(direction),
+        file.model == ReflectionModel::Blinn
+    );
+    let _ = writeln!(src, "pub type FileObjects = ({});", types.join(", "));
 }

@@ -239,3 +239,36 @@ fn coloured_lights_and_ambient_add_up_per_channel() {
     assert!(max_err(&r, "phong") <= 4.5, "{r:?}");
     assert!(max_err(&r, "gouraud") > max_err(&r, "phong"), "{r:?}");
 }
+
+#[test]
+fn a_red_material_shows_white_highlights() {
+    use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+    // ks + ka amb + kd = 0.9 + 0.1 + 0.5 saturates at the highlight.
+    let file = scene_file::from_spec(
+        &spec(
+            r#"{"ambient": [0.1, 0.1, 0.1], "lights": [{"directional": [-0.4, 0.5, 1.0]}],
+                "objects": [{"mesh": "builtin:icosphere-3",
+                             "material": {"colour": [0.9, 0.1, 0.1], "ka": 1, "kd": 0.5, "ks": 0.9, "shininess": 60}}]}"#,
+        ),
+        std::path::Path::new("."),
+    )
+    .unwrap();
+    let camera = file.camera(160, 120).unwrap();
+    for name in ["gouraud", "forward-diff", "adaptive", "phong"] {
+        let mode = quadshade_harness::methods::parse(name).unwrap();
+        let (px, _) = scene_file::render(&file, &camera, mode, Rgb888::BLACK, 16).unwrap();
+        let brightest = px
+            .iter()
+            .max_by_key(|c| u32::from(c.r()) + u32::from(c.g()) + u32::from(c.b()))
+            .unwrap();
+        let lowest = brightest.r().min(brightest.g()).min(brightest.b());
+        println!("{name}: brightest {brightest:?}");
+        // Interpolating nodes can miss a peak between them; per-pixel
+        // Phong and adaptive shading (within 1 LSB of it) keep it.
+        if name == "phong" || name == "adaptive" {
+            assert!(lowest >= 225, "{name}: {brightest:?}");
+        }
+        // Away from the highlight the object stays red.
+        assert!(px.iter().any(|c| c.r() > 150 && c.g() < 40), "{name}");
+    }
+}

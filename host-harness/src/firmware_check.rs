@@ -203,8 +203,15 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
 /// # Errors
 /// Unknown scene or mode.
 pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
-    let scene = scenes::built_in(&f.scene)?;
     let mode = methods::parse(&f.mode)?;
+    if crate::scene_file::BUILT_IN.contains(&f.scene.as_str()) {
+        // A scene of several objects, drawn by the firmware's Renderer.
+        let file = crate::scene_file::built_in(&f.scene)?;
+        let (w, h) = f.size;
+        let camera = file.camera_seen_from(&file.camera, w, h)?.camera(w, h);
+        return crate::scene_file::hash(&file, &camera, mode, f.rows);
+    }
+    let scene = scenes::built_in(&f.scene)?;
     let camera = scene.camera(f.size.0, f.size.1);
     if f.layers == 2 {
         return Ok(crate::render::layered_hash(&scene, &camera, mode, f.rows));
