@@ -354,7 +354,7 @@ impl SceneObject {
     #[must_use]
     /// The same sphere as the core's [`quadshade::object::SceneObject::reach`]:
     /// around the packed mesh's box, so that a scene drawn here and by
-    /// [`quadshade::Renderer::draw_scene`] shares its depth keys.
+    /// [`quadshade::renderer::Renderer::draw_scene`] shares its depth keys.
     pub fn reach(&self) -> ([f32; 3], f32) {
         let Bounds { centre, half } = self.mesh.packing;
         let radius = libm::sqrtf(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
@@ -707,7 +707,7 @@ pub fn render_rgba(
 
 /// The hash of `scene` drawn for `camera` in `mode` in Rgb565 on black
 /// ([`quadshade::display::hash::HashTarget`]): what firmware drawing the
-/// same scene through [`quadshade::Renderer::draw_scene`] prints.
+/// same scene through [`quadshade::renderer::Renderer::draw_scene`] prints.
 ///
 /// # Errors
 /// What the core refuses.

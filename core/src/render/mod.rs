@@ -280,7 +280,7 @@ fn needs_midpoints(mode: ShadingMode) -> bool {
 /// nodes' mean. Under [`DARK_EXTENT_PX`] the coefficients' rounding adds
 /// under 0.1 LSB and a span's recurrence under 1/16: every pixel stays
 /// below 1/2 LSB and rounds to 0.
-const DARK_NODE: Intensity = Intensity::from_bits(1 << 13);
+pub const DARK_NODE: Intensity = Intensity::from_bits(1 << 13);
 
 /// The widest and tallest triangle, in pixels, that [`DARK_NODE`] is
 /// proven for.
