@@ -194,6 +194,13 @@ impl Lighting {
         })
     }
 
+    /// The same light and model with another material (another layer of
+    /// the same frame).
+    #[must_use]
+    pub const fn with_material(self, material: Material) -> Lighting {
+        Lighting { material, ..self }
+    }
+
     /// The material.
     #[must_use]
     pub const fn material(&self) -> &Material {
@@ -221,6 +228,9 @@ impl Lighting {
         let mut i = i64::from(m.ka);
         if nl > 0 {
             i += mul_full(m.kd, nl) >> VEC_FRAC;
+        }
+        // Without a specular term (a diffuse layer) the highlight adds 0.
+        if nl > 0 && m.ks != 0 {
             let c = match self.model {
                 ReflectionModel::Blinn => n.dot(self.half),
                 ReflectionModel::Phong => {
