@@ -106,6 +106,7 @@ fn render(
             colour: &mut colour,
             depth: &mut depth,
             row: &mut row,
+            over_row: &mut [],
         };
         let storage = render.storage();
         let stats = draw_frame(
@@ -295,6 +296,7 @@ fn buffers_too_small_are_an_error() {
         colour: &mut c,
         depth: &mut d,
         row: &mut r,
+        over_row: &mut [],
     };
     let mut target = HashTarget::new(32, 32);
     assert_eq!(
@@ -328,6 +330,7 @@ fn buffers_too_small_are_an_error() {
             colour: &mut c,
             depth: &mut d,
             row: &mut r,
+            over_row: &mut [],
         };
         let storage = RenderStorage {
             bins,

@@ -49,6 +49,7 @@ where
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     let mut render = RenderBuffers::for_frame(&frame);
     let stats = draw_frame(

@@ -5,7 +5,7 @@
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
 use quadshade::prelude::*;
-use quadshade::render::{ActiveSlot, StripBuffers};
+use quadshade::render::{ActiveSlot, OverSlot, StripBuffers};
 use quadshade_harness::framebuffer::FrameBuffer;
 use quadshade_harness::render::{prepare, HostStorage, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
@@ -24,6 +24,7 @@ fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderSta
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     let mut render = RenderBuffers::for_frame(&frame);
     let stats = quadshade::parts::draw_frame(
@@ -138,12 +139,13 @@ fn sizes_it_was_not_made_for_are_refused() {
 #[test]
 fn the_memory_tables_hold() {
     // The renderer: 6 bytes per strip pixel (Rgb565 and the depth key),
-    // 4 per column, 2 per row, one active slot per active triangle.
-    let slot = core::mem::size_of::<ActiveSlot>();
+    // 8 per column (two rows of intensities), 2 per row, an active slot
+    // and a second layer's slot per active triangle.
+    let slot = core::mem::size_of::<ActiveSlot>() + core::mem::size_of::<OverSlot>();
     assert_eq!(
         Renderer::<Rgb565, 240, 240, 16, 64>::BYTES,
-        240 * 16 * 6 + 240 * 4 + 240 * 2 + 64 * slot + 4 * 4,
-        "strips, row, heads, active list, and the background, mode and cull"
+        240 * 16 * 6 + 240 * 8 + 240 * 2 + 64 * slot + 4 * 4,
+        "strips, rows, heads, active list, and the background, mode and cull"
     );
     // The object: 40 bytes per vertex, 22 per triangle, 4 per edge (by
     // steps of 8, so the padding does not change).
@@ -262,14 +264,12 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
     let camera = scene.camera(SIZE, SIZE);
     let light = Light::directional(scene.light).with_model(scene.model);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
-    for mode in [
-        ShadingMode::Gouraud,
-        ShadingMode::ADAPTIVE,
-        ShadingMode::Phong,
-    ] {
+    // Fixed surfaces draw both layers in one pass, adaptive shading in
+    // two: either gives the bits of two frames drawn one after the other.
+    for mode in ShadingMode::NAMED {
         renderer.set_mode(mode);
         let mut target = HashTarget::new(SIZE, SIZE);
-        renderer
+        let both = renderer
             .draw(&mut target, &camera, &light, &mut ball)
             .unwrap();
         assert_eq!(
@@ -280,10 +280,15 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
         // One layer of storage: the highlights tinted, another picture.
         let mut tinted = object::<162, 320, 480, 1>(&scene).unwrap();
         let mut one = HashTarget::new(SIZE, SIZE);
-        renderer
+        let single = renderer
             .draw(&mut one, &camera, &light, &mut tinted)
             .unwrap();
         assert_ne!(one.hash, target.hash, "{mode:?}");
+        // One pass sets every triangle up once, as one layer does.
+        if mode != ShadingMode::ADAPTIVE {
+            assert_eq!(both.setups, single.setups, "{mode:?}");
+            assert!(both.dark > 0, "{mode:?}: {both:?}");
+        }
     }
     // Two layers need two frames of renderer storage.
     let mut small = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 1>::new(Rgb565::BLACK));

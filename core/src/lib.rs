@@ -111,8 +111,8 @@ pub mod parts {
     pub use crate::raster::Cull;
     pub use crate::render::render_frames_onto;
     pub use crate::render::{
-        ActiveSlot, ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats,
-        RenderStorage, StripBuffers, Style,
+        ActiveSlot, ColourMap, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderError,
+        RenderStats, RenderStorage, StripBuffers, Style,
     };
     pub use crate::scene::{EdgeCache, Frame, FrameStorage, VertexNode};
     pub use crate::span::SpanMethod;

@@ -222,11 +222,24 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         )?;
         let (edge_map, edges) = (&self.edge_map[..nt], self.edge_count);
         let mut storage = self.layers.iter_mut();
+        let mut parts = parts.into_iter();
         let mut out = Vec::new();
-        for (layer, m) in parts {
-            let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
-            let p = s.prepare(mesh, edge_map, edges, &view, light, m)?;
-            let _ = out.push((layer, p));
+        let Some((layer, m)) = parts.next() else {
+            return Ok(out);
+        };
+        let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+        let first = s.prepare(mesh, edge_map, edges, &view, light, m)?;
+        // A second layer copies the first's projection.
+        let second = match parts.next() {
+            Some((l, m)) => {
+                let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+                Some((l, s.layer_of(&first, edge_map, edges, m)?))
+            }
+            None => None,
+        };
+        let _ = out.push((layer, first));
+        if let Some(p) = second {
+            let _ = out.push(p);
         }
         Ok(out)
     }
@@ -255,6 +268,33 @@ impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
             Frame::prepare_placed(mesh, view, light.direction, light.model, material, storage)?;
         Ok(PreparedObject {
             frame,
+            bins: &mut self.bins[..nt],
+            plans: &mut self.plans[..nt],
+        })
+    }
+
+    /// This layer's frame of `first`'s mesh, seen as `first` is, lit with
+    /// `material` ([`Frame::layer_of`]).
+    fn layer_of<'a>(
+        &'a mut self,
+        first: &PreparedObject<'a>,
+        edge_map: &'a [[u32; 3]],
+        edges: usize,
+        material: Material,
+    ) -> Result<PreparedObject<'a>, SceneError> {
+        let (nv, nt) = (
+            first.frame.vertices().len(),
+            first.frame.mesh().triangles().len(),
+        );
+        let storage = FrameStorage {
+            vertices: &mut self.nodes[..nv],
+            edges: Some(EdgeCache {
+                map: edge_map,
+                midpoints: &mut self.midpoints[..edges],
+            }),
+        };
+        Ok(PreparedObject {
+            frame: Frame::layer_of(&first.frame, material, storage)?,
             bins: &mut self.bins[..nt],
             plans: &mut self.plans[..nt],
         })

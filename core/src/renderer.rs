@@ -5,9 +5,9 @@
 //! | what | per | bytes |
 //! |---|---|---:|
 //! | strip colour `C` and depth key (`u32`) | pixel of a strip (`W ROWS`) | `size_of::<C>() + 4` (6 for Rgb565) |
-//! | row of intensities | column (`W`) | 4 |
+//! | two rows of intensities (a layer and the one over it) | column (`W`) | 8 |
 //! | first triangle of each row's bin | row (`H`), per frame (`OBJECTS`) | 2 |
-//! | active triangle ([`ActiveSlot`]) | `ACTIVE` | `size_of::<ActiveSlot>()` |
+//! | active triangle ([`ActiveSlot`], 192 bytes) and its second layer's surface ([`OverSlot`], 56) | `ACTIVE` | `size_of::<ActiveSlot>() + size_of::<OverSlot>()` |
 //!
 //! [`Renderer::BYTES`] is the exact total. The depth key holds 16 bits of
 //! depth, affine in `1 / w` over the object's own range of depths
@@ -15,8 +15,14 @@
 //! ([`Renderer::draw_scene`]), and the triangle's index. The colour is
 //! Rgb565, Bgr565, Rgb888 or Bgr888 (what white highlights can add to);
 //! [`crate::parts::draw_frame`] draws into any other. A 240 x 240 Rgb565 renderer in 16-row strips
-//! with 64 active triangles takes 36 KiB; `ACTIVE` can be as small
+//! with 64 active triangles takes 40 KiB; `ACTIVE` can be as small
 //! as 0 (each strip then sets its triangles up again, the same picture).
+//!
+//! In a fixed surface, an object drawn with white highlights is drawn in
+//! one pass: each triangle is set up once, with a surface for each layer
+//! ([`crate::render::OverLayer`]). Adaptive shading chooses each layer's
+//! surfaces on its own and draws the layers as two frames. Either way the
+//! bits are those of the two layers drawn one after the other.
 //!
 //! [`Renderer::new`] is a `const fn`, so firmware can keep the renderer
 //! in a `static` rather than on the stack.
@@ -52,12 +58,14 @@ use crate::error::Error;
 use crate::intensity::Intensity;
 use crate::light::Light;
 use crate::mode::ShadingMode;
+use crate::mode::SurfaceRule;
 use crate::object::{Object, PreparedObject, SceneObject};
 use crate::placement::Placement;
 use crate::projection::DepthRange;
 use crate::raster::Cull;
 use crate::render::{
-    ActiveSlot, FrameRenderer, RenderStats, RenderStorage, StripBuffers, Style, DEPTH_CLEAR,
+    ActiveSlot, FrameRenderer, OverLayer, OverSlot, RenderStats, RenderStorage, StripBuffers,
+    Style, DEPTH_CLEAR,
 };
 use crate::scene::ObjectView;
 use heapless::Vec;
@@ -78,8 +86,10 @@ pub struct Renderer<
     colour: [[C; W]; ROWS],
     depth: [[u32; W]; ROWS],
     row: [Intensity; W],
+    over_row: [Intensity; W],
     heads: [[u16; H]; OBJECTS],
     active: [ActiveSlot; ACTIVE],
+    over: [OverSlot; ACTIVE],
     background: C,
     mode: ShadingMode,
     cull: Cull,
@@ -107,8 +117,10 @@ where
             colour: [[background; W]; ROWS],
             depth: [[DEPTH_CLEAR; W]; ROWS],
             row: [Intensity::ZERO; W],
+            over_row: [Intensity::ZERO; W],
             heads: [[0; H]; OBJECTS],
             active: [ActiveSlot::EMPTY; ACTIVE],
+            over: [OverSlot::EMPTY; ACTIVE],
             background,
             mode: ShadingMode::ADAPTIVE,
             cull: Cull::Back,
@@ -224,41 +236,61 @@ where
             placement: Placement::IDENTITY,
             depth,
         };
+        // In a fixed surface an object's second layer is drawn over its
+        // first in the same pass; adaptive shading chooses each layer's
+        // surfaces, so there each layer is a frame of its own.
+        let same_pass = matches!(self.mode.rule(), SurfaceRule::Fixed(_));
         let mut maps: Vec<LayerMap<C>, OBJECTS> = Vec::new();
-        let mut prepared: Vec<PreparedObject<'_>, OBJECTS> = Vec::new();
+        let mut prepared: Vec<(PreparedObject<'_>, bool), OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
             let colour = object.material().colour;
-            for (layer, p) in object.prepare_layers(&view, light)? {
+            for (k, (layer, p)) in object.prepare_layers(&view, light)?.into_iter().enumerate() {
                 maps.push(LayerMap::of(layer, colour, self.background))
                     .map_err(|_| Error::StorageTooSmall)?;
-                prepared.push(p).map_err(|_| Error::StorageTooSmall)?;
+                prepared
+                    .push((p, same_pass && k > 0))
+                    .map_err(|_| Error::StorageTooSmall)?;
             }
         }
-        let per = ACTIVE / prepared.len().max(1);
+        let passes = prepared.iter().filter(|(_, over)| !over).count();
+        let per = ACTIVE / passes.max(1);
         let style = |palette| Style {
             mode: self.mode,
             cull: self.cull,
             palette,
         };
         let mut rest: &mut [ActiveSlot] = &mut self.active;
+        let mut over_rest: &mut [OverSlot] = &mut self.over;
+        let mut heads = self.heads.iter_mut();
         let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, LayerMap<C>, ()>, OBJECTS> =
             Vec::new();
-        for ((p, map), heads) in prepared.iter_mut().zip(&maps).zip(&mut self.heads) {
+        let mut layers = prepared.iter_mut().zip(&maps).peekable();
+        while let Some(((p, _), map)) = layers.next() {
             let (active, more) = core::mem::take(&mut rest).split_at_mut(per);
             rest = more;
             let storage = RenderStorage {
                 bins: &mut *p.bins,
-                heads,
+                heads: heads.next().ok_or(Error::StorageTooSmall)?,
                 active,
                 plans: Some(&mut *p.plans),
             };
-            let r = FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, ())?;
+            let mut r = FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, ())?;
+            if let Some(((o, _), over_map)) = layers.next_if(|((_, over), _)| *over) {
+                let (surfaces, more) = core::mem::take(&mut over_rest).split_at_mut(per);
+                over_rest = more;
+                r = r.with_over(OverLayer {
+                    frame: &mut o.frame,
+                    palette: over_map,
+                    surfaces,
+                })?;
+            }
             let _ = renderers.push(r);
         }
         let buffers = StripBuffers {
             colour: self.colour.as_flattened_mut(),
             depth: self.depth.as_flattened_mut(),
             row: &mut self.row,
+            over_row: &mut self.over_row,
         };
         Ok(draw_frames_onto(
             target,

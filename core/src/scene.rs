@@ -228,6 +228,48 @@ impl<'m, 's> Frame<'m, 's> {
         })
     }
 
+    /// Another layer of `first`: the same mesh seen the same way, lit
+    /// with `material`. Its nodes are copied from `first`'s, not projected
+    /// again; [`Frame::light_vertices_as`] takes their normals from
+    /// `first` too. The same bits as [`Frame::prepare_placed`] with
+    /// `first`'s view and light.
+    ///
+    /// # Errors
+    /// [`SceneError::StorageTooSmall`].
+    pub fn layer_of(
+        first: &Frame<'m, '_>,
+        material: Material,
+        storage: FrameStorage<'m, 's>,
+    ) -> Result<Frame<'m, 's>, SceneError> {
+        let (nv, nt) = (first.vertices.len(), first.mesh.triangles().len());
+        let edges = match storage.edges {
+            Some(EdgeCache { map, midpoints }) => {
+                let count = first.edges.as_ref().map_or(0, |(_, m)| m.len());
+                if map.len() < nt || midpoints.len() < count {
+                    return Err(SceneError::StorageTooSmall);
+                }
+                Some((&map[..nt], &mut midpoints[..count]))
+            }
+            None => None,
+        };
+        let vertices = storage
+            .vertices
+            .get_mut(..nv)
+            .ok_or(SceneError::StorageTooSmall)?;
+        for (node, from) in vertices.iter_mut().zip(first.vertices.iter()) {
+            *node = VertexNode::of(from.projected());
+        }
+        Ok(Frame {
+            mesh: first.mesh,
+            projection: first.projection,
+            edges,
+            vertices,
+            lighting: first.lighting.with_material(material),
+            width: first.width,
+            height: first.height,
+        })
+    }
+
     /// The mesh.
     #[must_use]
     pub const fn mesh(&self) -> &Mesh<'m> {
@@ -287,6 +329,33 @@ impl<'m, 's> Frame<'m, 's> {
             if self.vertices[i].intensity == UNLIT {
                 let n = self.projection.normal(self.mesh.normals()[i]);
                 let unit = n.normalised().unwrap_or(Vec3q::ZERO);
+                let node = &mut self.vertices[i];
+                node.normal = unit;
+                node.intensity = self.lighting.intensity(unit);
+            }
+        }
+    }
+
+    /// Lights the vertices of triangle `t` that this render has not lit,
+    /// as [`Frame::light_vertices`] does, taking the normals `first` (the
+    /// frame this one is a layer of, [`Frame::layer_of`]) has lit.
+    pub fn light_vertices_as(&mut self, t: usize, first: &Frame<'_, '_>) {
+        let Some(&tri) = self.mesh.triangles().get(t) else {
+            return;
+        };
+        for i in tri.map(usize::from) {
+            let Some(from) = first.vertices.get(i) else {
+                return;
+            };
+            if self.vertices[i].intensity == UNLIT {
+                let unit = match from.lit() {
+                    Some((n, _)) => n,
+                    None => self
+                        .projection
+                        .normal(self.mesh.normals()[i])
+                        .normalised()
+                        .unwrap_or(Vec3q::ZERO),
+                };
                 let node = &mut self.vertices[i];
                 node.normal = unit;
                 node.intensity = self.lighting.intensity(unit);

@@ -138,6 +138,30 @@ pub struct ShadedTriangle {
     pub fallback: Fallback,
 }
 
+/// What another layer of the same triangle lights its surface from: its
+/// vertex intensities, its midpoints (asked only by quadrics) and its
+/// lighting. Positions, normals and depths are the triangle's own.
+#[derive(Clone, Copy, Debug)]
+pub struct OverNodes<'l, F> {
+    /// The layer's vertex intensities.
+    pub vertex: [Intensity; 3],
+    /// The layer's midpoint intensities, asked only by quadrics.
+    pub midpoints: F,
+    /// The layer's lighting (Phong lights every pixel with it).
+    pub lighting: &'l Lighting,
+}
+
+/// Midpoint intensities lit on demand, as a function.
+type LitMidpoints = fn() -> [Intensity; 3];
+
+/// A second surface over a [`ShadedTriangle`]'s pixels: the same raster,
+/// fit frame and depth, another layer's intensities (the specular layer
+/// of white highlights), set up without a second raster setup.
+#[derive(Clone, Copy, Debug)]
+pub struct OverSurface {
+    fill: Fill,
+}
+
 /// One row of a triangle: the first column and the count of pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Row {
@@ -274,12 +298,8 @@ impl ShadedTriangle {
     /// `window`. `midpoints` is asked only by quadrics, so the others never
     /// light one.
     ///
-    /// Out of line on ARMv6-M, so that its frame is paid for only here
-    /// (the M0's 16 KiB count).
-    ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
-    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn new(
         nodes: &TriangleNodes,
         midpoints: impl FnOnce() -> [Intensity; 3],
@@ -287,6 +307,29 @@ impl ShadedTriangle {
         surface: Surface,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
+        let no_over: Option<OverNodes<'_, LitMidpoints>> = None;
+        ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, no_over)
+            .map(|(shaded, _)| shaded)
+    }
+
+    /// Sets up one whole triangle as [`ShadedTriangle::new`] does and, from
+    /// the same raster and fit frame, the surface of `over`: the same
+    /// triangle lit by another layer, drawn over it pixel for pixel.
+    ///
+    /// Out of line on ARMv6-M, so that its frame is paid for only here
+    /// (the M0's 16 KiB count).
+    ///
+    /// # Errors
+    /// [`Reject`] when the triangle has no pixels.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    pub fn with_over<F: FnOnce() -> [Intensity; 3]>(
+        nodes: &TriangleNodes,
+        midpoints: impl FnOnce() -> [Intensity; 3],
+        lighting: &Lighting,
+        surface: Surface,
+        window: Window,
+        over: Option<OverNodes<'_, F>>,
+    ) -> Result<(ShadedTriangle, Option<OverSurface>), Reject> {
         let corners = Corners::of(nodes);
         let (w, h) = window.size;
         let raster = Setup::of(
@@ -294,20 +337,29 @@ impl ShadedTriangle {
             cull(&corners.position, w, h, window.cull)?,
         );
         let origin = (raster.x_first, raster.y_first);
-        // One frame, one reciprocal: the depth plane and the surface share it.
+        // One frame, one reciprocal: the depth plane and the surfaces share it.
         let frame = FitFrame::new(&corners.position, origin);
         let depth = match &frame {
             Ok(f) => DepthPlane::of(nodes, f),
             Err(_) => DepthPlane::nearest(nodes, origin),
         };
+        let over = over.map(|o| {
+            let c = Corners {
+                vertex: o.vertex,
+                ..corners
+            };
+            let (fill, _) = build_fill(&c, o.midpoints, surface, (&raster, frame), o.lighting);
+            OverSurface { fill }
+        });
         let (fill, fallback) = build_fill(&corners, midpoints, surface, (&raster, frame), lighting);
-        Ok(ShadedTriangle {
+        let shaded = ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
             origin,
             depth,
             fill,
             fallback,
-        })
+        };
+        Ok((shaded, over))
     }
 
     /// Sets up one piece of a triangle (corners on any grid) with
@@ -374,8 +426,80 @@ impl ShadedTriangle {
         let py = self.walker.row();
         let len = (x1 - x0 + 1) as usize;
         let out = out.get_mut(..len)?;
+        // Local coordinates stay within the target, so the domain holds.
+        let path = self.fill_row(&self.fill, lighting, (x0, py), out).ok()?;
+        Some(Row {
+            x: x0,
+            len,
+            depth: self.depth.at(x0, py),
+            depth_step: self.depth.plane.d,
+            path,
+        })
+    }
+
+    /// Shades the current row of `over`, this triangle's other layer,
+    /// into `out[..row.len]`, `row` being what [`ShadedTriangle::shade_row`]
+    /// gave; `None` when its span guard refuses the row (the layer then
+    /// adds nothing to it).
+    pub fn shade_over_row(
+        &self,
+        over: &OverSurface,
+        lighting: &Lighting,
+        row: &Row,
+        out: &mut [Intensity],
+    ) -> Option<SpanPath> {
+        let out = out.get_mut(..row.len)?;
+        self.fill_row(&over.fill, lighting, (row.x, self.walker.row()), out)
+            .ok()
+    }
+
+    /// Shades the current row into `out` as [`ShadedTriangle::shade_row`]
+    /// does, and the same row of `over` (this triangle's other layer, lit
+    /// by `over_lighting`) into `over_out`, its span path `None` when its
+    /// span guard refuses the row. Two per-pixel Phong surfaces of the
+    /// same normals share each pixel's normal: one normalisation, two
+    /// lightings.
+    pub fn shade_rows(
+        &self,
+        lighting: &Lighting,
+        out: &mut [Intensity],
+        (over, over_lighting, over_out): (&OverSurface, &Lighting, &mut [Intensity]),
+    ) -> Option<(Row, Option<SpanPath>)> {
+        match (&self.fill, &over.fill) {
+            (Fill::Phong(planes), Fill::Phong(same)) if planes == same => {
+                let (x0, x1) = self.walker.span()?;
+                let py = self.walker.row();
+                let len = (x1 - x0 + 1) as usize;
+                let (out, over_out) = (out.get_mut(..len)?, over_out.get_mut(..len)?);
+                let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
+                phong_rows(planes, (lighting, over_lighting), u0, v, (out, over_out));
+                let row = Row {
+                    x: x0,
+                    len,
+                    depth: self.depth.at(x0, py),
+                    depth_step: self.depth.plane.d,
+                    path: SpanPath::Fast,
+                };
+                Some((row, Some(SpanPath::Fast)))
+            }
+            _ => {
+                let row = self.shade_row(lighting, out)?;
+                let path = self.shade_over_row(over, over_lighting, &row, over_out);
+                Some((row, path))
+            }
+        }
+    }
+
+    /// Fills `out` from pixel `(x0, py)` on with `fill`.
+    fn fill_row(
+        &self,
+        fill: &Fill,
+        lighting: &Lighting,
+        (x0, py): (i32, i32),
+        out: &mut [Intensity],
+    ) -> Result<SpanPath, crate::span::SpanError> {
         let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
-        let path = match &self.fill {
+        match fill {
             Fill::Flat(i) => {
                 out.fill(*i);
                 Ok(SpanPath::Fast)
@@ -388,16 +512,28 @@ impl ShadedTriangle {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)
             }
-        };
-        // Local coordinates stay within the target, so the domain holds.
-        let path = path.ok()?;
-        Some(Row {
-            x: x0,
-            len,
-            depth: self.depth.at(x0, py),
-            depth_step: self.depth.plane.d,
-            path,
-        })
+        }
+    }
+}
+
+/// Per-pixel Phong of two layers of the same normals, as [`phong_row`]
+/// for each: one normalisation per pixel, each layer's lighting.
+fn phong_rows(
+    planes: &[Plane; 3],
+    (first, second): (&Lighting, &Lighting),
+    u0: i32,
+    v: i32,
+    (out, over_out): (&mut [Intensity], &mut [Intensity]),
+) {
+    let mut n = planes.map(|p| p.value_wrapping(u0, v));
+    let step = planes.map(|p| p.d);
+    for (slot, over_slot) in out.iter_mut().zip(over_out.iter_mut()) {
+        let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);
+        *slot = first.intensity(unit);
+        *over_slot = second.intensity(unit);
+        for c in 0..3 {
+            n[c] = n[c].saturating_add(step[c]);
+        }
     }
 }
 

@@ -70,6 +70,7 @@ fn owners(frame: &mut Frame<'_, '_>, mode: ShadingMode, rows: u32, active: usize
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     while let Some(strip) = renderer.next_strip(&mut buf) {
         out.extend_from_slice(&buf.colour[..(w * strip.rows) as usize]);

@@ -227,6 +227,7 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     draw_frame(
         &mut target,

@@ -139,6 +139,7 @@ pub fn render_strips_with<M: ColourMap>(
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     while let Some(strip) = renderer.next_strip(&mut buf) {
         sink(&buf.colour[..(w * strip.rows) as usize]);
@@ -237,6 +238,7 @@ pub fn layered_hash(scene: &Scene, camera: &Camera, mode: ShadingMode, rows: u32
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
+        over_row: &mut [],
     };
     let mut target = HashTarget::new(w, h);
     render_frames_onto(&mut renderers, strip, Rgb565::BLACK, |s, px| {

@@ -653,6 +653,7 @@ pub fn render_mapped<M: ColourMap>(
             colour: &mut colour,
             depth: &mut depth_keys,
             row: &mut row,
+            over_row: &mut [],
         };
         render_frames_onto(renderers, strip, background, |_, px| {
             out.extend_from_slice(px);

@@ -21,7 +21,7 @@
 //! let storage = FrameStorage { vertices: &mut vertices, edges: None };
 //! let mut frame = Frame::prepare(mesh, &camera, [0.3, 0.5, 1.0], ReflectionModel::Blinn, material, storage).unwrap();
 //! let (mut colour, mut depth, mut row) = ([Rgb565::BLACK; 64], [0u32; 64], [Intensity::ZERO; 16]);
-//! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, row: &mut row };
+//! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, row: &mut row, over_row: &mut [] };
 //! let (mut bins, mut heads, mut active) = ([0u16; 1], [0u16; 16], [ActiveSlot::EMPTY; 2]);
 //! let storage = RenderStorage { bins: &mut bins, heads: &mut heads, active: &mut active, plans: None };
 //!
@@ -119,9 +119,9 @@ where
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the target's error through.
-pub fn draw_frames_onto<D, M, K>(
+pub fn draw_frames_onto<D, M, K, O>(
     target: &mut D,
-    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K>],
+    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K, O>],
     buffers: StripBuffers<'_, D::Color>,
     background: D::Color,
 ) -> Result<RenderStats, RenderError<D::Error>>
@@ -129,6 +129,7 @@ where
     D: DrawTarget,
     M: ColourMap<Colour = D::Color>,
     K: PhaseClock,
+    O: ColourMap<Colour = D::Color>,
 {
     let width = renderers.first().map_or(0, |r| r.frame().width());
     render_frames_onto(renderers, buffers, background, |strip, colours| {

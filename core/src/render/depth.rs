@@ -43,6 +43,32 @@ pub(super) fn write_span<M: ColourMap>(
     }
 }
 
+/// Writes the pixels of one span that are nearer than what the strip
+/// holds, as [`write_span`] does, with a second layer drawn over each:
+/// `over_palette`'s [`ColourMap::over`] of `intensity.1[j]` on
+/// `palette`'s colour of `intensity.0[j]`.
+#[inline]
+pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
+    (triangle, x0, y): (u16, u32, u32),
+    intensity: (&[Intensity], &[Intensity]),
+    (depth0, depth_step): (i32, i32),
+    (palette, over_palette): (&M, &O),
+    colour: &mut [M::Colour],
+    depth: &mut [u32],
+) {
+    let mut z = depth0;
+    let id = u32::from(triangle);
+    let layers = intensity.0.iter().zip(intensity.1);
+    for (x, ((i, c), d)) in (x0..).zip(layers.zip(colour).zip(depth)) {
+        let key = key(z, id);
+        if key < *d {
+            *d = key;
+            *c = over_palette.over(palette.colour(*i.0, id, x, y), *i.1, id, x, y);
+        }
+        z = z.wrapping_add(depth_step);
+    }
+}
+
 /// The depth key of triangle `id` at depth `z`: inside the triangle the
 /// depth stays in 0..2^30, 15 bits above the 16 of the triangle.
 #[inline(always)]

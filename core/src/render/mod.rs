@@ -45,7 +45,7 @@ use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::point::GridTriangle;
 use crate::raster::{self, Cull, Reject};
 use crate::scene::{Frame, TriangleNodes};
-use crate::shade::{Fallback, ShadedTriangle, Window};
+use crate::shade::{Fallback, OverNodes, OverSurface, ShadedTriangle, Window};
 use crate::span::SpanPath;
 
 /// The end of a bin list.
@@ -64,6 +64,9 @@ pub struct StripBuffers<'b, C> {
     pub depth: &'b mut [u32],
     /// `width` intensities: one row of a triangle.
     pub row: &'b mut [Intensity],
+    /// `width` intensities for a frame drawn with an [`OverLayer`] (one
+    /// row of the layer over it), else empty.
+    pub over_row: &'b mut [Intensity],
 }
 
 impl<C> StripBuffers<'_, C> {
@@ -76,6 +79,15 @@ impl<C> StripBuffers<'_, C> {
         }
         (self.colour.len().min(self.depth.len()) / w) as u32
     }
+
+    /// How many rows of `width` pixels these buffers hold for a frame
+    /// drawn with an over layer or without.
+    fn rows_for(&self, width: u32, over: bool) -> u32 {
+        if over && self.over_row.len() < width.max(1) as usize {
+            return 0;
+        }
+        self.rows(width)
+    }
 }
 
 /// A slot of the active list.
@@ -85,6 +97,36 @@ pub struct ActiveSlot(Option<Active>);
 impl ActiveSlot {
     /// An empty slot.
     pub const EMPTY: ActiveSlot = ActiveSlot(None);
+}
+
+/// A slot of an [`OverLayer`]'s surfaces: the layer's surface of the
+/// active triangle in the same slot of the active list.
+#[derive(Clone, Copy, Debug)]
+pub struct OverSlot(Option<OverSurface>);
+
+impl OverSlot {
+    /// An empty slot.
+    pub const EMPTY: OverSlot = OverSlot(None);
+}
+
+/// A second layer of the same triangles drawn in the same pass: the
+/// specular layer of white highlights over the diffuse one. Every
+/// triangle is set up once, raster, fit frame and depth shared, with a
+/// surface for each layer; a pixel that passes the depth test takes the
+/// first layer's colour with this layer's drawn over it
+/// ([`ColourMap::over`]). The picture is the one two frames drawn one
+/// after the other give, at about the cost of one frame and a second
+/// surface.
+#[derive(Debug)]
+pub struct OverLayer<'f, 'm, 's, 'p, 'r, M> {
+    /// The layer's frame: the same mesh seen the same way
+    /// ([`Frame::layer_of`]), lit its own way. Its vertices take the
+    /// normals the first frame lit.
+    pub frame: &'f mut Frame<'m, 's>,
+    /// The layer's map, drawn over the first's.
+    pub palette: &'p M,
+    /// One per slot of the active list.
+    pub surfaces: &'r mut [OverSlot],
 }
 
 /// An active triangle: set up, at its current row.
@@ -173,8 +215,12 @@ pub enum RenderError<E> {
     BuffersTooSmall,
     /// [`RenderStorage`] is shorter than the mesh or the target needs.
     StorageTooSmall,
-    /// Frames drawn onto one strip differ in size.
+    /// Frames drawn onto one strip, or the layers of one frame, differ in
+    /// size.
     MixedSizes,
+    /// An [`OverLayer`] in adaptive shading, which chooses each layer's
+    /// surfaces on its own: draw each layer as a frame of its own.
+    AdaptiveOver,
     /// The display refused a write.
     Display(E),
 }
@@ -202,7 +248,7 @@ pub struct Strip {
 
 /// One frame's render, strip by strip from the top.
 #[derive(Debug)]
-pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
+pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
     frame: &'f mut Frame<'m, 's>,
     style: Style<'p, M>,
     bins: &'r mut [u16],
@@ -213,6 +259,7 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
     next_row: u32,
     stats: RenderStats,
     clock: K,
+    over: Option<OverLayer<'f, 'm, 's, 'p, 'r, O>>,
 }
 
 /// Renders several frames (the objects of one scene, prepared with one
@@ -224,8 +271,8 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the sink's error through.
-pub fn render_frames_onto<M, K, E>(
-    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K>],
+pub fn render_frames_onto<M, K, O, E>(
+    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K, O>],
     mut buffers: StripBuffers<'_, M::Colour>,
     background: M::Colour,
     mut sink: impl FnMut(Strip, &[M::Colour]) -> Result<(), E>,
@@ -233,6 +280,7 @@ pub fn render_frames_onto<M, K, E>(
 where
     M: ColourMap,
     K: PhaseClock,
+    O: ColourMap<Colour = M::Colour>,
 {
     let Some(first) = renderers.first() else {
         return Ok(RenderStats::default());
@@ -244,7 +292,8 @@ where
     {
         return Err(RenderError::MixedSizes);
     }
-    let strip_rows = buffers.rows(width);
+    let over = renderers.iter().any(|r| r.over.is_some());
+    let strip_rows = buffers.rows_for(width, over);
     if strip_rows == 0 {
         return Err(RenderError::BuffersTooSmall);
     }
@@ -324,7 +373,7 @@ fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
         || by_nodes.unwrap_or_else(|| small && lighting.is_faint_over(&nodes.normal, DARK_NODE))
 }
 
-impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K> {
+impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, M> {
     /// A render of `frame` in `style`: culls and bins every triangle and
     /// lights what the survivors need. `clock` is told each phase as it
     /// starts (`()` when nobody is counting).
@@ -411,9 +460,90 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             next_row: 0,
             stats,
             clock,
+            over: None,
         })
     }
 
+    /// Draws `over` in the same pass, over this frame: lights the nodes
+    /// its triangles need and counts, in [`RenderStats::dark`], those it
+    /// would draw as 0 at every pixel (they get no surface).
+    ///
+    /// # Errors
+    /// [`RenderError::AdaptiveOver`] in adaptive shading;
+    /// [`RenderError::MixedSizes`] when the layer's mesh or target differs
+    /// in size; [`RenderError::StorageTooSmall`] when its surfaces are
+    /// fewer than the active list's slots. Its strips then need
+    /// [`StripBuffers::over_row`].
+    pub fn with_over<O, E>(
+        mut self,
+        over: OverLayer<'f, 'm, 's, 'p, 'r, O>,
+    ) -> Result<FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O>, RenderError<E>>
+    where
+        O: ColourMap<Colour = M::Colour>,
+    {
+        if !matches!(self.style.mode.rule(), SurfaceRule::Fixed(_)) {
+            return Err(RenderError::AdaptiveOver);
+        }
+        let (frame, layer) = (&*self.frame, &*over.frame);
+        if layer.mesh().triangles().len() != frame.mesh().triangles().len()
+            || (layer.width(), layer.height()) != (frame.width(), frame.height())
+        {
+            return Err(RenderError::MixedSizes);
+        }
+        if over.surfaces.len() < self.active.len() {
+            return Err(RenderError::StorageTooSmall);
+        }
+        self.clock.enter(Phase::Lighting);
+        over.frame.begin_render();
+        let midpoints = needs_midpoints(self.style.mode);
+        for &head in self.heads.iter() {
+            let mut t = head;
+            while t != NONE {
+                over.frame.light_vertices_as(usize::from(t), self.frame);
+                if midpoints {
+                    over.frame.light_midpoints(usize::from(t));
+                }
+                if is_dark(over.frame, usize::from(t), self.style.mode) {
+                    self.stats.dark += 1;
+                }
+                t = self.bins[usize::from(t)];
+            }
+        }
+        let FrameRenderer {
+            frame,
+            style,
+            bins,
+            heads,
+            active,
+            active_len,
+            plans,
+            next_row,
+            stats,
+            clock,
+            over: _,
+        } = self;
+        Ok(FrameRenderer {
+            frame,
+            style,
+            bins,
+            heads,
+            active,
+            active_len,
+            plans,
+            next_row,
+            stats,
+            clock,
+            over: Some(over),
+        })
+    }
+}
+
+impl<'f, 'm, 's, 'p, 'r, M, K, O> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O>
+where
+    M: ColourMap,
+    K: PhaseClock,
+    O: ColourMap<Colour = M::Colour>,
+{
     /// What the render did so far.
     #[must_use]
     pub const fn stats(&self) -> RenderStats {
@@ -437,7 +567,9 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// quadric path free of multiplies for any colour type.
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
         let (width, height) = (self.frame.width(), self.frame.height());
-        let rows = buf.rows(width).min(height.saturating_sub(self.next_row));
+        let rows = buf
+            .rows_for(width, self.over.is_some())
+            .min(height.saturating_sub(self.next_row));
         let pixels = width as usize * rows as usize;
         self.clock.enter(Phase::Output);
         buf.colour[..pixels].fill(self.style.palette.background());
@@ -452,7 +584,9 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     pub fn next_strip_onto(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
         let (width, height) = (self.frame.width(), self.frame.height());
         let y0 = self.next_row;
-        let rows = buf.rows(width).min(height.saturating_sub(y0));
+        let rows = buf
+            .rows_for(width, self.over.is_some())
+            .min(height.saturating_sub(y0));
         if rows == 0 {
             return None;
         }
@@ -476,10 +610,19 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                 k += 1;
                 continue;
             };
+            let over = self.over.as_mut().and_then(|o| {
+                let s = o.surfaces[k].0.as_ref()?;
+                Some(Over {
+                    surface: s,
+                    lighting: o.frame.lighting(),
+                    palette: o.palette,
+                })
+            });
             let done = draw_rows(
                 &mut a.shaded,
                 a.triangle,
                 (self.frame.lighting(), self.style.palette),
+                over,
                 (top, bottom),
                 buf,
                 &mut self.stats,
@@ -491,6 +634,9 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                 self.active_len -= 1;
                 if k < self.active_len {
                     self.active[k] = self.active[self.active_len];
+                    if let Some(o) = &mut self.over {
+                        o.surfaces[k] = o.surfaces[self.active_len];
+                    }
                 }
             } else {
                 k += 1;
@@ -519,6 +665,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             plans,
             stats,
             clock,
+            over,
             ..
         } = self;
         let Some(nodes) = frame.triangle(usize::from(t)) else {
@@ -539,41 +686,90 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
         let mut again = 0;
         let mut adaptive = stats.adaptive;
         let mut drawn = RenderStats::default();
-        let shaded = shade_triangle(
-            &nodes,
-            || frame.lit_midpoints(usize::from(t), &nodes),
-            &lighting,
-            style.mode,
-            window,
-            (
-                plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
-                &mut adaptive,
+        let (over_frame, mut over_rest) = match over {
+            Some(o) => (Some(&mut *o.frame), Some((&mut *o.surfaces, o.palette))),
+            None => (None, None),
+        };
+        let over_lighting = over_frame.as_ref().map(|f| *f.lighting());
+        let mut place = |shaded: &mut ShadedTriangle,
+                         over: Option<OverSurface>,
+                         choice: Option<Choice>,
+                         total: usize| {
+            drawn.setups += 1;
+            if shaded.fallback != Fallback::None {
+                drawn.fallbacks += 1;
+            }
+            if let Some(c) = choice {
+                drawn.adaptive.count(c);
+            }
+            let list = *to_list.get_or_insert(free >= total);
+            if list && shaded.last_row() > rows.1 {
+                active[*active_len].0 = Some(Active {
+                    shaded: *shaded,
+                    triangle: t,
+                });
+                if let Some((surfaces, _)) = &mut over_rest {
+                    surfaces[*active_len] = OverSlot(over);
+                }
+                *active_len += 1;
+                return;
+            }
+            let layer = match (&over, &over_rest, &over_lighting) {
+                (Some(surface), Some((_, palette)), Some(lighting)) => Some(Over {
+                    surface,
+                    lighting,
+                    palette: *palette,
+                }),
+                _ => None,
+            };
+            clock.enter(Phase::Spans);
+            draw_rows(
+                shaded,
+                t,
+                (&lighting, style.palette),
+                layer,
+                rows,
+                buf,
+                &mut drawn,
+            );
+            clock.enter(Phase::Setup);
+            if !shaded.is_done() {
+                again += 1;
+            }
+        };
+        let shaded = match (over_frame, style.mode.rule()) {
+            (Some(layer), SurfaceRule::Fixed(surface)) => {
+                let t = usize::from(t);
+                let layer_nodes = layer.triangle(t).filter(|_| !is_dark(layer, t, style.mode));
+                let layer_lighting = *layer.lighting();
+                let over_nodes = layer_nodes.map(|n| OverNodes {
+                    vertex: n.vertex,
+                    midpoints: move || layer.lit_midpoints(t, &n),
+                    lighting: &layer_lighting,
+                });
+                ShadedTriangle::with_over(
+                    &nodes,
+                    || frame.lit_midpoints(t, &nodes),
+                    &lighting,
+                    surface,
+                    window,
+                    over_nodes,
+                )
+                .map(|(mut shaded, over)| place(&mut shaded, over, None, 1))
+            }
+            _ => shade_triangle(
+                &nodes,
+                || frame.lit_midpoints(usize::from(t), &nodes),
+                &lighting,
+                style.mode,
+                window,
+                (
+                    plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
+                    &mut adaptive,
+                ),
+                &mut |shaded, choice, total| place(shaded, None, choice, total),
             ),
-            &mut |shaded, choice, total| {
-                drawn.setups += 1;
-                if shaded.fallback != Fallback::None {
-                    drawn.fallbacks += 1;
-                }
-                if let Some(c) = choice {
-                    drawn.adaptive.count(c);
-                }
-                let list = *to_list.get_or_insert(free >= total);
-                if list && shaded.last_row() > rows.1 {
-                    active[*active_len].0 = Some(Active {
-                        shaded: *shaded,
-                        triangle: t,
-                    });
-                    *active_len += 1;
-                    return;
-                }
-                clock.enter(Phase::Spans);
-                draw_rows(shaded, t, (&lighting, style.palette), rows, buf, &mut drawn);
-                clock.enter(Phase::Setup);
-                if !shaded.is_done() {
-                    again += 1;
-                }
-            },
-        );
+        };
         stats.adaptive = adaptive;
         stats.absorb(&drawn);
         if shaded.is_err() {
@@ -590,12 +786,22 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     }
 }
 
-/// Shades the rows of `shaded` from its current one to the strip's last,
-/// depth-tested into the strip; true when the triangle is finished.
-fn draw_rows<M: ColourMap>(
+/// The layer drawn over a triangle in the same pass: its surface, its
+/// lighting and its map.
+struct Over<'a, O> {
+    surface: &'a OverSurface,
+    lighting: &'a Lighting,
+    palette: &'a O,
+}
+
+/// Shades the rows of `shaded` (and of the layer `over` it, if any) from
+/// its current one to the strip's last, depth-tested into the strip; true
+/// when the triangle is finished.
+fn draw_rows<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
     shaded: &mut ShadedTriangle,
     triangle: u16,
     (lighting, palette): (&Lighting, &M),
+    over: Option<Over<'_, O>>,
     (top, bottom): (i32, i32),
     buf: &mut StripBuffers<'_, M::Colour>,
     stats: &mut RenderStats,
@@ -605,19 +811,35 @@ fn draw_rows<M: ColourMap>(
     let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
     while shaded.row() <= last {
         let py = shaded.row();
-        if let Some(row) = shaded.shade_row(lighting, buf.row) {
+        let shaded_row = match &over {
+            Some(o) => shaded.shade_rows(lighting, buf.row, (o.surface, o.lighting, buf.over_row)),
+            None => shaded.shade_row(lighting, buf.row).map(|row| (row, None)),
+        };
+        if let Some((row, over_path)) = shaded_row {
             spans += 1;
             pixels += row.len as u32;
             guarded += u32::from(row.path == SpanPath::Guarded);
             let base = (py - top) as usize * width + row.x as usize;
-            depth::write_span(
-                (triangle, row.x as u32, py as u32),
-                &buf.row[..row.len],
-                (row.depth, row.depth_step),
-                palette,
-                &mut buf.colour[base..base + row.len],
-                &mut buf.depth[base..base + row.len],
-            );
+            let key = (triangle, row.x as u32, py as u32);
+            let depths = (row.depth, row.depth_step);
+            let colour = &mut buf.colour[base..base + row.len];
+            let depth = &mut buf.depth[base..base + row.len];
+            match (over_path, &over) {
+                (Some(path), Some(o)) => {
+                    spans += 1;
+                    pixels += row.len as u32;
+                    guarded += u32::from(path == SpanPath::Guarded);
+                    depth::write_span_over(
+                        key,
+                        (&buf.row[..row.len], &buf.over_row[..row.len]),
+                        depths,
+                        (palette, o.palette),
+                        colour,
+                        depth,
+                    );
+                }
+                _ => depth::write_span(key, &buf.row[..row.len], depths, palette, colour, depth),
+            }
         }
         shaded.advance();
     }

@@ -1,0 +1,232 @@
+//! A layer drawn over a frame in the same pass (`FrameRenderer::with_over`,
+//! the specular layer of white highlights): the bits of two frames drawn
+//! one after the other, for every strip height and active list, and its
+//! refusals.
+
+use embedded_graphics::pixelcolor::Rgb565;
+use embedded_graphics::prelude::*;
+use embedded_graphics::primitives::Rectangle;
+use quadshade::display::hash::HashTarget;
+use quadshade::display::highlight::highlight;
+use quadshade::display::palette;
+use quadshade::parts::*;
+use quadshade_harness::render::{layered_hash, HostStorage, RenderBuffers};
+use quadshade_harness::scenes::{built_in, Scene};
+
+const SIZE: u32 = 96;
+
+/// The first layer's frame and the second's, a layer of it.
+fn frames<'s>(
+    scene: &'s Scene,
+    camera: &Camera,
+    (first, second): (&'s mut HostStorage, &'s mut HostStorage),
+) -> (Frame<'s, 's>, Frame<'s, 's>) {
+    let storage = |s: &'s mut HostStorage| FrameStorage {
+        vertices: &mut s.vertices,
+        edges: Some(EdgeCache {
+            map: &scene.mesh.edge_map,
+            midpoints: &mut s.midpoints,
+        }),
+    };
+    let material = scene.material();
+    let mesh = scene.mesh.core().unwrap();
+    let diffuse = Frame::prepare(
+        mesh,
+        camera,
+        scene.light,
+        scene.model,
+        material.diffuse_part(),
+        storage(first),
+    )
+    .unwrap();
+    let specular = Frame::layer_of(&diffuse, material.specular_part(), storage(second)).unwrap();
+    (diffuse, specular)
+}
+
+/// The hash of `scene` drawn in one pass, `rows` rows per strip, with
+/// `active` slots, and what the render counted.
+fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32, RenderStats) {
+    let camera = scene.camera(SIZE, SIZE);
+    let (mut a, mut b) = (HostStorage::for_scene(scene), HostStorage::for_scene(scene));
+    let (mut diffuse, mut specular) = frames(scene, &camera, (&mut a, &mut b));
+    let (colours, white) = (
+        palette(scene.colour, Rgb565::BLACK),
+        highlight(Rgb565::BLACK),
+    );
+    let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, active);
+    let mut surfaces = vec![OverSlot::EMPTY; active];
+    let style = Style {
+        mode,
+        cull: Cull::Back,
+        palette: &colours,
+    };
+    let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
+    let over = OverLayer {
+        frame: &mut specular,
+        palette: &white,
+        surfaces: &mut surfaces,
+    };
+    let mut render = render.with_over::<_, ()>(over).unwrap();
+    let n = (SIZE * rows) as usize;
+    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
+    let (mut row, mut over_row) = (
+        vec![Intensity::ZERO; SIZE as usize],
+        vec![Intensity::ZERO; SIZE as usize],
+    );
+    let strip = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+        over_row: &mut over_row,
+    };
+    let mut target = HashTarget::new(SIZE, SIZE);
+    let stats = render_frames_onto(
+        core::slice::from_mut(&mut render),
+        strip,
+        Rgb565::BLACK,
+        |s, px| {
+            let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(SIZE, s.rows));
+            target.fill_contiguous(&area, px.iter().copied())
+        },
+    )
+    .unwrap();
+    (target.hash, stats)
+}
+
+#[test]
+fn one_pass_gives_the_bits_of_two_frames_at_every_strip_height_and_active_list() {
+    for name in ["icosphere-2", "torus-32x16"] {
+        let scene = built_in(name).unwrap();
+        let camera = scene.camera(SIZE, SIZE);
+        for mode in [
+            ShadingMode::Gouraud,
+            ShadingMode::Phong,
+            ShadingMode::Quadric(SpanMethod::ForwardDifference),
+        ] {
+            let two_frames = layered_hash(&scene, &camera, mode, 16);
+            let mut setups = None;
+            for (rows, active) in [(1, 0), (2, 1), (7, 3), (16, 8), (SIZE, 512)] {
+                let (hash, stats) = one_pass(&scene, mode, rows, active);
+                assert_eq!(
+                    hash, two_frames,
+                    "{name} {mode:?} rows {rows} active {active}"
+                );
+                // With room for every triangle, each is set up once.
+                if active == 512 {
+                    setups = Some(stats.setups - stats.resetups);
+                }
+            }
+            let setups = setups.unwrap();
+            assert!(setups > 0 && setups < scene.mesh.triangles.len() as u32);
+        }
+    }
+}
+
+#[test]
+fn a_layer_of_a_frame_has_the_nodes_of_a_frame_projected_again() {
+    let scene = built_in("icosphere-2").unwrap();
+    let camera = scene.camera(SIZE, SIZE);
+    let (mut a, mut b) = (
+        HostStorage::for_scene(&scene),
+        HostStorage::for_scene(&scene),
+    );
+    let (_, layer) = frames(&scene, &camera, (&mut a, &mut b));
+    let mut c = HostStorage::for_scene(&scene);
+    let again = Frame::prepare(
+        scene.mesh.core().unwrap(),
+        &camera,
+        scene.light,
+        scene.model,
+        scene.material().specular_part(),
+        FrameStorage {
+            vertices: &mut c.vertices,
+            edges: Some(EdgeCache {
+                map: &scene.mesh.edge_map,
+                midpoints: &mut c.midpoints,
+            }),
+        },
+    )
+    .unwrap();
+    assert_eq!(layer.vertices(), again.vertices());
+    assert_eq!(layer.lighting(), again.lighting());
+    assert!(layer.vertices().iter().any(|v| v.projected().is_some()));
+}
+
+#[test]
+fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
+    let scene = built_in("icosphere-2").unwrap();
+    let camera = scene.camera(SIZE, SIZE);
+    let (colours, white) = (
+        palette(scene.colour, Rgb565::BLACK),
+        highlight(Rgb565::BLACK),
+    );
+    let attempt = |mode: ShadingMode, slots: usize| {
+        let (mut a, mut b) = (
+            HostStorage::for_scene(&scene),
+            HostStorage::for_scene(&scene),
+        );
+        let (mut diffuse, mut specular) = frames(&scene, &camera, (&mut a, &mut b));
+        let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, 8);
+        let mut surfaces = vec![OverSlot::EMPTY; slots];
+        let style = Style {
+            mode,
+            cull: Cull::Back,
+            palette: &colours,
+        };
+        let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
+        let over = OverLayer {
+            frame: &mut specular,
+            palette: &white,
+            surfaces: &mut surfaces,
+        };
+        render.with_over::<_, ()>(over).err()
+    };
+    // Adaptive shading chooses each layer's surfaces on its own.
+    assert_eq!(
+        attempt(ShadingMode::ADAPTIVE, 8),
+        Some(RenderError::AdaptiveOver)
+    );
+    // A surface slot for every active slot.
+    assert_eq!(
+        attempt(ShadingMode::Gouraud, 7),
+        Some(RenderError::StorageTooSmall)
+    );
+    assert_eq!(attempt(ShadingMode::Gouraud, 8), None);
+
+    // A strip without a row for the layer holds no row of it.
+    let (mut a, mut b) = (
+        HostStorage::for_scene(&scene),
+        HostStorage::for_scene(&scene),
+    );
+    let (mut diffuse, mut specular) = frames(&scene, &camera, (&mut a, &mut b));
+    let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, 8);
+    let mut surfaces = vec![OverSlot::EMPTY; 8];
+    let style = Style {
+        mode: ShadingMode::Gouraud,
+        cull: Cull::Back,
+        palette: &colours,
+    };
+    let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
+    let over = OverLayer {
+        frame: &mut specular,
+        palette: &white,
+        surfaces: &mut surfaces,
+    };
+    let mut render = render.with_over::<_, ()>(over).unwrap();
+    let n = (SIZE * 4) as usize;
+    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
+    let mut row = vec![Intensity::ZERO; SIZE as usize];
+    let strip = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        row: &mut row,
+        over_row: &mut [],
+    };
+    let drawn = render_frames_onto(
+        core::slice::from_mut(&mut render),
+        strip,
+        Rgb565::BLACK,
+        |_, _| Ok::<(), ()>(()),
+    );
+    assert_eq!(drawn, Err(RenderError::BuffersTooSmall));
+}
