@@ -422,11 +422,14 @@ struct Storage {
     layer: LayerStorage,
 }
 
-/// A second frame's storage: the specular layer's nodes, bins, row heads
-/// and plans, and its highlight map.
+/// The specular layer's storage: its nodes, its surfaces and row when it
+/// is drawn in the same pass as the diffuse layer, its bins, row heads
+/// and plans when it is a frame of its own, and its highlight map.
 struct LayerStorage {
     vertices: [VertexNode; LAYER_VERTICES],
     midpoints: [Intensity; LAYER_EDGES],
+    over: [OverSlot; LAYER_ACTIVE],
+    over_row: [Intensity; LAYER_WIDTH],
     bins: [u16; LAYER_TRIANGLES],
     plans: [u16; LAYER_TRIANGLES],
     heads: [u16; LAYER_HEIGHT],
@@ -446,6 +449,8 @@ static mut STORAGE: Storage = Storage {
     layer: LayerStorage {
         vertices: [VertexNode::EMPTY; LAYER_VERTICES],
         midpoints: [Intensity::ZERO; LAYER_EDGES],
+        over: [OverSlot::EMPTY; LAYER_ACTIVE],
+        over_row: [Intensity::ZERO; LAYER_WIDTH],
         bins: [0; LAYER_TRIANGLES],
         plans: [0; LAYER_TRIANGLES],
         heads: [0; LAYER_HEIGHT],
@@ -572,6 +577,7 @@ fn render_frame(
         colour: &mut s.colour[..strip],
         depth: &mut s.depth[..strip],
         row: &mut s.row[..w as usize],
+        over_row: &mut [],
     };
     let render = RenderStorage {
         bins: &mut s.bins[..nt],
@@ -598,7 +604,8 @@ fn render_frame(
     }
 }
 
-/// The modes drawn with white highlights, in two layers.
+/// The modes drawn with white highlights, in two layers: in one pass in
+/// a fixed surface, as two frames in adaptive shading.
 const LAYERED_MODES: [ShadingMode; 4] = [
     ShadingMode::Gouraud,
     ShadingMode::Phong,
@@ -656,23 +663,9 @@ fn render_layered(
     let (diffuse, specular) = (material.diffuse_part(), material.specular_part());
     let mut frame_d = Frame::prepare(mesh, camera, scene.light, model, diffuse, diffuse_storage)
         .expect("valid frame");
-    let mut frame_s = Frame::prepare(mesh, camera, scene.light, model, specular, specular_storage)
-        .expect("valid frame");
+    let mut frame_s = Frame::layer_of(&frame_d, specular, specular_storage).expect("valid frame");
     let t1 = now();
     let clock = SharedTicks::default();
-    let (active_d, active_s) = active[..scene.active].split_at_mut(scene.active / 2);
-    let storage_d = RenderStorage {
-        bins: &mut bins[..nt],
-        heads: &mut heads[..h as usize],
-        active: active_d,
-        plans: Some(&mut plans[..nt]),
-    };
-    let storage_s = RenderStorage {
-        bins: &mut layer.bins[..nt],
-        heads: &mut layer.heads[..h as usize],
-        active: active_s,
-        plans: Some(&mut layer.plans[..nt]),
-    };
     let style_d = Style {
         mode,
         cull: Cull::Back,
@@ -683,34 +676,54 @@ fn render_layered(
         cull: Cull::Back,
         palette: &*highlight,
     };
-    let mut render_d =
+    let one_pass = !matches!(mode, ShadingMode::Adaptive { .. });
+    // One pass keeps the whole active list; two frames share it.
+    let (active_d, active_s) = match one_pass {
+        true => active[..scene.active].split_at_mut(scene.active),
+        false => active[..scene.active].split_at_mut(scene.active / 2),
+    };
+    let storage_d = RenderStorage {
+        bins: &mut bins[..nt],
+        heads: &mut heads[..h as usize],
+        active: active_d,
+        plans: Some(&mut plans[..nt]),
+    };
+    let render_d =
         FrameRenderer::new::<()>(&mut frame_d, style_d, storage_d, &clock).expect("storage fits");
-    let mut render_s =
-        FrameRenderer::new::<()>(&mut frame_s, style_s, storage_s, &clock).expect("storage fits");
     let mut target = HashTarget::new(w, h);
     let strip = (w * scene.rows) as usize;
-    let mut buffers = StripBuffers {
+    let buffers = StripBuffers {
         colour: &mut colour[..strip],
         depth: &mut depth[..strip],
         row: &mut row[..w as usize],
+        over_row: &mut layer.over_row[..w as usize],
     };
-    let mut y0 = 0;
-    while y0 < h {
-        let rows = scene.rows.min(h - y0);
-        let n = (w * rows) as usize;
-        render_d.clock().enter(Phase::Output);
-        buffers.colour[..n].fill(Rgb565::BLACK);
-        buffers.depth[..n].fill(DEPTH_CLEAR);
-        render_d.next_strip_onto(&mut buffers);
-        render_s.next_strip_onto(&mut buffers);
-        render_d.clock().enter(Phase::Output);
-        let area = Rectangle::new(Point::new(0, y0 as i32), Size::new(w, rows));
-        let _ = target.fill_contiguous(&area, buffers.colour[..n].iter().copied());
-        y0 += rows;
-    }
-    let mut stats = render_d.stats();
-    stats += render_s.stats();
-    drop((render_d, render_s));
+    let stats = if one_pass {
+        let over = OverLayer {
+            frame: &mut frame_s,
+            palette: &*highlight,
+            surfaces: &mut layer.over[..scene.active],
+        };
+        let mut render = render_d.with_over::<_, ()>(over).expect("storage fits");
+        draw_strips(scene, &mut render, None, buffers, &mut target)
+    } else {
+        let storage_s = RenderStorage {
+            bins: &mut layer.bins[..nt],
+            heads: &mut layer.heads[..h as usize],
+            active: active_s,
+            plans: Some(&mut layer.plans[..nt]),
+        };
+        let mut render_s = FrameRenderer::new::<()>(&mut frame_s, style_s, storage_s, &clock)
+            .expect("storage fits");
+        let mut render_d = render_d;
+        draw_strips(
+            scene,
+            &mut render_d,
+            Some(&mut render_s),
+            buffers,
+            &mut target,
+        )
+    };
     let mut ticks = clock.0.into_inner();
     ticks.stop();
     let t2 = now();
@@ -721,6 +734,39 @@ fn render_layered(
         stats,
         phases: ticks.ticks,
     }
+}
+
+/// Draws every strip of `first` (and of `second` over it) into `target`,
+/// the output counted in `first`'s clock; the two renders' counts.
+fn draw_strips<O: ColourMap<Colour = Rgb565>>(
+    scene: &SceneData,
+    first: &mut FrameRenderer<'_, '_, '_, '_, '_, Palette<Rgb565>, &SharedTicks, O>,
+    mut second: Option<&mut FrameRenderer<'_, '_, '_, '_, '_, Highlight<Rgb565>, &SharedTicks>>,
+    mut buffers: StripBuffers<'_, Rgb565>,
+    target: &mut HashTarget,
+) -> RenderStats {
+    let (w, h) = (scene.width, scene.height);
+    let mut y0 = 0;
+    while y0 < h {
+        let rows = scene.rows.min(h - y0);
+        let n = (w * rows) as usize;
+        first.clock().enter(Phase::Output);
+        buffers.colour[..n].fill(Rgb565::BLACK);
+        buffers.depth[..n].fill(DEPTH_CLEAR);
+        first.next_strip_onto(&mut buffers);
+        if let Some(r) = &mut second {
+            r.next_strip_onto(&mut buffers);
+        }
+        first.clock().enter(Phase::Output);
+        let area = Rectangle::new(Point::new(0, y0 as i32), Size::new(w, rows));
+        let _ = target.fill_contiguous(&area, buffers.colour[..n].iter().copied());
+        y0 += rows;
+    }
+    let mut stats = first.stats();
+    if let Some(r) = &second {
+        stats += r.stats();
+    }
+    stats
 }
 
 /// What one frame measured.
