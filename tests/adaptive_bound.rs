@@ -5,8 +5,8 @@
 //! same normals, never stray further from that lighting than the bound
 //! says, wherever the bound is given.
 
-use quadshade::adaptive::bound::bound;
-use quadshade::light::{Lighting, Material, ReflectionModel};
+use quadshade::adaptive::bound::{bound, ErrorBound};
+use quadshade::light::{LightTerm, Lighting, Material, ReflectionModel};
 use quadshade::vector::{Vec3q, VEC_ONE};
 
 struct Stream(u64);
@@ -57,79 +57,95 @@ fn truth(m: [f64; 3], l: [f64; 3], h: [f64; 3], (ka, kd, ks, n): (f64, f64, f64,
     i * 255.0 * 65536.0
 }
 
+/// The largest distances of Gouraud's plane and the quadric from the f64
+/// lighting (every light of `lighting`, at its level; the ambient, a
+/// constant both reproduce, left out) over the piece of corner normals
+/// `unit`, sampled densely, and the bound, where it is given.
+fn sampled_errors(unit: &[Vec3q; 3], lighting: &Lighting) -> Option<(f64, f64, ErrorBound)> {
+    let b = bound(unit, lighting)?;
+    let n = i32::from(lighting.material().shininess());
+    let p = unit.map(f);
+    let at = |w: [f64; 3]| {
+        let mix = [0, 1, 2].map(|c| (0..3).map(|k| w[k] * p[k][c]).sum::<f64>());
+        let one = |t: &LightTerm| {
+            let k = |x: i32| f64::from(x) / f64::from(VEC_ONE);
+            truth(mix, f(t.light), f(t.half), (0.0, k(t.kd), k(t.ks), n))
+        };
+        lighting.terms().iter().map(one).sum::<f64>()
+    };
+    let vertex = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(at);
+    let mid = [[0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5]].map(at);
+    let (mut e_g, mut e_q) = (0.0f64, 0.0f64);
+    let steps = 24;
+    for i in 0..=steps {
+        for j in 0..=steps - i {
+            let w = [i, j, steps - i - j].map(|x| f64::from(x) / f64::from(steps));
+            let t = at(w);
+            let plane: f64 = (0..3).map(|k| vertex[k] * w[k]).sum();
+            let quad: f64 = (0..3)
+                .map(|k| {
+                    vertex[k] * w[k] * (2.0 * w[k] - 1.0) + 4.0 * mid[k] * w[k] * w[(k + 1) % 3]
+                })
+                .sum();
+            e_g = e_g.max((t - plane).abs());
+            e_q = e_q.max((t - quad).abs());
+        }
+    }
+    Some((e_g, e_q, b))
+}
+
+/// Random corner normals around one axis, spread by up to `spread`; every
+/// other case a piece, its corners blended from the whole's.
+fn corners(s: &mut Stream, case: usize) -> [Vec3q; 3] {
+    let axis = s.direction();
+    let spread = [0.01, 0.05, 0.15, 0.4, 0.9][case % 5] * s.unit();
+    let corner = |s: &mut Stream| {
+        let d = s.direction();
+        let v = [0, 1, 2].map(|k| axis[k] + spread * d[k]);
+        let n = dot(v, v).sqrt();
+        v.map(|c| c / n)
+    };
+    let unit = [corner(s), corner(s), corner(s)].map(q);
+    if case.is_multiple_of(2) {
+        return unit;
+    }
+    let blend = |w: [i64; 3]| {
+        Vec3q(
+            [0, 1, 2]
+                .map(|c| ((0..3).map(|k| i64::from(unit[k].0[c]) * w[k]).sum::<i64>() >> 2) as i32),
+        )
+    };
+    [blend([2, 1, 1]), blend([1, 3, 0]), blend([1, 1, 2])]
+}
+
+/// A random shininess and material.
+fn material(s: &mut Stream) -> Material {
+    let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit() * 10.0) as usize % 10];
+    let (ka, kd, ks) = (0.1 * s.unit(), s.unit() * 0.7, s.unit() * 0.5);
+    Material::new(ka as f32, kd as f32, ks as f32, n as f32, [255; 3]).unwrap()
+}
+
 #[test]
 fn the_bound_holds_against_dense_sampling() {
     let mut s = Stream(0x2545_f491_4f6c_dd1d);
     let (mut checked, mut proven_quadric) = (0, 0);
     for case in 0..4000 {
-        let axis = s.direction();
-        let spread = [0.01, 0.05, 0.15, 0.4, 0.9][case % 5] * s.unit();
-        let corner = |s: &mut Stream| {
-            let d = s.direction();
-            let v = [0, 1, 2].map(|k| axis[k] + spread * d[k]);
-            let n = dot(v, v).sqrt();
-            v.map(|c| c / n)
-        };
-        let mut unit = [corner(&mut s), corner(&mut s), corner(&mut s)].map(q);
-        // Half the cases a piece: corners blended from the whole's.
-        if case % 2 == 1 {
-            let whole = unit;
-            let blend = |w: [i64; 3]| {
-                Vec3q([0, 1, 2].map(|c| {
-                    ((0..3).map(|k| i64::from(whole[k].0[c]) * w[k]).sum::<i64>() >> 2) as i32
-                }))
-            };
-            unit = [blend([2, 1, 1]), blend([1, 3, 0]), blend([1, 1, 2])];
-        }
+        let unit = corners(&mut s, case);
         let light = s.direction();
-        let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit() * 10.0) as usize % 10];
-        let (ka, kd, ks) = (0.1 * s.unit(), s.unit() * 0.7, s.unit() * 0.5);
-        let material = Material::new(ka as f32, kd as f32, ks as f32, n as f32, [255; 3]).unwrap();
+        let material = material(&mut s);
         let lighting = Lighting::new(q(light), ReflectionModel::Blinn, material).unwrap();
-        let Some(b) = bound(&unit, &lighting) else {
+        let Some((e_g, e_q, b)) = sampled_errors(&unit, &lighting) else {
             continue;
         };
-        // The f64 model of the same fixed-point inputs.
-        let (lq, hq) = lighting.directions();
-        let m = lighting.material();
-        let coef = (
-            f64::from(ka as f32),
-            f64::from(m.kd()) / f64::from(VEC_ONE),
-            f64::from(m.ks()) / f64::from(VEC_ONE),
-            i32::from(m.shininess()),
-        );
-        let p = unit.map(f);
-        let at = |w: [f64; 3]| {
-            let mix = [0, 1, 2].map(|c| (0..3).map(|k| w[k] * p[k][c]).sum::<f64>());
-            truth(mix, f(lq), f(hq), coef)
-        };
-        let vertex = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(at);
-        let mid = [[0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5]].map(at);
-        let (mut e_g, mut e_q) = (0.0f64, 0.0f64);
-        let steps = 24;
-        for i in 0..=steps {
-            for j in 0..=steps - i {
-                let w = [i, j, steps - i - j].map(|x| f64::from(x) / f64::from(steps));
-                let t = at(w);
-                let plane: f64 = (0..3).map(|k| vertex[k] * w[k]).sum();
-                let quad: f64 = (0..3)
-                    .map(|k| {
-                        vertex[k] * w[k] * (2.0 * w[k] - 1.0) + 4.0 * mid[k] * w[k] * w[(k + 1) % 3]
-                    })
-                    .sum();
-                e_g = e_g.max((t - plane).abs());
-                e_q = e_q.max((t - quad).abs());
-            }
-        }
         // f64's own rounding: far below a raw step.
         assert!(
             e_g <= b.gouraud as f64 + 1e-6,
-            "case {case}: plane {e_g} > {} ({unit:?}, n {n})",
+            "case {case}: plane {e_g} > {} ({unit:?})",
             b.gouraud
         );
         assert!(
             e_q <= b.quadric as f64 + 1e-6,
-            "case {case}: quadric {e_q} > {} ({unit:?}, n {n})",
+            "case {case}: quadric {e_q} > {} ({unit:?})",
             b.quadric
         );
         checked += 1;
@@ -138,6 +154,45 @@ fn the_bound_holds_against_dense_sampling() {
     }
     assert!(
         checked > 1500 && proven_quadric > 300,
+        "{checked} bounded, {proven_quadric} under 0.5 LSB"
+    );
+}
+
+/// Two and three lights at random levels: the bound summed over the
+/// lights holds too.
+#[test]
+fn the_bound_of_several_lights_holds_against_dense_sampling() {
+    let mut s = Stream(0x9e37_79b9_7f4a_7c15);
+    let (mut checked, mut proven_quadric) = (0, 0);
+    for case in 0..3000 {
+        let unit = corners(&mut s, case);
+        let material = material(&mut s);
+        let level = |s: &mut Stream| (s.unit() * f64::from(VEC_ONE)) as i32;
+        let mut lighting = Lighting::new(q(s.direction()), ReflectionModel::Blinn, material)
+            .unwrap()
+            .with_level(level(&mut s));
+        for _ in 0..1 + case % 2 {
+            let (d, l) = (s.direction(), level(&mut s));
+            lighting = lighting.with_light(q(d), l).unwrap();
+        }
+        let Some((e_g, e_q, b)) = sampled_errors(&unit, &lighting) else {
+            continue;
+        };
+        assert!(
+            e_g <= b.gouraud as f64 + 1e-6,
+            "case {case}: plane {e_g} > {}",
+            b.gouraud
+        );
+        assert!(
+            e_q <= b.quadric as f64 + 1e-6,
+            "case {case}: quadric {e_q} > {}",
+            b.quadric
+        );
+        checked += 1;
+        proven_quadric += usize::from(b.quadric < 1 << 15);
+    }
+    assert!(
+        checked > 800 && proven_quadric > 100,
         "{checked} bounded, {proven_quadric} under 0.5 LSB"
     );
 }

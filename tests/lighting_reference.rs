@@ -81,3 +81,79 @@ fn shininess_zero_and_grazing_light_are_defined() {
     assert_eq!(l.intensity(Vec3q::ZERO).to_u8(), 0);
     assert!(Lighting::new(Vec3q::ZERO, ReflectionModel::Phong, m).is_none());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(5000))]
+
+    /// Several grey lights: the sum of each light's formula (1) at its
+    /// level, the ambient at its level, within the bound summed over the
+    /// lights (the levels' Q4.28 rounding adds 2^-28 per coefficient).
+    #[test]
+    fn several_lights_sum_within_their_bounds(
+        n in prop::array::uniform3(-1.0f64..1.0),
+        lights in prop::collection::vec((prop::array::uniform3(-1.0f64..1.0), 0.0f32..=1.0), 1..=4),
+        ambient in 0.0f32..=1.0,
+        k in prop::array::uniform3(0.0f32..1.0),
+        shininess in 0u16..=200,
+    ) {
+        let Some(n) = unit(n) else { return Ok(()) };
+        let lights: Vec<([f64; 3], f32)> = lights
+            .into_iter()
+            .filter_map(|(l, level)| unit(l).map(|l| (l, level)))
+            .collect();
+        prop_assume!(!lights.is_empty());
+        let q28 = |x: f32| (x * VEC_ONE as f32).round() as i32;
+        let material = Material::new(k[0], k[1], k[2], f32::from(shininess), [255; 3]).unwrap();
+        let mut lighting = Lighting::new(q(lights[0].0), ReflectionModel::Blinn, material)
+            .unwrap()
+            .with_level(q28(lights[0].1))
+            .with_ambient(q28(ambient));
+        for &(l, level) in &lights[1..] {
+            lighting = lighting.with_light(q(l), q28(level)).unwrap();
+        }
+        prop_assert_eq!(lighting.terms().len(), lights.len());
+        let got = f64::from(lighting.intensity(q(n).normalised().unwrap()).to_bits()) / 65536.0;
+        let one = |l: [f64; 3], ka: f64| reference::Lighting {
+            light: l,
+            model: Model::Blinn,
+            ka,
+            kd: f64::from(k[1]),
+            ks: f64::from(k[2]),
+            shininess: f64::from(shininess),
+        }
+        .intensity(n);
+        let mut truth = f64::from(k[0]) * f64::from(ambient);
+        for &(l, level) in &lights {
+            prop_assume!(reference::dot(n, l).abs() > 1e-6);
+            truth += f64::from(level) * one(l, 0.0);
+        }
+        let truth = truth * 255.0;
+        let s = f64::from(shininess);
+        let per_light = 255.0
+            * ((f64::from(k[1]) + f64::from(k[2]) * s) * 2f64.powi(-24)
+                + f64::from(k[2]) * (2.0 * s.max(1.0).log2() + 2.0) * 2f64.powi(-28)
+                + 3.0 * 2f64.powi(-27));
+        let bound = per_light * (lights.len() + 1) as f64 + 2f64.powi(-16);
+        prop_assert!((got - truth).abs() <= bound, "fixed {got} f64 {truth} bound {bound}");
+    }
+}
+
+#[test]
+fn a_fifth_light_is_refused_and_one_light_at_level_1_keeps_its_bits() {
+    let m = Material::new(0.1, 0.6, 0.3, 20.0, [255; 3]).unwrap();
+    let towards = Vec3q([0, 0, VEC_ONE]);
+    let one = Lighting::new(towards, ReflectionModel::Blinn, m).unwrap();
+    assert_eq!(one.with_level(VEC_ONE).with_ambient(VEC_ONE), one);
+    let mut many = one;
+    for _ in 1..quadshade::light::MAX_LIGHTS {
+        many = many.with_light(towards, VEC_ONE / 2).unwrap();
+    }
+    assert!(many.with_light(towards, VEC_ONE).is_none());
+    assert!(one.with_light(Vec3q::ZERO, VEC_ONE).is_none());
+    // Three more lights at half level in the same direction: 2.5 times the
+    // diffuse and specular terms.
+    let n = towards;
+    let (a, b) = (one.intensity(n).to_bits(), many.intensity(n).to_bits());
+    let ambient = (0.1 * 255.0 * 65536.0) as i32;
+    assert!(((b - ambient) - (a - ambient) * 5 / 2).abs() < 8, "{a} {b}");
+}

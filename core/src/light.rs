@@ -166,39 +166,143 @@ pub fn power(c: i32, n: u16) -> i32 {
 /// interpolated normals.
 pub const DARK_MARGIN: i32 = VEC_ONE >> 10;
 
-/// One frame's lighting: the light, the half vector, the material.
+/// The most directional lights one [`Lighting`] sums.
+pub const MAX_LIGHTS: usize = 4;
+
+/// One light of a [`Lighting`]: its direction and half vector (unit,
+/// screen frame) and the material's diffuse and specular coefficients
+/// scaled by its level (Q4.28).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Lighting {
-    light: Vec3q,
-    half: Vec3q,
-    model: ReflectionModel,
-    material: Material,
+pub struct LightTerm {
+    /// Towards the light.
+    pub light: Vec3q,
+    /// The half vector of the light and the viewer.
+    pub half: Vec3q,
+    /// `kd` times the light's level.
+    pub kd: i32,
+    /// `ks` times the light's level.
+    pub ks: i32,
+    /// The light's level, Q4.28 in [0, 1].
+    level: i32,
 }
 
-impl Lighting {
-    /// Lighting by a directional light towards `light` (screen frame, any
-    /// length). `None` for a zero direction.
-    #[must_use]
-    pub fn new(light: Vec3q, model: ReflectionModel, material: Material) -> Option<Lighting> {
+impl LightTerm {
+    const NONE: LightTerm = LightTerm {
+        light: Vec3q::ZERO,
+        half: Vec3q::ZERO,
+        kd: 0,
+        ks: 0,
+        level: 0,
+    };
+
+    /// The term of a light towards `light` at `level` on `material`.
+    fn new(light: Vec3q, level: i32, material: &Material) -> Option<LightTerm> {
         let light = light.normalised()?;
         let half = light
             .saturating_add(Vec3q([0, 0, VEC_ONE]))
             .normalised()
             // L = -V: no half vector; N.H is then taken as 0.
             .unwrap_or(Vec3q::ZERO);
-        Some(Lighting {
+        Some(LightTerm {
             light,
             half,
+            kd: scaled(material.kd, level),
+            ks: scaled(material.ks, level),
+            level,
+        })
+    }
+}
+
+/// `k level`, both Q4.28 in [0, 1]: exactly `k` at level 1.
+fn scaled(k: i32, level: i32) -> i32 {
+    (mul_full(k, level) >> VEC_FRAC) as i32
+}
+
+/// One frame's lighting: formula (1) summed over up to [`MAX_LIGHTS`]
+/// grey directional lights, each at its own level, and an ambient level,
+/// on one material.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Lighting {
+    terms: [LightTerm; MAX_LIGHTS],
+    count: u8,
+    /// `ka` times the ambient level.
+    ambient: i32,
+    /// The ambient level, Q4.28 in [0, 1].
+    ambient_level: i32,
+    model: ReflectionModel,
+    material: Material,
+}
+
+impl Lighting {
+    /// Lighting by one directional light towards `light` (screen frame,
+    /// any length) at level 1, under ambient level 1. `None` for a zero
+    /// direction.
+    #[must_use]
+    pub fn new(light: Vec3q, model: ReflectionModel, material: Material) -> Option<Lighting> {
+        let mut terms = [LightTerm::NONE; MAX_LIGHTS];
+        terms[0] = LightTerm::new(light, VEC_ONE, &material)?;
+        Some(Lighting {
+            terms,
+            count: 1,
+            ambient: material.ka,
+            ambient_level: VEC_ONE,
             model,
             material,
         })
     }
 
-    /// The same light and model with another material (another layer of
+    /// The same lighting with the first light at `level` (Q4.28, clamped
+    /// to [0, 1]).
+    #[must_use]
+    pub fn with_level(mut self, level: i32) -> Lighting {
+        let t = &mut self.terms[0];
+        t.level = level.clamp(0, VEC_ONE);
+        t.kd = scaled(self.material.kd, t.level);
+        t.ks = scaled(self.material.ks, t.level);
+        self
+    }
+
+    /// The same lighting and one more light towards `light` (screen
+    /// frame) at `level` (Q4.28, clamped to [0, 1]). `None` for a zero
+    /// direction or a lighting of [`MAX_LIGHTS`] lights already.
+    #[must_use]
+    pub fn with_light(mut self, light: Vec3q, level: i32) -> Option<Lighting> {
+        let slot = self.terms.get_mut(usize::from(self.count))?;
+        *slot = LightTerm::new(light, level.clamp(0, VEC_ONE), &self.material)?;
+        self.count += 1;
+        Some(self)
+    }
+
+    /// The same lighting under ambient level `level` (Q4.28, clamped to
+    /// [0, 1]).
+    #[must_use]
+    pub fn with_ambient(mut self, level: i32) -> Lighting {
+        self.ambient_level = level.clamp(0, VEC_ONE);
+        self.ambient = scaled(self.material.ka, self.ambient_level);
+        self
+    }
+
+    /// The same lights and model with another material (another layer of
     /// the same frame).
     #[must_use]
-    pub const fn with_material(self, material: Material) -> Lighting {
-        Lighting { material, ..self }
+    pub fn with_material(self, material: Material) -> Lighting {
+        let mut terms = self.terms;
+        for t in &mut terms[..usize::from(self.count)] {
+            t.kd = scaled(material.kd, t.level);
+            t.ks = scaled(material.ks, t.level);
+        }
+        Lighting {
+            terms,
+            ambient: scaled(material.ka, self.ambient_level),
+            material,
+            ..self
+        }
+    }
+
+    /// The lights.
+    #[must_use]
+    pub fn terms(&self) -> &[LightTerm] {
+        &self.terms[..usize::from(self.count)]
     }
 
     /// The material.
@@ -207,10 +311,10 @@ impl Lighting {
         &self.material
     }
 
-    /// The unit light direction and half vector, screen frame.
+    /// The first light's unit direction and half vector, screen frame.
     #[must_use]
     pub const fn directions(&self) -> (Vec3q, Vec3q) {
-        (self.light, self.half)
+        (self.terms[0].light, self.terms[0].half)
     }
 
     /// The reflection model.
@@ -223,24 +327,28 @@ impl Lighting {
     /// gets the ambient term only.
     #[must_use]
     pub fn intensity(&self, n: Vec3q) -> Intensity {
-        let m = &self.material;
-        let nl = n.dot(self.light);
-        let mut i = i64::from(m.ka);
-        if nl > 0 {
-            i += mul_full(m.kd, nl) >> VEC_FRAC;
-        }
-        // Without a specular term (a diffuse layer) the highlight adds 0.
-        if nl > 0 && m.ks != 0 {
+        let shininess = self.material.shininess;
+        let mut i = i64::from(self.ambient);
+        for t in self.terms() {
+            let nl = n.dot(t.light);
+            if nl <= 0 {
+                continue;
+            }
+            i += mul_full(t.kd, nl) >> VEC_FRAC;
+            // Without a specular term (a diffuse layer) the highlight adds 0.
+            if t.ks == 0 {
+                continue;
+            }
             let c = match self.model {
-                ReflectionModel::Blinn => n.dot(self.half),
+                ReflectionModel::Blinn => n.dot(t.half),
                 ReflectionModel::Phong => {
                     // N.L <= 1 and |N_z| <= 1: 2 N.L fits `i32`.
                     let two_nl_nz = mul_full(2 * nl, n.0[2]) >> VEC_FRAC;
-                    (two_nl_nz - i64::from(self.light.0[2])) as i32
+                    (two_nl_nz - i64::from(t.light.0[2])) as i32
                 }
             };
-            if c > 0 || m.shininess == 0 {
-                i += mul_full(m.ks, power(c, m.shininess)) >> VEC_FRAC;
+            if c > 0 || shininess == 0 {
+                i += mul_full(t.ks, power(c, shininess)) >> VEC_FRAC;
             }
         }
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
@@ -274,13 +382,14 @@ impl Lighting {
     /// ```
     #[must_use]
     pub fn is_dark_over(&self, normals: &[Vec3q; 3]) -> bool {
-        let m = &self.material;
-        if m.ka != 0 {
+        if self.ambient != 0 {
             return false;
         }
         let away = |d: Vec3q| normals.iter().all(|n| n.dot(d) <= -DARK_MARGIN);
-        let highlight_only = m.kd == 0 && m.shininess > 0 && self.model == ReflectionModel::Blinn;
-        away(self.light) || (highlight_only && away(self.half))
+        let blinn = self.material.shininess > 0 && self.model == ReflectionModel::Blinn;
+        self.terms()
+            .iter()
+            .all(|t| away(t.light) || (t.kd == 0 && blinn && away(t.half)))
     }
 
     /// Whether the specular term alone (no ambient, no diffuse term, Blinn,
@@ -292,22 +401,29 @@ impl Lighting {
     #[must_use]
     pub fn is_faint_over(&self, normals: &[Vec3q; 3], limit: Intensity) -> bool {
         let m = &self.material;
-        if m.ka != 0 || m.kd != 0 || m.shininess == 0 || self.model != ReflectionModel::Blinn {
+        let diffuse = self.terms().iter().any(|t| t.kd != 0);
+        if self.ambient != 0 || diffuse || m.shininess == 0 || self.model != ReflectionModel::Blinn
+        {
             return false;
-        }
-        let c_max = normals.iter().map(|n| n.dot(self.half)).max().unwrap_or(0);
-        if c_max <= 0 {
-            return true;
         }
         let [a, b, c] = normals;
         let spread = a.dot(*b).min(b.dot(*c)).min(c.dot(*a));
-        if spread < VEC_ONE / 2 {
-            return false;
+        // The sum of every light's bound.
+        let mut s = 0i64;
+        for t in self.terms() {
+            let c_max = normals.iter().map(|n| n.dot(t.half)).max().unwrap_or(0);
+            if c_max <= 0 {
+                continue;
+            }
+            if spread < VEC_ONE / 2 {
+                return false;
+            }
+            // Rounded up: a bound.
+            let bound =
+                ((i64::from(c_max) << VEC_FRAC) + i64::from(spread) - 1) / i64::from(spread);
+            let bound = bound.min(i64::from(VEC_ONE)) as i32;
+            s += mul_full(t.ks, power(bound, m.shininess)) >> VEC_FRAC;
         }
-        // Rounded up: a bound.
-        let bound = ((i64::from(c_max) << VEC_FRAC) + i64::from(spread) - 1) / i64::from(spread);
-        let bound = bound.min(i64::from(VEC_ONE)) as i32;
-        let s = mul_full(m.ks, power(bound, m.shininess)) >> VEC_FRAC;
         let shift = VEC_FRAC - FRAC_BITS;
         // Rounded up too, into Q16.16 LSB units.
         let lsb = (s * 255 + (1 << shift) - 1) >> shift;
@@ -401,29 +517,35 @@ impl MaterialBuilder {
     }
 }
 
-/// A white directional light: the direction towards it in world space,
-/// and the reflection model of its highlights.
+/// A directional light: the direction towards it in world space, its
+/// colour, and the reflection model of its highlights.
 ///
 /// ```
 /// use quadshade::light::{Light, ReflectionModel};
 /// let light = Light::directional([0.5, 0.6, 1.0]).with_model(ReflectionModel::Phong);
 /// assert_eq!(light.model, ReflectionModel::Phong);
+/// assert_eq!(light.colour, [1.0; 3]);
+/// let fill = Light::directional([-1.0, 0.2, 0.5]).with_colour([0.4; 3]);
+/// assert_eq!(fill.level(), Some(0.4));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light {
     /// Towards the light, world space; any length but zero.
     pub direction: [f32; 3],
+    /// Red, green and blue, each in [0, 1].
+    pub colour: [f32; 3],
     /// The specular term's model.
     pub model: ReflectionModel,
 }
 
 impl Light {
-    /// A light from `direction` (towards it, world space), Blinn's
+    /// A white light from `direction` (towards it, world space), Blinn's
     /// highlights.
     #[must_use]
     pub const fn directional(direction: [f32; 3]) -> Light {
         Light {
             direction,
+            colour: [1.0; 3],
             model: ReflectionModel::Blinn,
         }
     }
@@ -432,6 +554,152 @@ impl Light {
     #[must_use]
     pub const fn with_model(self, model: ReflectionModel) -> Light {
         Light { model, ..self }
+    }
+
+    /// The same light in another colour.
+    #[must_use]
+    pub const fn with_colour(self, colour: [f32; 3]) -> Light {
+        Light { colour, ..self }
+    }
+
+    /// The level of a grey light (its three channels equal, in [0, 1]);
+    /// `None` for a coloured one.
+    #[must_use]
+    pub fn level(&self) -> Option<f32> {
+        grey(self.colour)
+    }
+}
+
+/// The level of a grey colour, in [0, 1].
+fn grey(c: [f32; 3]) -> Option<f32> {
+    (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
+}
+
+/// What lights a frame: directional lights and an ambient colour.
+pub trait Lit {
+    /// The lights.
+    fn lights(&self) -> &[Light];
+    /// The ambient light's colour, which the material's `ka` scales.
+    fn ambient(&self) -> [f32; 3];
+}
+
+/// One light under a white ambient.
+impl Lit for Light {
+    fn lights(&self) -> &[Light] {
+        core::slice::from_ref(self)
+    }
+
+    fn ambient(&self) -> [f32; 3] {
+        [1.0; 3]
+    }
+}
+
+/// The lights of a scene: up to `N` directional lights (`N` at most
+/// [`MAX_LIGHTS`]) and an ambient colour.
+///
+/// ```
+/// use quadshade::light::{Light, Lights, Lit};
+/// let lights = Lights::<2>::new()
+///     .ambient([0.08; 3])
+///     .with(Light::directional([-0.5, 0.8, 1.0]))?
+///     .with(Light::directional([1.0, 0.3, 0.6]).with_colour([0.35; 3]))?;
+/// assert_eq!(lights.lights().len(), 2);
+/// // A third is more than the storage holds.
+/// assert!(lights.with(Light::directional([0.0, 1.0, 0.0])).is_err());
+/// # Ok::<(), quadshade::scene::SceneError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lights<const N: usize> {
+    lights: heapless::Vec<Light, N>,
+    ambient: [f32; 3],
+}
+
+impl<const N: usize> Lights<N> {
+    /// No lights, under a white ambient.
+    #[must_use]
+    pub const fn new() -> Self {
+        const { assert!(N >= 1 && N <= MAX_LIGHTS, "1 to MAX_LIGHTS lights") };
+        Lights {
+            lights: heapless::Vec::new(),
+            ambient: [1.0; 3],
+        }
+    }
+
+    /// The same lights under an ambient light of `colour`.
+    #[must_use]
+    pub fn ambient(mut self, colour: [f32; 3]) -> Self {
+        self.ambient = colour;
+        self
+    }
+
+    /// The same lights and `light`.
+    ///
+    /// # Errors
+    /// [`crate::scene::SceneError::StorageTooSmall`] when `N` lights are
+    /// there already.
+    pub fn with(mut self, light: Light) -> Result<Self, crate::scene::SceneError> {
+        self.lights
+            .push(light)
+            .map_err(|_| crate::scene::SceneError::StorageTooSmall)?;
+        Ok(self)
+    }
+}
+
+impl<const N: usize> Default for Lights<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Lit for Lights<N> {
+    fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    fn ambient(&self) -> [f32; 3] {
+        self.ambient
+    }
+}
+
+/// A level in [0, 1] as Q4.28.
+fn level_q28(level: f32) -> i32 {
+    libm::roundf(level * VEC_ONE as f32) as i32
+}
+
+impl Lighting {
+    /// The lighting of `lit` on `material`, its light directions already
+    /// in the screen frame (`screen` turns a world direction into one):
+    /// grey lights and a grey ambient, at most [`MAX_LIGHTS`], the first
+    /// light's reflection model.
+    ///
+    /// # Errors
+    /// [`crate::scene::SceneError::BadLight`] for no light, a zero or
+    /// non-finite direction, a coloured light or ambient (three channel
+    /// intensities, drawn by layers of their own), or more than
+    /// [`MAX_LIGHTS`] lights.
+    pub fn of_lit(
+        lit: &(impl Lit + ?Sized),
+        screen: impl Fn([f32; 3]) -> Option<Vec3q>,
+        material: Material,
+    ) -> Result<Lighting, crate::scene::SceneError> {
+        use crate::scene::SceneError::BadLight;
+        let lights = lit.lights();
+        if lights.len() > MAX_LIGHTS {
+            return Err(BadLight);
+        }
+        let ambient = grey(lit.ambient()).ok_or(BadLight)?;
+        let mut lighting: Option<Lighting> = None;
+        for light in lights {
+            let level = level_q28(light.level().ok_or(BadLight)?);
+            let direction = screen(light.direction).ok_or(BadLight)?;
+            lighting = Some(match lighting {
+                None => Lighting::new(direction, light.model, material)
+                    .ok_or(BadLight)?
+                    .with_level(level),
+                Some(l) => l.with_light(direction, level).ok_or(BadLight)?,
+            });
+        }
+        Ok(lighting.ok_or(BadLight)?.with_ambient(level_q28(ambient)))
     }
 }
 

@@ -82,7 +82,7 @@
 //! is not a cosine of `N`).
 
 use crate::intensity::Intensity;
-use crate::light::{power, Lighting, ReflectionModel};
+use crate::light::{power, LightTerm, Lighting, ReflectionModel};
 use crate::num::{mul_full, mul_full_u};
 use crate::vector::{rsqrt_q30, Vec3q, VEC_FRAC, VEC_ONE};
 
@@ -146,11 +146,38 @@ pub fn bound(p: &[Vec3q; 3], lighting: &Lighting) -> Option<ErrorBound> {
 }
 
 /// How regular the lighting is over the piece with corner normals `p`,
-/// and its bound where one holds.
+/// and its bound where one holds: with several lights, kinked where one
+/// is, else smooth where one is, else the sum of their bounds (the
+/// surfaces are linear in the nodes, so their errors add).
 #[must_use]
 pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
-    let (light, half) = lighting.directions();
+    let mut sum = ErrorBound {
+        gouraud: 0,
+        quadric: 0,
+    };
+    let mut smooth = false;
+    for term in lighting.terms() {
+        match regularity_of(p, term, lighting) {
+            Regularity::Kinked => return Regularity::Kinked,
+            Regularity::Smooth => smooth = true,
+            Regularity::Bounded(b) => {
+                sum.gouraud = sum.gouraud.saturating_add(b.gouraud);
+                sum.quadric = sum.quadric.saturating_add(b.quadric);
+            }
+        }
+    }
+    if smooth {
+        Regularity::Smooth
+    } else {
+        Regularity::Bounded(sum)
+    }
+}
+
+/// The regularity of one light's term.
+fn regularity_of(p: &[Vec3q; 3], term: &LightTerm, lighting: &Lighting) -> Regularity {
+    let (light, half) = (term.light, term.half);
     let m = lighting.material();
+    let (kd, ks) = (term.kd, term.ks);
     // 1. The sign of N.L over the piece.
     let a = p.map(|v| dot56(v, light));
     if a.iter().all(|&x| x <= 0) {
@@ -164,7 +191,7 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
     }
     if lighting.model() != ReflectionModel::Blinn {
         // R.V may cross zero anywhere: smooth only for exponents from 3.
-        return if m.shininess() >= 3 || m.ks() == 0 {
+        return if m.shininess() >= 3 || ks == 0 {
             Regularity::Smooth
         } else {
             Regularity::Kinked
@@ -197,7 +224,7 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
     let n = u32::from(m.shininess());
     let b = p.map(|v| dot56(v, half));
     let b_max = b.into_iter().max().unwrap_or(0);
-    let g = if b_max <= 0 || m.ks() == 0 {
+    let g = if b_max <= 0 || ks == 0 {
         [0.0; 3]
     } else {
         if n < 3 && b.iter().any(|&x| x <= 0) {
@@ -216,7 +243,7 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
             1.0
         };
         let (peak, below) = (peak_derivatives(n), below_derivatives(n, c_max, s_max));
-        let ks = q28(m.ks());
+        let ks = q28(ks);
         [0, 1, 2].map(|k| ks * peak[k].min(below[k]))
     };
     // 4.-5. The specular term by the chain rule, node by node.
@@ -227,7 +254,7 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
             + 3.0 * K[1] * l2 * e * g[1]
             + 2.0 * K[0] * l * e * e * g[0]);
     // 6. The diffuse term exactly.
-    let (plane_d, quadric_d) = diffuse(p, a, q28(m.kd()), (inv_mu_q30, delta, u));
+    let (plane_d, quadric_d) = diffuse(p, a, q28(kd), (inv_mu_q30, delta, u));
     // In raw Q16.16 intensity (1.0 is 255 LSB), with the margin.
     let raw = |x: f32| {
         let y = x * (1.0 + 1.0 / 1024.0) * (255u32 << 16) as f32;
