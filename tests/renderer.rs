@@ -4,6 +4,7 @@
 
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
+use quadshade::light::Lit;
 use quadshade::prelude::*;
 use quadshade::render::{ActiveSlot, OverSlot, StripBuffers};
 use quadshade_harness::framebuffer::FrameBuffer;
@@ -325,7 +326,8 @@ fn the_renderer_draws_the_scene_file_path_bits() {
         };
         let (mut bunny, mut torus) = (object(0), object(1));
         let camera = file.camera(120, 120).unwrap();
-        let light = Light::directional(file.lights[0].0).with_model(file.model);
+        let light = file.grey_lights().expect("grey lights");
+        assert_eq!(light.lights().len(), 2, "the built-in scene has two lights");
         let mut renderer = Box::new(Renderer::<Rgb565, 120, 120, 8, 32, 4>::new(Rgb565::BLACK));
         for mode in [
             ShadingMode::Gouraud,

@@ -84,7 +84,7 @@ pub use span::{fill_span, CheckedQuadric, SpanError, SpanMethod, SpanPath};
 pub mod prelude {
     pub use crate::camera::Camera;
     pub use crate::error::Error;
-    pub use crate::light::{Light, Material, ReflectionModel};
+    pub use crate::light::{Light, Lights, Material, ReflectionModel};
     pub use crate::mode::ShadingMode;
     pub use crate::object::Object;
     pub use crate::raster::Cull;

@@ -23,7 +23,7 @@
 use crate::camera::Camera;
 use crate::error::Error;
 use crate::intensity::Intensity;
-use crate::light::{Layer, Light, Material};
+use crate::light::{Layer, Lighting, Lit, Material};
 use crate::mesh::{
     build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh, SceneError,
 };
@@ -176,25 +176,27 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
     }
 
     /// Projects the object, placed by [`Object::placement`], for `camera`
-    /// under `light`, its depth keys over its own depth range, in one
+    /// under `lit` (one [`crate::light::Light`] or [`crate::light::Lights`]),
+    /// its depth keys over its own depth range, in one
     /// layer with the whole material: the frame, and the render's
     /// per-triangle storage.
     ///
     /// # Errors
-    /// [`SceneError::BadLight`] for a zero or non-finite light direction;
+    /// [`SceneError::BadLight`] for lights [`Lighting::of_lit`] refuses;
     /// [`SceneError::StorageTooSmall`] for an object of no layers.
     pub fn prepare(
         &mut self,
         camera: &Camera,
-        light: &Light,
+        lit: &(impl Lit + ?Sized),
     ) -> Result<PreparedObject<'_>, SceneError> {
+        let lighting = crate::scene::screen_lighting(camera, lit, self.material)?;
         let view = ObjectView {
             camera,
             placement: self.placement,
             depth: None,
         };
         let whole = Vec::from_iter([(Layer::Diffuse, self.material)]);
-        let mut frames = self.prepare_parts(&view, light, whole)?;
+        let mut frames = self.prepare_parts(&view, &lighting, whole)?;
         frames
             .pop()
             .map(|(_, p)| p)
@@ -206,7 +208,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
     fn prepare_parts(
         &mut self,
         view: &ObjectView<'_>,
-        light: &Light,
+        lighting: &Lighting,
         parts: Vec<(Layer, Material), 2>,
     ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
         let view = ObjectView {
@@ -228,7 +230,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
             return Ok(out);
         };
         let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
-        let first = s.prepare(mesh, edge_map, edges, &view, light, m)?;
+        let first = s.prepare(mesh, edge_map, edges, &view, lighting.with_material(m))?;
         // A second layer copies the first's projection.
         let second = match parts.next() {
             Some((l, m)) => {
@@ -253,8 +255,7 @@ impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
         edge_map: &'a [[u32; 3]],
         edges: usize,
         view: &ObjectView<'_>,
-        light: &Light,
-        material: Material,
+        lighting: Lighting,
     ) -> Result<PreparedObject<'a>, SceneError> {
         let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
         let storage = FrameStorage {
@@ -264,8 +265,7 @@ impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
                 midpoints: &mut self.midpoints[..edges],
             }),
         };
-        let frame =
-            Frame::prepare_placed(mesh, view, light.direction, light.model, material, storage)?;
+        let frame = Frame::prepare_lit(mesh, view, lighting, storage)?;
         Ok(PreparedObject {
             frame,
             bins: &mut self.bins[..nt],
@@ -311,18 +311,19 @@ pub trait SceneObject {
     /// radius.
     fn reach(&self) -> ([f32; 3], f32);
 
-    /// Projects the object as `view` says, under `light`, in the layers
+    /// Projects the object as `view` says, lit by `lighting` (its lights,
+    /// in the screen frame of `view`'s camera, on any material: each layer
+    /// takes its part of the object's own), in the layers
     /// its storage and material call for: one with the whole material,
     /// or, with two layers of storage and a shiny coloured material, the
     /// diffuse and the specular layer ([`Layer::of`]).
     ///
     /// # Errors
-    /// [`SceneError::BadLight`] for a zero or non-finite light direction;
     /// [`SceneError::StorageTooSmall`] for an object of no layers.
     fn prepare_layers(
         &mut self,
         view: &ObjectView<'_>,
-        light: &Light,
+        lighting: &Lighting,
     ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError>;
 }
 
@@ -345,13 +346,13 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> SceneO
     fn prepare_layers(
         &mut self,
         view: &ObjectView<'_>,
-        light: &Light,
+        lighting: &Lighting,
     ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
         let parts = if LAYERS >= 2 {
             Layer::of(self.material).collect()
         } else {
             Vec::from_iter([(Layer::Diffuse, self.material)])
         };
-        self.prepare_parts(view, light, parts)
+        self.prepare_parts(view, lighting, parts)
     }
 }

@@ -56,7 +56,7 @@ use crate::display::embedded_graphics::draw_frames_onto;
 use crate::display::highlight::{Channels, LayerMap};
 use crate::error::Error;
 use crate::intensity::Intensity;
-use crate::light::Light;
+use crate::light::Lit;
 use crate::mode::ShadingMode;
 use crate::mode::SurfaceRule;
 use crate::object::{Object, PreparedObject, SceneObject};
@@ -67,7 +67,7 @@ use crate::render::{
     ActiveSlot, FrameRenderer, OverLayer, OverSlot, RenderStats, RenderStorage, StripBuffers,
     Style, DEPTH_CLEAR,
 };
-use crate::scene::ObjectView;
+use crate::scene::{screen_lighting, ObjectView};
 use heapless::Vec;
 
 /// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
@@ -145,25 +145,28 @@ where
         self.mode
     }
 
-    /// Draws one frame of `object`, seen by `camera` under `light`, into
+    /// Draws one frame of `object`, seen by `camera` under `lit` (one
+    /// [`crate::light::Light`], or [`crate::light::Lights`]: up to
+    /// [`crate::light::MAX_LIGHTS`] grey lights under a grey ambient), into
     /// `target`, strip by strip from the top, one `fill_contiguous` each.
     ///
     /// # Errors
     /// [`Error::TargetSize`] when the target's bounding box or the
     /// camera's viewport is not `W x H` at the origin; the object's
-    /// [`Error::Scene`] (a zero light); [`Error::Display`] passes the
+    /// [`Error::Scene`] (a light [`crate::light::Lighting::of_lit`]
+    /// refuses: zero, coloured, too many); [`Error::Display`] passes the
     /// target's error through.
     pub fn draw<D, const V: usize, const T: usize, const E: usize, const LAYERS: usize>(
         &mut self,
         target: &mut D,
         camera: &Camera,
-        light: &Light,
+        lit: &(impl Lit + ?Sized),
         object: &mut Object<V, T, E, LAYERS>,
     ) -> Result<RenderStats, Error<D::Error>>
     where
         D: DrawTarget<Color = C>,
     {
-        self.draw_objects(target, camera, light, &mut [object], None)
+        self.draw_objects(target, camera, lit, &mut [object], None)
     }
 
     /// Draws one frame of several objects, each with its own mesh,
@@ -207,14 +210,14 @@ where
         &mut self,
         target: &mut D,
         camera: &Camera,
-        light: &Light,
+        lit: &(impl Lit + ?Sized),
         objects: &mut [&mut dyn SceneObject],
     ) -> Result<RenderStats, Error<D::Error>>
     where
         D: DrawTarget<Color = C>,
     {
         let depth = DepthRange::around(camera, objects.iter().map(|o| o.reach()));
-        self.draw_objects(target, camera, light, objects, depth)
+        self.draw_objects(target, camera, lit, objects, depth)
     }
 
     /// Draws `objects` with their depth keys over `depth` (each its own
@@ -223,7 +226,7 @@ where
         &mut self,
         target: &mut D,
         camera: &Camera,
-        light: &Light,
+        lit: &(impl Lit + ?Sized),
         objects: &mut [&mut dyn SceneObject],
         depth: Option<DepthRange>,
     ) -> Result<RenderStats, Error<D::Error>>
@@ -244,7 +247,12 @@ where
         let mut prepared: Vec<(PreparedObject<'_>, bool), OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
             let colour = object.material().colour;
-            for (k, (layer, p)) in object.prepare_layers(&view, light)?.into_iter().enumerate() {
+            let lighting = screen_lighting(camera, lit, object.material())?;
+            for (k, (layer, p)) in object
+                .prepare_layers(&view, &lighting)?
+                .into_iter()
+                .enumerate()
+            {
                 maps.push(LayerMap::of(layer, colour, self.background))
                     .map_err(|_| Error::StorageTooSmall)?;
                 prepared

@@ -18,7 +18,7 @@
 
 use crate::camera::Camera;
 use crate::intensity::Intensity;
-use crate::light::{Lighting, Material, ReflectionModel};
+use crate::light::{Light, Lighting, Lit, Material, ReflectionModel};
 pub use crate::mesh::{build_edge_map, EdgeKey, Mesh, SceneError};
 use crate::placement::Placement;
 use crate::point::SubpixelPoint;
@@ -188,15 +188,27 @@ impl<'m, 's> Frame<'m, 's> {
         material: Material,
         storage: FrameStorage<'m, 's>,
     ) -> Result<Frame<'m, 's>, SceneError> {
+        let light = Light::directional(light).with_model(model);
+        let lighting = screen_lighting(view.camera, &light, material)?;
+        Frame::prepare_lit(mesh, view, lighting, storage)
+    }
+
+    /// As [`Frame::prepare_placed`], lit by `lighting` (in the screen frame
+    /// of `view`'s camera, [`screen_lighting`]).
+    ///
+    /// # Errors
+    /// [`SceneError::StorageTooSmall`].
+    pub fn prepare_lit(
+        mesh: Mesh<'m>,
+        view: &ObjectView<'_>,
+        lighting: Lighting,
+        storage: FrameStorage<'m, 's>,
+    ) -> Result<Frame<'m, 's>, SceneError> {
         let camera = view.camera;
         let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
         if storage.vertices.len() < nv || storage.edges.as_ref().is_some_and(|e| e.map.len() < nt) {
             return Err(SceneError::StorageTooSmall);
         }
-        let light_q = normalise_f32(camera.direction_to_screen(light))
-            .and_then(Vec3q::from_f32)
-            .ok_or(SceneError::BadLight)?;
-        let lighting = Lighting::new(light_q, model, material).ok_or(SceneError::BadLight)?;
         let projection = Projection::placed(camera, mesh.bounds(), &view.placement, view.depth);
         let vertices = &mut storage.vertices[..nv];
         for (node, &q) in vertices.iter_mut().zip(mesh.positions()) {
@@ -445,6 +457,21 @@ impl<'m, 's> Frame<'m, 's> {
             }),
         }
     }
+}
+
+/// The lighting of `lit` on `material` as `camera` sees it: every light's
+/// direction turned into the screen frame ([`Lighting::of_lit`]).
+///
+/// # Errors
+/// [`SceneError::BadLight`], as [`Lighting::of_lit`].
+pub fn screen_lighting(
+    camera: &Camera,
+    lit: &(impl Lit + ?Sized),
+    material: Material,
+) -> Result<Lighting, SceneError> {
+    let screen =
+        |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
+    Lighting::of_lit(lit, screen, material)
 }
 
 /// `v / |v|` in f32; `None` for zero or non-finite vectors.

@@ -22,13 +22,13 @@ use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::display::highlight::{tinted, Channels, Layer, LayerMap};
 use quadshade::display::lit_palette;
-use quadshade::light::{Material, ReflectionModel};
+use quadshade::light::{Light, Lights, Material, ReflectionModel, MAX_LIGHTS};
 use quadshade::mode::ShadingMode;
 use quadshade::parts::*;
 use quadshade::placement::Placement;
 use quadshade::projection::DepthRange;
 use quadshade::render::RenderStats;
-use quadshade::scene::ObjectView;
+use quadshade::scene::{screen_lighting, ObjectView};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -173,15 +173,15 @@ fn default_lights() -> Vec<LightSpec> {
 pub struct SceneObject {
     /// The mesh.
     pub mesh: HostMesh,
-    /// Its material (ambient and light level folded in).
+    /// Its material, as the file gives it.
     pub material: Material,
     /// The material as the file gives it, for the f64 reference and the
     /// layers: colour 0 to 1 per channel, and ka, kd, ks and shininess.
     pub exact: ([f32; 3], [f32; 4]),
     /// Where it stands.
     pub placement: Placement,
-    /// The coefficients its material is made of (ka, kd, ks with the
-    /// ambient and light level folded in, and n): what firmware passes to
+    /// The coefficients its material is made of (ka, kd, ks and n): what
+    /// firmware passes to
     /// [`Material::new`] for the same bits.
     pub coefficients: [f32; 4],
 }
@@ -208,8 +208,9 @@ fn grey(c: [f32; 3]) -> Option<f32> {
 /// The built-in scene files, by name: `--scene-file builtin:NAME`.
 pub const BUILT_IN: [&str; 1] = ["two-objects"];
 
-/// The built-in scene file `name`: a red bunny and a blue torus under one
-/// white light, with white highlights (`assets/scenes/two-objects.json`).
+/// The built-in scene file `name`: a red bunny and a blue torus under a
+/// white key light and a grey fill light, with white highlights
+/// (`assets/scenes/two-objects.json`).
 ///
 /// # Errors
 /// An unknown name, with the list.
@@ -285,11 +286,6 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
         }
         lights.push((direction, light.colour));
     }
-    // One grey light under a grey ambient folds into the material.
-    let (ambient, level) = match (grey(spec.ambient), &lights[..]) {
-        (Some(a), [(_, c)]) => (a, grey(*c).unwrap_or(1.0)),
-        _ => (1.0, 1.0),
-    };
     let mut objects = Vec::new();
     for (i, o) in spec.objects.iter().enumerate() {
         let field = |f: &str| format!("objects[{i}].{f}");
@@ -313,7 +309,7 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
                 field("material.colour")
             ));
         }
-        let coefficients = [m.ka * ambient, m.kd * level, m.ks * level, m.shininess];
+        let coefficients = [m.ka, m.kd, m.ks, m.shininess];
         let [ka, kd, ks, n] = coefficients;
         let material = Material::new(ka, kd, ks, n, colour)
             .map_err(|e| format!("{}: {e:?}", field("material")))?;
@@ -461,15 +457,15 @@ impl Colouring {
     }
 }
 
-/// A frame to draw: which, lit how, with which light, coloured how.
-#[derive(Clone, Copy, Debug)]
+/// A frame to draw: which, lit how, by which lights, coloured how.
+#[derive(Clone, Debug)]
 pub struct FramePlan {
     /// Which frame.
     pub of: FrameOf,
     /// The material part it is lit with.
     pub material: Material,
-    /// Direction towards its light.
-    pub light: [f32; 3],
+    /// Its lights: all of a scene of grey lights, one otherwise.
+    pub lit: Lights<MAX_LIGHTS>,
     /// How its intensities become colours.
     pub colouring: Colouring,
 }
@@ -478,21 +474,48 @@ fn byte(x: f32) -> u8 {
     (x.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
-/// The frames of `scene`. One grey light under a grey ambient: each
-/// object's diffuse layer and, if it is shiny and coloured, its white
-/// specular layer (its material folds the light's level and the ambient
-/// in). Otherwise, per object: the ambient and the first light's diffuse
+impl FileScene {
+    /// The scene's lights as the core's renderer takes them: when every
+    /// light and the ambient are grey and there are at most
+    /// [`MAX_LIGHTS`] lights (two intensities per pixel); `None` for
+    /// coloured lights.
+    #[must_use]
+    pub fn grey_lights(&self) -> Option<Lights<MAX_LIGHTS>> {
+        grey(self.ambient)?;
+        if self.lights.len() > MAX_LIGHTS || self.lights.iter().any(|l| grey(l.1).is_none()) {
+            return None;
+        }
+        let mut lit = Lights::new().ambient(self.ambient);
+        for &(direction, colour) in &self.lights {
+            let light = Light::directional(direction)
+                .with_colour(colour)
+                .with_model(self.model);
+            lit = lit.with(light).ok()?;
+        }
+        Some(lit)
+    }
+}
+
+/// One white light towards `direction` under a white ambient.
+fn one_light(direction: [f32; 3], model: ReflectionModel) -> Lights<MAX_LIGHTS> {
+    Lights::new()
+        .with(Light::directional(direction).with_model(model))
+        .expect("room for one light")
+}
+
+/// The frames of `scene`. Grey lights under a grey ambient
+/// ([`FileScene::grey_lights`]): each object's diffuse layer and, if it is
+/// shiny and coloured, its white specular layer, each lit by every light.
+/// Otherwise, per object: the ambient and the first light's diffuse
 /// term in one replacing layer, every further light's diffuse term and
 /// every light's specular term in additive layers, each tinted by the
 /// light's colour (and the material's, for diffuse light).
 #[must_use]
 pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
     let mut plans = Vec::new();
-    let simple = scene.lights.len() == 1
-        && grey(scene.ambient).is_some()
-        && grey(scene.lights[0].1).is_some();
+    let grey_lights = scene.grey_lights();
     for (object, o) in scene.objects.iter().enumerate() {
-        if simple {
+        if let Some(lit) = &grey_lights {
             for (layer, material) in Layer::of(o.material) {
                 let colouring = match layer {
                     Layer::Diffuse => Colouring::Palette {
@@ -508,7 +531,7 @@ pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
                         light: 0,
                     },
                     material,
-                    light: scene.lights[0].0,
+                    lit: lit.clone(),
                     colouring,
                 });
             }
@@ -533,7 +556,7 @@ pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
                     light: l,
                 },
                 material: part(kd, 0.0),
-                light: direction,
+                lit: one_light(direction, scene.model),
                 colouring,
             });
         }
@@ -546,7 +569,7 @@ pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
                         light: l,
                     },
                     material: part(0.0, ks),
-                    light: direction,
+                    lit: one_light(direction, scene.model),
                     colouring: Colouring::Add {
                         tint: lcol.map(byte),
                     },
@@ -601,9 +624,10 @@ pub fn with_renderers<M: ColourMap, R>(
             .mesh
             .core()
             .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
-        let frame =
-            Frame::prepare_placed(mesh, &view, plan.light, scene.model, plan.material, storage)
-                .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
+        let lighting = screen_lighting(camera, &plan.lit, plan.material)
+            .map_err(|e| format!("lights: {e:?}"))?;
+        let frame = Frame::prepare_lit(mesh, &view, lighting, storage)
+            .map_err(|e| format!("{}: {e:?}", o.mesh.name))?;
         frames.push(frame);
     }
     let maps: Vec<M> = list.iter().map(&map_of).collect();
