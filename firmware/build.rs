@@ -304,11 +304,17 @@ fn file_scene(src: &mut String, layered: bool) {
             m.edges
         ));
     }
-    let (direction, _) = file.lights[0];
+    file.grey_lights()
+        .expect("the firmware's scene has grey lights");
+    let lights: Vec<String> = file
+        .lights
+        .iter()
+        .map(|(direction, colour)| format!("({}, {})", v3(*direction), f(colour[0])))
+        .collect();
     let _ = writeln!(
         src,
         "pub const FILE_SCENE: FileSceneData = FileSceneData {{ name: {NAME:?}, width: {}, height: {}, \
-         eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {}, light: {}, blinn: {}, objects: [\n{objects}    ] }};",
+         eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {}, lights: &[{}], ambient: {}, blinn: {}, objects: [\n{objects}    ] }};",
         SIZE.0,
         SIZE.1,
         v3(c.eye),
@@ -317,7 +323,8 @@ fn file_scene(src: &mut String, layered: bool) {
         f(c.fov_y),
         f(c.near),
         f(c.far),
-        v3(direction),
+        lights.join(", "),
+        f(file.ambient[0]),
         file.model == ReflectionModel::Blinn
     );
     let _ = writeln!(src, "pub type FileObjects = ({});", types.join(", "));

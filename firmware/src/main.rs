@@ -81,7 +81,10 @@ pub struct FileSceneData {
     fov_y: f32,
     near: f32,
     far: f32,
-    light: [f32; 3],
+    /// Grey lights: the direction towards each, and its level.
+    lights: &'static [([f32; 3], f32)],
+    /// The grey ambient's level.
+    ambient: f32,
     blinn: bool,
     objects: [ObjectData; 2],
 }
@@ -819,7 +822,7 @@ fn camera_of(scene: &SceneData) -> Camera {
 #[cfg(file_scene)]
 mod file_scene {
     use super::*;
-    use quadshade::light::Light;
+    use quadshade::light::{Light, Lights, MAX_LIGHTS};
     use quadshade::object::{Object, SceneObject};
     use quadshade::placement::Placement;
     use quadshade::renderer::Renderer;
@@ -876,7 +879,13 @@ mod file_scene {
         } else {
             ReflectionModel::Phong
         };
-        let light = Light::directional(scene.light).with_model(model);
+        let mut light = Lights::<MAX_LIGHTS>::new().ambient([scene.ambient; 3]);
+        for &(direction, level) in scene.lights {
+            let one = Light::directional(direction)
+                .with_colour([level; 3])
+                .with_model(model);
+            light = light.with(one).expect("at most MAX_LIGHTS lights");
+        }
         for mode in LAYERED_MODES {
             renderer.set_mode(mode);
             let mut target = HashTarget::new(scene.width, scene.height);
