@@ -26,9 +26,6 @@ pub enum Error<E = core::convert::Infallible> {
     /// Objects of one frame were projected for cameras of different
     /// sizes.
     MixedSizes,
-    /// A layer drawn over another in the same pass under adaptive
-    /// shading, which chooses each layer's surfaces on its own.
-    AdaptiveOver,
     /// Owned storage is shorter than the mesh needs (a const generic is
     /// too small).
     StorageTooSmall,
@@ -62,7 +59,6 @@ impl<E> From<RenderError<E>> for Error<E> {
         match e {
             RenderError::BuffersTooSmall | RenderError::StorageTooSmall => Error::StorageTooSmall,
             RenderError::MixedSizes => Error::MixedSizes,
-            RenderError::AdaptiveOver => Error::AdaptiveOver,
             RenderError::Display(d) => Error::Display(d),
         }
     }
@@ -80,9 +76,6 @@ impl<E: core::fmt::Debug> core::fmt::Display for Error<E> {
                 found.0, found.1, expected.0, expected.1
             ),
             Error::MixedSizes => f.write_str("objects of one frame differ in size"),
-            Error::AdaptiveOver => {
-                f.write_str("adaptive shading draws each layer as a frame of its own")
-            }
             Error::StorageTooSmall => f.write_str("owned storage is smaller than the mesh needs"),
             Error::Display(e) => write!(f, "display error: {e:?}"),
         }

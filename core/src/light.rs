@@ -107,6 +107,17 @@ impl Material {
         Material { ks: 0, ..*self }
     }
 
+    /// The ambient and diffuse terms of this material with the specular
+    /// term of `specular`: the whole material of two layers.
+    #[must_use]
+    pub const fn with_specular_of(&self, specular: &Material) -> Material {
+        Material {
+            ks: specular.ks,
+            shininess: specular.shininess,
+            ..*self
+        }
+    }
+
     /// The specular term alone (`ka = kd = 0`): the specular layer.
     #[must_use]
     pub const fn specular_part(&self) -> Material {

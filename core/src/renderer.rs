@@ -18,11 +18,11 @@
 //! with 64 active triangles takes 40 KiB; `ACTIVE` can be as small
 //! as 0 (each strip then sets its triangles up again, the same picture).
 //!
-//! In a fixed surface, an object drawn with white highlights is drawn in
-//! one pass: each triangle is set up once, with a surface for each layer
-//! ([`crate::render::OverLayer`]). Adaptive shading chooses each layer's
-//! surfaces on its own and draws the layers as two frames. Either way the
-//! bits are those of the two layers drawn one after the other.
+//! An object drawn with white highlights is drawn in one pass: each
+//! triangle is set up once, with a surface for each layer
+//! ([`crate::render::OverLayer`]). In a fixed surface the bits are those
+//! of the two layers drawn one after the other; adaptive shading decides
+//! once for both layers ([`crate::adaptive::AdaptiveOver`]).
 //!
 //! [`Renderer::new`] is a `const fn`, so firmware can keep the renderer
 //! in a `static` rather than on the stack.
@@ -58,7 +58,6 @@ use crate::error::Error;
 use crate::intensity::Intensity;
 use crate::light::Lit;
 use crate::mode::ShadingMode;
-use crate::mode::SurfaceRule;
 use crate::object::{Object, PreparedObject, SceneObject};
 use crate::placement::Placement;
 use crate::projection::DepthRange;
@@ -239,10 +238,8 @@ where
             placement: Placement::IDENTITY,
             depth,
         };
-        // In a fixed surface an object's second layer is drawn over its
-        // first in the same pass; adaptive shading chooses each layer's
-        // surfaces, so there each layer is a frame of its own.
-        let same_pass = matches!(self.mode.rule(), SurfaceRule::Fixed(_));
+        // An object's second layer is drawn over its first in the same
+        // pass.
         let mut maps: Vec<LayerMap<C>, OBJECTS> = Vec::new();
         let mut prepared: Vec<(PreparedObject<'_>, bool), OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
@@ -256,7 +253,7 @@ where
                 maps.push(LayerMap::of(layer, colour, self.background))
                     .map_err(|_| Error::StorageTooSmall)?;
                 prepared
-                    .push((p, same_pass && k > 0))
+                    .push((p, k > 0))
                     .map_err(|_| Error::StorageTooSmall)?;
             }
         }

@@ -369,7 +369,6 @@ impl ShadedTriangle {
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
-    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn piece(
         corners: &Corners,
         midpoints: impl FnOnce() -> [Intensity; 3],
@@ -378,6 +377,30 @@ impl ShadedTriangle {
         lighting: &Lighting,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
+        let no_over: Option<OverNodes<'_, LitMidpoints>> = None;
+        let piece = (corners, depth);
+        ShadedTriangle::piece_with_over(piece, midpoints, surface, lighting, window, no_over)
+            .map(|(shaded, _)| shaded)
+    }
+
+    /// Sets up one piece as [`ShadedTriangle::piece`] does and, from the
+    /// same raster and fit frame, the surface of `over` (the piece of the
+    /// triangle's other layer).
+    ///
+    /// Out of line on ARMv6-M, so that its frame is paid for only here
+    /// (the M0's 16 KiB count).
+    ///
+    /// # Errors
+    /// [`Reject`] when the piece has no pixels in the target.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    pub fn piece_with_over<F: FnOnce() -> [Intensity; 3]>(
+        (corners, depth): (&Corners, DepthPlane),
+        midpoints: impl FnOnce() -> [Intensity; 3],
+        surface: Surface,
+        lighting: &Lighting,
+        window: Window,
+        over: Option<OverNodes<'_, F>>,
+    ) -> Result<(ShadedTriangle, Option<OverSurface>), Reject> {
         let (w, h) = window.size;
         let raster = Setup::of(
             &corners.position,
@@ -385,14 +408,23 @@ impl ShadedTriangle {
         );
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
+        let over = over.map(|o| {
+            let c = Corners {
+                vertex: o.vertex,
+                ..*corners
+            };
+            let (fill, _) = build_fill(&c, o.midpoints, surface, (&raster, frame), o.lighting);
+            OverSurface { fill }
+        });
         let (fill, fallback) = build_fill(corners, midpoints, surface, (&raster, frame), lighting);
-        Ok(ShadedTriangle {
+        let shaded = ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
             origin,
             depth,
             fill,
             fallback,
-        })
+        };
+        Ok((shaded, over))
     }
 
     /// The row the triangle is at.

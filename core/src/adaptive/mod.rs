@@ -29,7 +29,7 @@ use crate::light::Lighting;
 use crate::raster::{self, Reject};
 use crate::scene::TriangleNodes;
 pub use crate::shade::Window;
-use crate::shade::{Corners, DepthPlane, ShadedTriangle};
+use crate::shade::{Corners, DepthPlane, OverNodes, OverSurface, ShadedTriangle};
 use crate::vector::Vec3q;
 use estimate::{choose, Basis, Decision, Estimate};
 use plan::{Child, Plan};
@@ -116,6 +116,85 @@ impl<F: FnOnce() -> [Intensity; 3]> Midpoints<F> {
     }
 }
 
+/// A triangle's other layer, drawn in the same pass (the specular layer
+/// of white highlights): its vertex intensities, its edge midpoints (lit
+/// when asked), its lighting, and the lighting of both layers' material
+/// together. Every decision is made once, for both layers, on that
+/// whole lighting and the sum of the layers' nodes; each piece is then
+/// drawn with a surface per layer.
+#[derive(Debug)]
+pub struct AdaptiveOver<'a, G> {
+    /// The layer's vertex intensities.
+    pub vertex: [Intensity; 3],
+    /// The layer's edge midpoints, lit when asked.
+    pub midpoints: G,
+    /// The layer's lighting.
+    pub lighting: &'a Lighting,
+    /// Both layers' lighting together, for the decisions.
+    pub whole: &'a Lighting,
+    /// Whether the layer gets surfaces: `false` for a layer 0 at every
+    /// pixel ([`crate::render::ColourMap::keeps_below_at_zero`]), decided
+    /// as if it were drawn, so the other layer keeps its bits.
+    pub drawn: bool,
+}
+
+/// Where a piece's corners lie, for lighting them in each layer: a
+/// corner on a vertex or an edge midpoint of the whole triangle takes
+/// that node's intensity (as the decisions did); any other the layer's
+/// lighting at its interpolated normal.
+struct Layers<'a> {
+    /// Whether the second layer gets surfaces.
+    drawn: bool,
+    lighting: [&'a Lighting; 2],
+    vertex: [[Intensity; 3]; 2],
+    midpoint: [[Intensity; 3]; 2],
+}
+
+impl Layers<'_> {
+    /// Piece `p`'s corner intensities in layer `k`, and its edge
+    /// midpoints when `quadric` asks for them.
+    fn relit(
+        &self,
+        p: &Piece,
+        n: &[Vec3q; 3],
+        k: usize,
+        quadric: bool,
+    ) -> ([Intensity; 3], [Intensity; 3]) {
+        let own = [
+            [12, 0, 0],
+            [0, 12, 0],
+            [0, 0, 12],
+            [6, 6, 0],
+            [0, 6, 6],
+            [6, 0, 6],
+        ];
+        let one = 1u8 << p.level();
+        let vertex = [0, 1, 2].map(|c| {
+            let w = p.weight[c];
+            if let Some(v) = (0..3).find(|&v| w[v] == one) {
+                return self.vertex[k][v];
+            }
+            let half = |a: usize, b: usize| one > 1 && w[a] == one / 2 && w[b] == one / 2;
+            match (half(0, 1), half(1, 2), half(2, 0)) {
+                (true, _, _) => self.midpoint[k][0],
+                (_, true, _) => self.midpoint[k][1],
+                (_, _, true) => self.midpoint[k][2],
+                _ => p.truth(n, self.lighting[k], own[c]),
+            }
+        });
+        let midpoint = match quadric {
+            true => [3, 4, 5].map(|j| p.truth(n, self.lighting[k], own[j])),
+            false => [Intensity::ZERO; 3],
+        };
+        (vertex, midpoint)
+    }
+}
+
+/// The sum of two layers' intensities.
+fn sum(a: [Intensity; 3], b: [Intensity; 3]) -> [Intensity; 3] {
+    [0, 1, 2].map(|k| Intensity::from_bits(a[k].to_bits().saturating_add(b[k].to_bits())))
+}
+
 /// Everything a triangle's pieces are decided and drawn with.
 struct Context<'a> {
     normal: &'a [Vec3q; 3],
@@ -123,7 +202,13 @@ struct Context<'a> {
     budget: Intensity,
     depth: DepthPlane,
     window: Window,
+    /// Both layers, when a second is drawn in the same pass.
+    layers: Option<Layers<'a>>,
 }
+
+/// What a piece is handed to: its surface (and its second layer's), its
+/// choice, and how many surfaces the triangle has.
+pub type Draw<'d> = dyn FnMut(&mut ShadedTriangle, Option<OverSurface>, Choice, usize) + 'd;
 
 /// Shades one triangle adaptively within `budget`, handing every surface,
 /// its choice and the number of surfaces the triangle is drawn with (at
@@ -142,7 +227,7 @@ struct Context<'a> {
 /// [`Reject`] when the triangle has no pixels.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-pub fn shade_triangle(
+pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
     nodes: &TriangleNodes,
     midpoints: impl FnOnce() -> [Intensity; 3],
     lighting: &Lighting,
@@ -150,7 +235,8 @@ pub fn shade_triangle(
     window: Window,
     kept: Option<&mut u16>,
     counts: &mut AdaptiveCounts,
-    draw: &mut dyn FnMut(&mut ShadedTriangle, Choice, usize),
+    over: Option<AdaptiveOver<'_, G>>,
+    draw: &mut Draw<'_>,
 ) -> Result<(), Reject> {
     // The whole triangle's culling decides rejection; its depth plane
     // serves every piece of a split.
@@ -158,24 +244,48 @@ pub fn shade_triangle(
     let (w, h) = window.size;
     let origin =
         raster::cull(&corners.position, w, h, window.cull).map(|b| (b.x_first, b.y_first))?;
+    let (decide, over_vertex, over_lighting, drawn) = match &over {
+        Some(o) => (o.whole, Some(o.vertex), Some(o.lighting), o.drawn),
+        None => (lighting, None, None, false),
+    };
     let mut cx = Context {
         normal: &nodes.normal,
-        lighting,
+        lighting: decide,
         budget,
         depth: DepthPlane::nearest(nodes, origin),
         window,
+        layers: None,
     };
     let mut mids = Midpoints {
         light: Some(midpoints),
         value: None,
     };
-    let mut root = Piece::whole(&corners, [Intensity::ZERO; 3]);
+    let mut over_mids = over.map(|o| Midpoints {
+        light: Some(o.midpoints),
+        value: None,
+    });
+    // The decisions see the layers' sum.
+    let mut decision_mids = || {
+        let first = mids.get();
+        match &mut over_mids {
+            Some(m) => sum(first, m.get()),
+            None => first,
+        }
+    };
+    let decision_vertex = over_vertex.map_or(corners.vertex, |v| sum(corners.vertex, v));
+    let mut root = Piece::whole(
+        &Corners {
+            vertex: decision_vertex,
+            ..corners
+        },
+        [Intensity::ZERO; 3],
+    );
     // A plan made now keeps the root's samples: its children's midpoints.
     let mut samples = None;
     let plan = match kept.as_deref().copied().and_then(Plan::decode) {
         Some(plan) => plan,
         None => {
-            let plan = make_plan(&mut root, &mut mids, &cx, counts, &mut samples);
+            let plan = make_plan(&mut root, &mut decision_mids, &cx, counts, &mut samples);
             if let Some(k) = kept {
                 *k = plan.encode();
             }
@@ -187,16 +297,40 @@ pub fn shade_triangle(
         Plan::Whole(c) => {
             // The whole triangle as the fixed modes set it up: the same
             // bits as a root piece, one setup instead of two.
-            let mut shaded =
-                ShadedTriangle::new(nodes, || mids.get(), lighting, c.surface(), window);
-            if let Ok(s) = &mut shaded {
-                draw(s, c, total);
+            let over_nodes = match (over_vertex, over_lighting, &mut over_mids) {
+                (Some(vertex), Some(lighting), Some(m)) if drawn => Some(OverNodes {
+                    vertex,
+                    midpoints: || m.get(),
+                    lighting,
+                }),
+                _ => None,
+            };
+            let shaded = ShadedTriangle::with_over(
+                nodes,
+                || mids.get(),
+                lighting,
+                c.surface(),
+                window,
+                over_nodes,
+            );
+            if let Ok((mut s, o)) = shaded {
+                draw(&mut s, o, c, total);
             }
         }
         Plan::Split(children) => {
             cx.depth = DepthPlane::of_triangle(nodes, origin);
             // The children's corners include the root's midpoints.
-            root.midpoint = mids.get();
+            root.midpoint = decision_mids();
+            if let (Some(vertex), Some(second), Some(m)) =
+                (over_vertex, over_lighting, &mut over_mids)
+            {
+                cx.layers = Some(Layers {
+                    drawn,
+                    lighting: [lighting, second],
+                    vertex: [nodes.vertex, vertex],
+                    midpoint: [mids.get(), m.get()],
+                });
+            }
             counts.splits[0] += 1;
             let Some(kids) = root.split_corners() else {
                 return Ok(());
@@ -210,13 +344,12 @@ pub fn shade_triangle(
                     Child::Surface(c) => {
                         if c == Choice::Quadric {
                             kid.midpoint =
-                                root.child_midpoints(i, cx.normal, lighting, samples.as_ref());
+                                root.child_midpoints(i, cx.normal, decide, samples.as_ref());
                         }
                         emit(&kid, c, &cx, total, draw);
                     }
                     Child::Split => {
-                        kid.midpoint =
-                            root.child_midpoints(i, cx.normal, lighting, samples.as_ref());
+                        kid.midpoint = root.child_midpoints(i, cx.normal, decide, samples.as_ref());
                         split_and_emit(&kid, &cx, counts, total, draw);
                     }
                 }
@@ -231,16 +364,16 @@ pub fn shade_triangle(
 /// root's. Every child is decided now, so the plan is the same whichever
 /// strip asked first.
 #[inline(never)]
-fn make_plan<F: FnOnce() -> [Intensity; 3]>(
+fn make_plan(
     root: &mut Piece,
-    mids: &mut Midpoints<F>,
+    mids: &mut dyn FnMut() -> [Intensity; 3],
     cx: &Context<'_>,
     counts: &mut AdaptiveCounts,
     samples: &mut Option<[Intensity; 13]>,
 ) -> Plan {
     let (n, lighting) = (cx.normal, cx.lighting);
     let candidate = root.candidate(n, lighting, cx.budget, true);
-    let estimate = choose(&candidate, || mids.get(), |w| root.truth(n, lighting, w));
+    let estimate = choose(&candidate, &mut *mids, |w| root.truth(n, lighting, w));
     counts.decided(&estimate);
     let Decision::Split = estimate.decision else {
         let Decision::Surface(c) = estimate.decision else {
@@ -251,7 +384,7 @@ fn make_plan<F: FnOnce() -> [Intensity; 3]>(
     if estimate.basis == Basis::Samples {
         *samples = Some(estimate.samples);
     }
-    root.midpoint = mids.get();
+    root.midpoint = mids();
     let Some(kids) = root.split_corners() else {
         // No finer grid to split on: Phong is always within budget.
         return Plan::Whole(Choice::Phong);
@@ -278,7 +411,7 @@ fn split_and_emit(
     cx: &Context<'_>,
     counts: &mut AdaptiveCounts,
     total: usize,
-    draw: &mut dyn FnMut(&mut ShadedTriangle, Choice, usize),
+    draw: &mut Draw<'_>,
 ) {
     let (n, lighting) = (cx.normal, cx.lighting);
     counts.splits[(piece.level() as usize).min(MAX_LEVEL as usize - 1)] += 1;
@@ -311,27 +444,52 @@ fn split_and_emit(
     }
 }
 
-/// Sets up one leaf and draws it, if it has pixels in the target. Out of
-/// line, so the walk's frame does not hold a [`ShadedTriangle`] (the M0's
-/// 16 KiB count).
+/// Sets up one leaf and draws it, if it has pixels in the target (with a
+/// surface for each layer, when there are two). Out of line, so the
+/// walk's frame does not hold a [`ShadedTriangle`] (the M0's 16 KiB
+/// count).
 #[inline(never)]
-fn emit(
-    piece: &Piece,
-    choice: Choice,
-    cx: &Context<'_>,
-    total: usize,
-    draw: &mut dyn FnMut(&mut ShadedTriangle, Choice, usize),
-) {
+fn emit(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
     let corners = piece.corners(cx.normal);
-    let mut shaded = ShadedTriangle::piece(
-        &corners,
-        || piece.midpoint,
+    let Some(layers) = &cx.layers else {
+        let mut shaded = ShadedTriangle::piece(
+            &corners,
+            || piece.midpoint,
+            choice.surface(),
+            cx.depth,
+            cx.lighting,
+            cx.window,
+        );
+        if let Ok(s) = &mut shaded {
+            draw(s, None, choice, total);
+        }
+        return;
+    };
+    let quadric = choice == Choice::Quadric;
+    let first = layers.relit(piece, cx.normal, 0, quadric);
+    let second = layers
+        .drawn
+        .then(|| layers.relit(piece, cx.normal, 1, quadric));
+    let over = second.map(|(vertex, midpoint)| OverNodes {
+        vertex,
+        midpoints: move || midpoint,
+        lighting: layers.lighting[1],
+    });
+    let shaded = ShadedTriangle::piece_with_over(
+        (
+            &Corners {
+                vertex: first.0,
+                ..corners
+            },
+            cx.depth,
+        ),
+        || first.1,
         choice.surface(),
-        cx.depth,
-        cx.lighting,
+        layers.lighting[0],
         cx.window,
+        over,
     );
-    if let Ok(s) = &mut shaded {
-        draw(s, choice, total);
+    if let Ok((mut s, o)) = shaded {
+        draw(&mut s, o, choice, total);
     }
 }

@@ -38,7 +38,7 @@ pub use colour::ColourMap;
 pub use phase::{Phase, PhaseClock};
 
 pub use crate::adaptive::AdaptiveCounts;
-use crate::adaptive::{self, Choice};
+use crate::adaptive::{self, AdaptiveOver, Choice};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
@@ -218,9 +218,6 @@ pub enum RenderError<E> {
     /// Frames drawn onto one strip, or the layers of one frame, differ in
     /// size.
     MixedSizes,
-    /// An [`OverLayer`] in adaptive shading, which chooses each layer's
-    /// surfaces on its own: draw each layer as a frame of its own.
-    AdaptiveOver,
     /// The display refused a write.
     Display(E),
 }
@@ -466,10 +463,11 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
 
     /// Draws `over` in the same pass, over this frame: lights the nodes
     /// its triangles need and counts, in [`RenderStats::dark`], those it
-    /// would draw as 0 at every pixel (they get no surface).
+    /// would draw as 0 at every pixel (they get no surface). Adaptive
+    /// shading then decides once for both layers, on the lighting of
+    /// their materials together ([`AdaptiveOver`]).
     ///
     /// # Errors
-    /// [`RenderError::AdaptiveOver`] in adaptive shading;
     /// [`RenderError::MixedSizes`] when the layer's mesh or target differs
     /// in size; [`RenderError::StorageTooSmall`] when its surfaces are
     /// fewer than the active list's slots. Its strips then need
@@ -481,9 +479,6 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     where
         O: ColourMap<Colour = M::Colour>,
     {
-        if !matches!(self.style.mode.rule(), SurfaceRule::Fixed(_)) {
-            return Err(RenderError::AdaptiveOver);
-        }
         let (frame, layer) = (&*self.frame, &*over.frame);
         if layer.mesh().triangles().len() != frame.mesh().triangles().len()
             || (layer.width(), layer.height()) != (frame.width(), frame.height())
@@ -495,6 +490,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
         }
         self.clock.enter(Phase::Lighting);
         over.frame.begin_render();
+        let skip_dark = over.palette.keeps_below_at_zero();
         let midpoints = needs_midpoints(self.style.mode);
         for &head in self.heads.iter() {
             let mut t = head;
@@ -503,7 +499,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
                 if midpoints {
                     over.frame.light_midpoints(usize::from(t));
                 }
-                if is_dark(over.frame, usize::from(t), self.style.mode) {
+                if skip_dark && is_dark(over.frame, usize::from(t), self.style.mode) {
                     self.stats.dark += 1;
                 }
                 t = self.bins[usize::from(t)];
@@ -690,6 +686,9 @@ where
             Some(o) => (Some(&mut *o.frame), Some((&mut *o.surfaces, o.palette))),
             None => (None, None),
         };
+        let skip_dark = over_rest
+            .as_ref()
+            .is_some_and(|(_, p)| p.keeps_below_at_zero());
         let over_lighting = over_frame.as_ref().map(|f| *f.lighting());
         let mut place = |shaded: &mut ShadedTriangle,
                          over: Option<OverSurface>,
@@ -740,7 +739,9 @@ where
         let shaded = match (over_frame, style.mode.rule()) {
             (Some(layer), SurfaceRule::Fixed(surface)) => {
                 let t = usize::from(t);
-                let layer_nodes = layer.triangle(t).filter(|_| !is_dark(layer, t, style.mode));
+                let layer_nodes = layer
+                    .triangle(t)
+                    .filter(|_| !(skip_dark && is_dark(layer, t, style.mode)));
                 let layer_lighting = *layer.lighting();
                 let over_nodes = layer_nodes.map(|n| OverNodes {
                     vertex: n.vertex,
@@ -756,6 +757,35 @@ where
                     over_nodes,
                 )
                 .map(|(mut shaded, over)| place(&mut shaded, over, None, 1))
+            }
+            (Some(layer), SurfaceRule::Adaptive { budget }) => {
+                let t = usize::from(t);
+                // A dark layer is decided with, not drawn: the other
+                // keeps its bits.
+                let drawn = !(skip_dark && is_dark(layer, t, style.mode));
+                let layer_lighting = *layer.lighting();
+                let both = lighting
+                    .material()
+                    .with_specular_of(layer_lighting.material());
+                let whole = lighting.with_material(both);
+                let over = layer.triangle(t).map(|n| AdaptiveOver {
+                    vertex: n.vertex,
+                    midpoints: move || layer.lit_midpoints(t, &n),
+                    lighting: &layer_lighting,
+                    whole: &whole,
+                    drawn,
+                });
+                adaptive::shade_triangle(
+                    &nodes,
+                    || frame.lit_midpoints(t, &nodes),
+                    &lighting,
+                    budget,
+                    window,
+                    plans.as_deref_mut().and_then(|p| p.get_mut(t)),
+                    &mut adaptive,
+                    over,
+                    &mut |shaded, over, choice, total| place(shaded, over, Some(choice), total),
+                )
             }
             _ => shade_triangle(
                 &nodes,
@@ -884,7 +914,8 @@ pub fn shade_triangle(
             window,
             kept,
             counts,
-            &mut |shaded, choice, total| draw(shaded, Some(choice), total),
+            None::<AdaptiveOver<'_, fn() -> [Intensity; 3]>>,
+            &mut |shaded, _, choice, total| draw(shaded, Some(choice), total),
         ),
     }
 }
