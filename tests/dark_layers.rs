@@ -52,7 +52,9 @@ fn same_bits_fewer_triangles(path: &str, size: (u32, u32)) {
             scene_file::render_mapped(&file, &camera, mode, all, bg, 8).unwrap();
         assert_eq!(slow_stats.dark, 0, "{name}");
         assert!(fast_stats.dark > 0, "{path} {name}: nothing skipped");
-        assert!(fast_stats.setups < slow_stats.setups, "{name}");
+        // The specular layer is drawn in the same pass: the same
+        // setups, fewer pixels shaded.
+        assert!(fast_stats.pixels < slow_stats.pixels, "{name}");
         let differ = fast.iter().zip(&slow).filter(|(a, b)| a != b).count();
         assert_eq!(differ, 0, "{path} {name}: {differ} pixels differ");
         // The highlights are there: the skip did not blank the layers.

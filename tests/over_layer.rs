@@ -1,7 +1,7 @@
 //! A layer drawn over a frame in the same pass (`FrameRenderer::with_over`,
-//! the specular layer of white highlights): the bits of two frames drawn
-//! one after the other, for every strip height and active list, and its
-//! refusals.
+//! the specular layer of white highlights): in fixed surfaces the bits of
+//! two frames drawn one after the other, in adaptive shading its own
+//! bits, for every strip height and active list; and its refusals.
 
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
@@ -10,7 +10,7 @@ use quadshade::display::hash::HashTarget;
 use quadshade::display::highlight::highlight;
 use quadshade::display::palette;
 use quadshade::parts::*;
-use quadshade_harness::render::{layered_hash, HostStorage, RenderBuffers};
+use quadshade_harness::render::{layered_hash, HostStorage, Layering, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
 
 const SIZE: u32 = 96;
@@ -94,7 +94,7 @@ fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32,
 }
 
 #[test]
-fn one_pass_gives_the_bits_of_two_frames_at_every_strip_height_and_active_list() {
+fn one_pass_keeps_its_bits_at_every_strip_height_and_active_list() {
     for name in ["icosphere-2", "torus-32x16"] {
         let scene = built_in(name).unwrap();
         let camera = scene.camera(SIZE, SIZE);
@@ -102,13 +102,22 @@ fn one_pass_gives_the_bits_of_two_frames_at_every_strip_height_and_active_list()
             ShadingMode::Gouraud,
             ShadingMode::Phong,
             ShadingMode::Quadric(SpanMethod::ForwardDifference),
+            ShadingMode::ADAPTIVE,
         ] {
-            let two_frames = layered_hash(&scene, &camera, mode, 16);
+            let two_frames = layered_hash(&scene, &camera, mode, 16, Layering::TwoFrames);
+            let reference = match mode {
+                // One decision for both layers: other bits than two
+                // frames deciding each layer, the same at every strip.
+                ShadingMode::Adaptive { .. } => {
+                    layered_hash(&scene, &camera, mode, 16, Layering::OnePass)
+                }
+                _ => two_frames,
+            };
             let mut setups = None;
             for (rows, active) in [(1, 0), (2, 1), (7, 3), (16, 8), (SIZE, 512)] {
                 let (hash, stats) = one_pass(&scene, mode, rows, active);
                 assert_eq!(
-                    hash, two_frames,
+                    hash, reference,
                     "{name} {mode:?} rows {rows} active {active}"
                 );
                 // With room for every triangle, each is set up once.
@@ -181,11 +190,7 @@ fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
         };
         render.with_over::<_, ()>(over).err()
     };
-    // Adaptive shading chooses each layer's surfaces on its own.
-    assert_eq!(
-        attempt(ShadingMode::ADAPTIVE, 8),
-        Some(RenderError::AdaptiveOver)
-    );
+    assert_eq!(attempt(ShadingMode::ADAPTIVE, 8), None);
     // A surface slot for every active slot.
     assert_eq!(
         attempt(ShadingMode::Gouraud, 7),

@@ -259,7 +259,7 @@ fn objects_of_one_scene_share_one_depth_test() {
 #[test]
 fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
     use quadshade::display::hash::HashTarget;
-    use quadshade_harness::render::layered_hash;
+    use quadshade_harness::render::{layered_hash, Layering};
     let scene = built_in("icosphere-2").unwrap();
     let mut ball = object::<162, 320, 480, 2>(&scene).unwrap();
     let camera = scene.camera(SIZE, SIZE);
@@ -275,7 +275,7 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
             .unwrap();
         assert_eq!(
             target.hash,
-            layered_hash(&scene, &camera, mode, 16),
+            layered_hash(&scene, &camera, mode, 16, Layering::OnePass),
             "{mode:?}"
         );
         // One layer of storage: the highlights tinted, another picture.
@@ -288,8 +288,8 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
         // One pass sets every triangle up once, as one layer does.
         if mode != ShadingMode::ADAPTIVE {
             assert_eq!(both.setups, single.setups, "{mode:?}");
-            assert!(both.dark > 0, "{mode:?}: {both:?}");
         }
+        assert!(both.dark > 0, "{mode:?}: {both:?}");
     }
     // Two layers need two frames of renderer storage.
     let mut small = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 1>::new(Rgb565::BLACK));

@@ -214,7 +214,10 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     let scene = scenes::built_in(&f.scene)?;
     let camera = scene.camera(f.size.0, f.size.1);
     if f.layers == 2 {
-        return Ok(crate::render::layered_hash(&scene, &camera, mode, f.rows));
+        let layering = crate::render::Layering::OnePass;
+        return Ok(crate::render::layered_hash(
+            &scene, &camera, mode, f.rows, layering,
+        ));
     }
     let mut storage = HostStorage::for_scene(&scene);
     let mut frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;

@@ -171,80 +171,111 @@ pub fn render_frame<M: ColourMap>(
     (out, stats)
 }
 
+/// How the two layers of white highlights are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layering {
+    /// In one pass, the specular layer over the diffuse one
+    /// ([`quadshade::render::OverLayer`]), as the firmware draws them.
+    OnePass,
+    /// As two frames, one after the other: the reference the one pass
+    /// keeps the bits of in fixed surfaces.
+    TwoFrames,
+}
+
 /// The hash of `scene` drawn with white highlights in two layers
-/// ([`quadshade::display::highlight`]): the diffuse layer, then the
-/// specular one over it, strip by strip, into Rgb565, as the firmware
-/// draws it.
+/// ([`quadshade::display::highlight`]), strip by strip, into Rgb565, as
+/// `layering` says.
 ///
 /// # Panics
 /// Never for a built-in scene (its storage is sized from it).
 #[must_use]
-pub fn layered_hash(scene: &Scene, camera: &Camera, mode: ShadingMode, rows: u32) -> u32 {
+pub fn layered_hash(
+    scene: &Scene,
+    camera: &Camera,
+    mode: ShadingMode,
+    rows: u32,
+    layering: Layering,
+) -> u32 {
     use embedded_graphics::pixelcolor::Rgb565;
     use embedded_graphics::prelude::*;
     use embedded_graphics::primitives::Rectangle;
     use quadshade::display::hash::HashTarget;
     use quadshade::display::highlight::{Layer, LayerMap};
     let mesh = scene.mesh.core().expect("a built-in mesh is valid");
-    let layers: Vec<(Layer, Material)> = Layer::of(scene.material()).collect();
-    let mut storage: Vec<HostStorage> = layers
-        .iter()
-        .map(|_| HostStorage::for_scene(scene))
-        .collect();
-    let mut frames: Vec<Frame<'_, '_>> = layers
-        .iter()
-        .zip(&mut storage)
-        .map(|((_, m), st)| {
-            Frame::prepare(
-                mesh,
-                camera,
-                scene.light,
-                scene.model,
-                *m,
-                FrameStorage {
-                    vertices: &mut st.vertices,
-                    edges: Some(EdgeCache {
-                        map: &scene.mesh.edge_map,
-                        midpoints: &mut st.midpoints,
-                    }),
-                },
-            )
-            .expect("a built-in scene prepares")
-        })
-        .collect();
-    let maps: Vec<LayerMap<Rgb565>> = layers
-        .iter()
-        .map(|(l, _)| LayerMap::of(*l, scene.colour, Rgb565::BLACK))
-        .collect();
-    let mut buffers: Vec<RenderBuffers> = frames.iter().map(RenderBuffers::for_frame).collect();
-    let mut renderers: Vec<_> = frames
-        .iter_mut()
-        .zip(&maps)
-        .zip(&mut buffers)
-        .map(|((f, m), b)| {
-            let style = Style {
-                mode,
-                cull: Cull::Back,
-                palette: m,
-            };
-            FrameRenderer::new::<()>(f, style, b.storage(), ()).expect("storage fits")
-        })
-        .collect();
+    let material = scene.material();
+    let layers: Vec<(Layer, Material)> = Layer::of(material).collect();
+    assert_eq!(layers.len(), 2, "a shiny coloured material");
+    let (mut a, mut b) = (HostStorage::for_scene(scene), HostStorage::for_scene(scene));
+    fn storage<'a>(scene: &'a Scene, s: &'a mut HostStorage) -> FrameStorage<'a, 'a> {
+        FrameStorage {
+            vertices: &mut s.vertices,
+            edges: Some(EdgeCache {
+                map: &scene.mesh.edge_map,
+                midpoints: &mut s.midpoints,
+            }),
+        }
+    }
+    let mut diffuse = Frame::prepare(
+        mesh,
+        camera,
+        scene.light,
+        scene.model,
+        layers[0].1,
+        storage(scene, &mut a),
+    )
+    .expect("a built-in scene prepares");
+    let mut specular =
+        Frame::layer_of(&diffuse, layers[1].1, storage(scene, &mut b)).expect("room for the layer");
+    let (colours, white) = (
+        LayerMap::of(Layer::Diffuse, scene.colour, Rgb565::BLACK),
+        LayerMap::of(Layer::Specular, scene.colour, Rgb565::BLACK),
+    );
     let (w, h) = (camera.width(), camera.height());
     let n = (w * rows.max(1)) as usize;
     let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let mut row = vec![Intensity::ZERO; w as usize];
+    let (mut row, mut over_row) = (
+        vec![Intensity::ZERO; w as usize],
+        vec![Intensity::ZERO; w as usize],
+    );
     let strip = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
-        over_row: &mut [],
+        over_row: &mut over_row,
     };
     let mut target = HashTarget::new(w, h);
-    render_frames_onto(&mut renderers, strip, Rgb565::BLACK, |s, px| {
+    let mut sink = |s: quadshade::render::Strip, px: &[Rgb565]| {
         let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(w, s.rows));
         target.fill_contiguous(&area, px.iter().copied())
-    })
-    .expect("infallible target");
+    };
+    let style = |palette| Style {
+        mode,
+        cull: Cull::Back,
+        palette,
+    };
+    let (mut buffers_d, mut buffers_s) = (
+        RenderBuffers::for_frame(&diffuse),
+        RenderBuffers::for_frame(&specular),
+    );
+    let first = FrameRenderer::new::<()>(&mut diffuse, style(&colours), buffers_d.storage(), ())
+        .expect("storage fits");
+    let mut surfaces = vec![OverSlot::EMPTY; HOST_ACTIVE];
+    let mut renderers = match layering {
+        Layering::OnePass => {
+            let over = OverLayer {
+                frame: &mut specular,
+                palette: &white,
+                surfaces: &mut surfaces,
+            };
+            vec![first.with_over::<_, ()>(over).expect("storage fits")]
+        }
+        Layering::TwoFrames => {
+            let second =
+                FrameRenderer::new::<()>(&mut specular, style(&white), buffers_s.storage(), ())
+                    .expect("storage fits");
+            vec![first, second]
+        }
+    };
+    render_frames_onto(&mut renderers, strip, Rgb565::BLACK, &mut sink).expect("infallible target");
     target.hash
 }

@@ -580,6 +580,38 @@ pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
     plans
 }
 
+/// For each of `plans`, whether the next is drawn over it in the same
+/// pass ([`quadshade::render::OverLayer`]): a replacing layer and the
+/// specular layer after it, of the same object, lit alike.
+#[must_use]
+pub fn drawn_over(plans: &[FramePlan]) -> Vec<bool> {
+    (0..plans.len())
+        .map(|i| {
+            plans.get(i + 1).is_some_and(|next| {
+                let first = &plans[i];
+                next.of.layer == Layer::Specular
+                    && next.of.object == first.of.object
+                    && next.lit == first.lit
+                    && matches!(first.colouring, Colouring::Palette { .. })
+            })
+        })
+        .collect()
+}
+
+/// The plan each of [`with_renderers`]'s renderers draws first: one
+/// renderer per plan, but one for a plan and the one drawn over it.
+#[must_use]
+pub fn renderer_plans(plans: &[FramePlan]) -> Vec<usize> {
+    let over = drawn_over(plans);
+    let mut firsts = Vec::new();
+    let mut i = 0;
+    while i < plans.len() {
+        firsts.push(i);
+        i += if over[i] { 2 } else { 1 };
+    }
+    firsts
+}
+
 /// Projects every frame of `scene` ([`frames_of`]) for `camera` with one
 /// shared depth range, sets up a frame renderer per frame in `mode` with
 /// the map `map_of` gives it, and hands them to `draw`.
@@ -638,17 +670,39 @@ pub fn with_renderers<M: ColourMap, R>(
             RenderBuffers::new(mesh.triangles.len(), camera.height(), HOST_ACTIVE)
         })
         .collect();
+    let over_next = drawn_over(&list);
+    let mut surfaces: Vec<Vec<OverSlot>> = over_next
+        .iter()
+        .map(|&o| vec![OverSlot::EMPTY; if o { HOST_ACTIVE } else { 0 }])
+        .collect();
     let mut renderers = Vec::new();
-    for ((frame, map), b) in frames.iter_mut().zip(&maps).zip(&mut buffers) {
+    let mut layers = frames
+        .iter_mut()
+        .zip(&maps)
+        .zip(&mut buffers)
+        .zip(over_next.iter().zip(&mut surfaces));
+    while let Some((((frame, map), b), (&over, slots))) = layers.next() {
         let style = Style {
             mode,
             cull: Cull::Back,
             palette: map,
         };
-        renderers.push(
-            FrameRenderer::new::<Infallible>(frame, style, b.storage(), ())
-                .map_err(|e| format!("{e:?}"))?,
-        );
+        let mut r = FrameRenderer::new::<Infallible>(frame, style, b.storage(), ())
+            .map_err(|e| format!("{e:?}"))?;
+        if over {
+            let Some((((next, next_map), _), _)) = layers.next() else {
+                break;
+            };
+            let layer = OverLayer {
+                frame: next,
+                palette: next_map,
+                surfaces: slots,
+            };
+            r = r
+                .with_over::<_, Infallible>(layer)
+                .map_err(|e| format!("{e:?}"))?;
+        }
+        renderers.push(r);
     }
     Ok(draw(&mut renderers))
 }
@@ -670,14 +724,17 @@ pub fn render_mapped<M: ColourMap>(
     let w = camera.width();
     let n = (w * rows.max(1)) as usize;
     let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
-    let mut row = vec![Intensity::ZERO; w as usize];
+    let (mut row, mut over_row) = (
+        vec![Intensity::ZERO; w as usize],
+        vec![Intensity::ZERO; w as usize],
+    );
     let mut out = Vec::with_capacity((w * camera.height()) as usize);
     let stats = with_renderers(scene, camera, mode, map_of, |renderers| {
         let strip = StripBuffers {
             colour: &mut colour,
             depth: &mut depth_keys,
             row: &mut row,
-            over_row: &mut [],
+            over_row: &mut over_row,
         };
         render_frames_onto(renderers, strip, background, |_, px| {
             out.extend_from_slice(px);

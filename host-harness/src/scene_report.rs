@@ -147,11 +147,12 @@ pub fn run(
             map: f.colouring.map(Rgb888::BLACK),
             object: f.of.object as u32,
         };
+        let firsts = scene_file::renderer_plans(&plans);
         let refs = scene_file::with_renderers(&file, &camera, mode, probe_of, |r| {
             let mut seen = vec![false; file.objects.len()];
             let frames: Vec<_> = r
                 .iter()
-                .zip(&plans)
+                .zip(firsts.iter().map(|&i| &plans[i]))
                 .filter(|(_, p)| !std::mem::replace(&mut seen[p.of.object], true))
                 .map(|(r, _)| r.frame())
                 .collect();
