@@ -228,13 +228,10 @@ fn main() {
     let _ = writeln!(
         src,
         "pub const LAYERED: bool = {};\npub const LAYER_VERTICES: usize = {};\npub const LAYER_EDGES: usize = {};\n\
-         pub const LAYER_TRIANGLES: usize = {};\npub const LAYER_HEIGHT: usize = {};\n\
          pub const LAYER_WIDTH: usize = {};\npub const LAYER_ACTIVE: usize = {};",
         b.layered,
         layer(max_v),
         layer(max_e),
-        layer(max_t),
-        layer(max_h as usize),
         layer(max_w as usize),
         layer(max_active)
     );
