@@ -5,6 +5,8 @@
 pub mod dither;
 #[cfg(feature = "embedded-graphics")]
 pub mod embedded_graphics;
+#[cfg(feature = "embedded-graphics")]
+pub mod fine;
 #[cfg(feature = "hash-target")]
 pub mod hash;
 #[cfg(feature = "embedded-graphics")]

@@ -34,6 +34,23 @@ pub trait ColourMap {
         false
     }
 
+    /// The stored value of a pixel of two layers drawn in one pass
+    /// ([`crate::render::OverLayer`]): this map's layer, at intensity `i`,
+    /// over `below`'s at `i_below`. By default [`ColourMap::over`] of
+    /// `below`'s colour; a map may combine the two intensities before it
+    /// rounds.
+    fn combine<B: ColourMap<Colour = Self::Colour>>(
+        &self,
+        below: &B,
+        i_below: Intensity,
+        i: Intensity,
+        triangle: u32,
+        x: u32,
+        y: u32,
+    ) -> Self::Colour {
+        self.over(below.colour(i_below, triangle, x, y), i, triangle, x, y)
+    }
+
     /// The stored value of a pixel that held `below`; replaces it unless
     /// the map says otherwise.
     fn over(

@@ -45,8 +45,8 @@ pub(super) fn write_span<M: ColourMap>(
 
 /// Writes the pixels of one span that are nearer than what the strip
 /// holds, as [`write_span`] does, with a second layer drawn over each:
-/// `over_palette`'s [`ColourMap::over`] of `intensity.1[j]` on
-/// `palette`'s colour of `intensity.0[j]`.
+/// `over_palette`'s [`ColourMap::combine`] of `intensity.1[j]` over
+/// `palette`'s `intensity.0[j]`.
 #[inline]
 pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
     (triangle, x0, y): (u16, u32, u32),
@@ -63,7 +63,7 @@ pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
         let key = key(z, id);
         if key < *d {
             *d = key;
-            *c = over_palette.over(palette.colour(*i.0, id, x, y), *i.1, id, x, y);
+            *c = over_palette.combine(palette, *i.0, *i.1, id, x, y);
         }
         z = z.wrapping_add(depth_step);
     }
