@@ -172,12 +172,13 @@ fn the_scene_report_measures_every_channel_against_f64() {
     ] {
         assert!(out.join(f).exists(), "{f}");
     }
-    // A red material: drawn in two layers, the red diffuse light and the
-    // white highlight over it, each rounded once.
+    // A red material: drawn in two layers in one pass, the red diffuse
+    // light and the white highlight over it, added before they round
+    // (the fine tables: a quarter of an LSB each, one rounding).
     let (dir, red) = two_object_file("red.json", "[0.9, 0.1, 0.1]");
     let out = dir.join("red");
     let r = scene_report::run(&red, (120, 90), &modes, &out).unwrap();
-    assert!(max_err(&r, "phong") <= 2.0, "{r:?}");
+    assert!(max_err(&r, "phong") <= 0.5 + 0.25 + 0.01, "{r:?}");
     // Green comes from the highlight alone: 0.1 of the diffuse light is
     // at most 26.
     let img = image::open(out.join("phong.png")).unwrap().to_rgba8();
@@ -206,6 +207,18 @@ fn adaptive_stays_within_its_budget_on_the_turned_torus() {
     )
     .unwrap();
     assert!(max_err(&r, "adaptive") <= 1.0, "{r:?}");
+}
+
+/// The built-in scene of two shiny coloured objects under two grey
+/// lights: adaptive shading and per-pixel Phong within 1 LSB per channel.
+#[test]
+fn the_built_in_scene_is_within_one_lsb_per_channel() {
+    use quadshade_harness::scene_report;
+    let dir = std::env::temp_dir().join(format!("quadshade-builtin-{}", std::process::id()));
+    let modes = [ShadingMode::ADAPTIVE, ShadingMode::Phong];
+    let r = scene_report::run("builtin:two-objects", (160, 120), &modes, &dir).unwrap();
+    assert!(max_err(&r, "adaptive") <= 1.0, "{r:?}");
+    assert!(max_err(&r, "phong") <= 0.5 + 0.25 + 0.01, "{r:?}");
 }
 
 #[test]

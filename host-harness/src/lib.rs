@@ -7,6 +7,7 @@
 pub mod animate;
 pub mod baseline;
 pub mod charts;
+pub mod fine_maps;
 pub mod firmware_check;
 pub mod framebuffer;
 pub mod images;

@@ -746,7 +746,8 @@ pub fn render_mapped<M: ColourMap>(
 }
 
 /// Renders `scene` on `background`: each material's colour times its
-/// diffuse light, and white highlights over it.
+/// diffuse light, and white highlights over it, rounded once
+/// ([`crate::fine_maps`]).
 ///
 /// # Errors
 /// What the core refuses.
@@ -757,8 +758,8 @@ pub fn render(
     background: Rgb888,
     rows: u32,
 ) -> Result<(Vec<Rgb888>, RenderStats), String> {
-    let map_of = |f: &FramePlan| f.colouring.map(background);
-    render_mapped(scene, camera, mode, map_of, background, rows)
+    let fine = crate::fine_maps::FineMaps::of(scene, &frames_of(scene), background);
+    render_mapped(scene, camera, mode, |f| fine.map(f), background, rows)
 }
 
 /// Renders `scene` as an RGBA image: alpha 0 where no object covers a

@@ -8,13 +8,13 @@
 //! object in two layers, the tinted diffuse light and the white highlight
 //! over it ([`quadshade::display::highlight`]).
 
+use crate::fine_maps::{FineMaps, SceneMap};
 use crate::images;
 use crate::metrics::{screen_direction, screen_triangles};
 use crate::reference::{self, Lighting, Model, ScreenTri};
 use crate::scene_file::{self, FileScene, FramePlan};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::camera::Camera;
-use quadshade::display::highlight::LayerMap;
 use quadshade::light::ReflectionModel;
 use quadshade::mode::ShadingMode;
 use quadshade::parts::{ColourMap, Intensity};
@@ -25,15 +25,15 @@ use std::time::Instant;
 /// The probe of one frame: what the display map shows, with the
 /// triangle and object the first layer drew.
 #[derive(Debug, Clone)]
-struct ObjectProbe {
-    map: LayerMap<Rgb888>,
+struct ObjectProbe<'t> {
+    map: SceneMap<'t, Rgb888>,
     object: u32,
 }
 
 /// A probed pixel: its colour, triangle, object.
 type Probed = Option<(Rgb888, u32, u32)>;
 
-impl ColourMap for ObjectProbe {
+impl ColourMap for ObjectProbe<'_> {
     type Colour = Probed;
     fn colour(&self, i: Intensity, triangle: u32, x: u32, y: u32) -> Probed {
         Some((self.map.colour(i, triangle, x, y), triangle, self.object))
@@ -46,6 +46,23 @@ impl ColourMap for ObjectProbe {
     }
     fn over(&self, below: Probed, i: Intensity, triangle: u32, x: u32, y: u32) -> Probed {
         below.map(|(c, t, o)| (self.map.over(c, i, triangle, x, y), t, o))
+    }
+    fn combine<B: ColourMap<Colour = Probed>>(
+        &self,
+        below: &B,
+        i_below: Intensity,
+        i: Intensity,
+        triangle: u32,
+        x: u32,
+        y: u32,
+    ) -> Probed {
+        let under = below.colour(i_below, triangle, x, y);
+        match &self.map {
+            SceneMap::Highlight(h) => {
+                under.map(|(_, t, o)| (h.combine(h, i_below, i, triangle, x, y), t, o))
+            }
+            _ => self.over(under, i, triangle, x, y),
+        }
     }
 }
 
@@ -143,8 +160,9 @@ pub fn run(
         // The references from the frames the render uses (each object's
         // first frame: all its frames project alike).
         let plans = scene_file::frames_of(&file);
+        let fine = FineMaps::of(&file, &plans, Rgb888::BLACK);
         let probe_of = |f: &FramePlan| ObjectProbe {
-            map: f.colouring.map(Rgb888::BLACK),
+            map: fine.map(f),
             object: f.of.object as u32,
         };
         let firsts = scene_file::renderer_plans(&plans);
