@@ -22,15 +22,10 @@ type Panel =
     Framebuffer<Rgb565, RawU16, LittleEndian, 240, 240, { buffer_size::<Rgb565>(240, 240) }>;
 
 fn main() -> Result<(), Error> {
-    let material = Material::builder()
-        .colour([255, 170, 60])
-        .specular(0.3)
-        .shininess(40.0)
-        .build()?;
-    let mut octahedron = Object::<6, 8, 12>::new(&POSITIONS, &POSITIONS, &TRIANGLES, material)?;
+    let orange = Material::builder().colour([255, 170, 60]).build()?;
+    let mut octahedron = Object::<6, 8, 12>::new(&POSITIONS, &POSITIONS, &TRIANGLES, orange)?;
     let camera = Camera::builder()
         .eye([1.2, 1.5, 3.0])
-        .fov_y_deg(52.0)
         .viewport(240, 240)
         .build()?;
     let light = Light::directional([0.5, 0.6, 1.0]);
@@ -40,13 +35,8 @@ fn main() -> Result<(), Error> {
     let stats = renderer.draw(&mut panel, &camera, &light, &mut octahedron)?;
     let lit = panel.data().chunks(2).filter(|p| p != &[0, 0]).count();
     println!(
-        "{lit} pixels lit; {} shaded, {} setups, {} again",
-        stats.pixels, stats.setups, stats.resetups
-    );
-    println!(
-        "renderer {} B, octahedron {} B",
-        Renderer::<Rgb565, 240, 240, 16, 32>::BYTES,
-        Object::<6, 8, 12>::BYTES
+        "{lit} pixels lit, {} shaded, {} setups",
+        stats.pixels, stats.setups
     );
     Ok(())
 }

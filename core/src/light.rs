@@ -338,33 +338,42 @@ impl Lighting {
     /// gets the ambient term only.
     #[must_use]
     pub fn intensity(&self, n: Vec3q) -> Intensity {
-        let shininess = self.material.shininess;
-        let mut i = i64::from(self.ambient);
-        for t in self.terms() {
-            let nl = n.dot(t.light);
-            if nl <= 0 {
-                continue;
-            }
-            i += mul_full(t.kd, nl) >> VEC_FRAC;
-            // Without a specular term (a diffuse layer) the highlight adds 0.
-            if t.ks == 0 {
-                continue;
-            }
-            let c = match self.model {
-                ReflectionModel::Blinn => n.dot(t.half),
-                ReflectionModel::Phong => {
-                    // N.L <= 1 and |N_z| <= 1: 2 N.L fits `i32`.
-                    let two_nl_nz = mul_full(2 * nl, n.0[2]) >> VEC_FRAC;
-                    (two_nl_nz - i64::from(t.light.0[2])) as i32
-                }
-            };
-            if c > 0 || shininess == 0 {
-                i += mul_full(t.ks, power(c, shininess)) >> VEC_FRAC;
-            }
+        // The first light unrolled: one light pays no loop.
+        let mut i = i64::from(self.ambient) + self.term_at(&self.terms[0], n);
+        for t in &self.terms[1..usize::from(self.count)] {
+            i += self.term_at(t, n);
         }
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
         let shift = VEC_FRAC - FRAC_BITS;
         Intensity::from_bits(((i * 255 + (1 << (shift - 1))) >> shift) as i32)
+    }
+
+    /// Light `t`'s diffuse and specular terms at the unit normal `n`,
+    /// Q4.28.
+    #[inline(always)]
+    fn term_at(&self, t: &LightTerm, n: Vec3q) -> i64 {
+        let nl = n.dot(t.light);
+        if nl <= 0 {
+            return 0;
+        }
+        let mut i = mul_full(t.kd, nl) >> VEC_FRAC;
+        // Without a specular term (a diffuse layer) the highlight adds 0.
+        if t.ks == 0 {
+            return i;
+        }
+        let shininess = self.material.shininess;
+        let c = match self.model {
+            ReflectionModel::Blinn => n.dot(t.half),
+            ReflectionModel::Phong => {
+                // N.L <= 1 and |N_z| <= 1: 2 N.L fits `i32`.
+                let two_nl_nz = mul_full(2 * nl, n.0[2]) >> VEC_FRAC;
+                (two_nl_nz - i64::from(t.light.0[2])) as i32
+            }
+        };
+        if c > 0 || shininess == 0 {
+            i += mul_full(t.ks, power(c, shininess)) >> VEC_FRAC;
+        }
+        i
     }
 
     /// Whether formula (1) is 0 at every normal between `normals`: at

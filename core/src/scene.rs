@@ -125,6 +125,38 @@ pub struct Frame<'m, 's> {
     height: u32,
 }
 
+/// A frame's edge midpoints, lit on demand while its lighting is
+/// borrowed ([`Frame::split_lighting`]).
+#[derive(Debug)]
+pub struct MidpointLight<'a> {
+    lighting: &'a Lighting,
+    edges: Option<(&'a [[u32; 3]], &'a mut [Intensity])>,
+}
+
+impl MidpointLight<'_> {
+    /// The three midpoint intensities of triangle `t` (edges 01, 12, 20),
+    /// each lit once per render: those of the cache lit now if they are
+    /// not yet (without a cache, lit now).
+    pub fn lit(&mut self, t: usize, nodes: &TriangleNodes) -> [Intensity; 3] {
+        let lighting = self.lighting;
+        let light =
+            |k: usize| lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]);
+        let Some((map, mid)) = &mut self.edges else {
+            return [0, 1, 2].map(light);
+        };
+        let Some(edges) = map.get(t) else {
+            return [Intensity::ZERO; 3];
+        };
+        [0, 1, 2].map(|k| {
+            let slot = &mut mid[edges[k] as usize];
+            if *slot == UNLIT {
+                *slot = light(k);
+            }
+            *slot
+        })
+    }
+}
+
 /// How the camera sees one object: the camera, where the object stands,
 /// and the depth range its keys share with the other objects of the
 /// frame (`None`: its own).
@@ -418,21 +450,16 @@ impl<'m, 's> Frame<'m, 's> {
     /// each lit once per render: those of the cache lit now if they are
     /// not yet (without a cache, lit now).
     pub fn lit_midpoints(&mut self, t: usize, nodes: &TriangleNodes) -> [Intensity; 3] {
-        let lighting = self.lighting;
-        let Some((map, mid)) = &mut self.edges else {
-            return [0, 1, 2]
-                .map(|k| lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]));
-        };
-        let Some(edges) = map.get(t) else {
-            return [Intensity::ZERO; 3];
-        };
-        [0, 1, 2].map(|k| {
-            let slot = &mut mid[edges[k] as usize];
-            if *slot == UNLIT {
-                *slot = lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]);
-            }
-            *slot
-        })
+        self.split_lighting().1.lit(t, nodes)
+    }
+
+    /// The frame's lighting, and its midpoints to light as
+    /// [`Frame::lit_midpoints`] does, both at once: a setup reads the one
+    /// while it lights the other, without a copy of the lighting.
+    pub fn split_lighting(&mut self) -> (&Lighting, MidpointLight<'_>) {
+        let edges = self.edges.as_mut().map(|(map, mid)| (&**map, &mut **mid));
+        let lighting = &self.lighting;
+        (lighting, MidpointLight { lighting, edges })
     }
 
     /// The three midpoint intensities of triangle `t` (edges 01, 12, 20):

@@ -257,6 +257,9 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
     stats: RenderStats,
     clock: K,
     over: Option<OverLayer<'f, 'm, 's, 'p, 'r, O>>,
+    /// Both layers' lighting together, for adaptive shading's decisions
+    /// (with an over layer).
+    whole: Option<Lighting>,
 }
 
 /// Renders several frames (the objects of one scene, prepared with one
@@ -458,6 +461,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: None,
+            whole: None,
         })
     }
 
@@ -517,7 +521,10 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: _,
+            whole: _,
         } = self;
+        let (first, second) = (frame.lighting(), over.frame.lighting());
+        let whole = first.with_material(first.material().with_specular_of(second.material()));
         Ok(FrameRenderer {
             frame,
             style,
@@ -530,6 +537,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: Some(over),
+            whole: Some(whole),
         })
     }
 }
@@ -662,19 +670,32 @@ where
             stats,
             clock,
             over,
+            whole,
             ..
         } = self;
         let Some(nodes) = frame.triangle(usize::from(t)) else {
             stats.rejected += 1;
             return;
         };
-        // A copy: the midpoints below light into the frame.
-        let lighting = *frame.lighting();
+        let height = frame.height();
         let window = Window {
-            size: (frame.width(), frame.height()),
+            size: (frame.width(), height),
             cull: style.cull,
             rows: (rows.0, i32::MAX),
         };
+        // The over layer's node and darkness, before its midpoints borrow
+        // it.
+        let skip_dark = over
+            .as_ref()
+            .is_some_and(|o| o.palette.keeps_below_at_zero());
+        let layer_nodes = over.as_ref().and_then(|o| {
+            let n = o.frame.triangle(usize::from(t))?;
+            Some((
+                n,
+                !(skip_dark && is_dark(o.frame, usize::from(t), style.mode)),
+            ))
+        });
+        let (lighting, mut mids) = frame.split_lighting();
         let free = active.len() - *active_len;
         // Whether this triangle's surfaces go to the active list: all of
         // them or none, decided at the first (which knows how many).
@@ -682,14 +703,14 @@ where
         let mut again = 0;
         let mut adaptive = stats.adaptive;
         let mut drawn = RenderStats::default();
-        let (over_frame, mut over_rest) = match over {
-            Some(o) => (Some(&mut *o.frame), Some((&mut *o.surfaces, o.palette))),
+        let (over_split, mut over_rest) = match over {
+            Some(o) => (
+                Some(o.frame.split_lighting()),
+                Some((&mut *o.surfaces, o.palette)),
+            ),
             None => (None, None),
         };
-        let skip_dark = over_rest
-            .as_ref()
-            .is_some_and(|(_, p)| p.keeps_below_at_zero());
-        let over_lighting = over_frame.as_ref().map(|f| *f.lighting());
+        let over_lighting = over_split.as_ref().map(|(l, _)| *l);
         let mut place = |shaded: &mut ShadedTriangle,
                          over: Option<OverSurface>,
                          choice: Option<Choice>,
@@ -713,7 +734,7 @@ where
                 *active_len += 1;
                 return;
             }
-            let layer = match (&over, &over_rest, &over_lighting) {
+            let layer = match (&over, &over_rest, over_lighting) {
                 (Some(surface), Some((_, palette)), Some(lighting)) => Some(Over {
                     surface,
                     lighting,
@@ -725,7 +746,7 @@ where
             draw_rows(
                 shaded,
                 t,
-                (&lighting, style.palette),
+                (lighting, style.palette),
                 layer,
                 rows,
                 buf,
@@ -736,65 +757,61 @@ where
                 again += 1;
             }
         };
-        let shaded = match (over_frame, style.mode.rule()) {
-            (Some(layer), SurfaceRule::Fixed(surface)) => {
-                let t = usize::from(t);
-                let layer_nodes = layer
-                    .triangle(t)
-                    .filter(|_| !(skip_dark && is_dark(layer, t, style.mode)));
-                let layer_lighting = *layer.lighting();
-                let over_nodes = layer_nodes.map(|n| OverNodes {
-                    vertex: n.vertex,
-                    midpoints: move || layer.lit_midpoints(t, &n),
-                    lighting: &layer_lighting,
-                });
+        let t_index = usize::from(t);
+        let shaded = match (over_split, layer_nodes, style.mode.rule()) {
+            (Some((layer_lighting, mut layer_mids)), layer_nodes, SurfaceRule::Fixed(surface)) => {
+                let over_nodes = layer_nodes
+                    .filter(|(_, drawn)| *drawn)
+                    .map(|(n, _)| OverNodes {
+                        vertex: n.vertex,
+                        midpoints: move || layer_mids.lit(t_index, &n),
+                        lighting: layer_lighting,
+                    });
                 ShadedTriangle::with_over(
                     &nodes,
-                    || frame.lit_midpoints(t, &nodes),
-                    &lighting,
+                    || mids.lit(t_index, &nodes),
+                    lighting,
                     surface,
                     window,
                     over_nodes,
                 )
                 .map(|(mut shaded, over)| place(&mut shaded, over, None, 1))
             }
-            (Some(layer), SurfaceRule::Adaptive { budget }) => {
-                let t = usize::from(t);
+            (
+                Some((layer_lighting, mut layer_mids)),
+                layer_nodes,
+                SurfaceRule::Adaptive { budget },
+            ) => {
+                let whole = whole.as_ref().unwrap_or(lighting);
                 // A dark layer is decided with, not drawn: the other
                 // keeps its bits.
-                let drawn = !(skip_dark && is_dark(layer, t, style.mode));
-                let layer_lighting = *layer.lighting();
-                let both = lighting
-                    .material()
-                    .with_specular_of(layer_lighting.material());
-                let whole = lighting.with_material(both);
-                let over = layer.triangle(t).map(|n| AdaptiveOver {
+                let over = layer_nodes.map(|(n, drawn)| AdaptiveOver {
                     vertex: n.vertex,
-                    midpoints: move || layer.lit_midpoints(t, &n),
-                    lighting: &layer_lighting,
-                    whole: &whole,
+                    midpoints: move || layer_mids.lit(t_index, &n),
+                    lighting: layer_lighting,
+                    whole,
                     drawn,
                 });
                 adaptive::shade_triangle(
                     &nodes,
-                    || frame.lit_midpoints(t, &nodes),
-                    &lighting,
+                    || mids.lit(t_index, &nodes),
+                    lighting,
                     budget,
                     window,
-                    plans.as_deref_mut().and_then(|p| p.get_mut(t)),
+                    plans.as_deref_mut().and_then(|p| p.get_mut(t_index)),
                     &mut adaptive,
                     over,
                     &mut |shaded, over, choice, total| place(shaded, over, Some(choice), total),
                 )
             }
-            _ => shade_triangle(
+            (None, _, _) => shade_triangle(
                 &nodes,
-                || frame.lit_midpoints(usize::from(t), &nodes),
-                &lighting,
+                || mids.lit(t_index, &nodes),
+                lighting,
                 style.mode,
                 window,
                 (
-                    plans.as_deref_mut().and_then(|p| p.get_mut(usize::from(t))),
+                    plans.as_deref_mut().and_then(|p| p.get_mut(t_index)),
                     &mut adaptive,
                 ),
                 &mut |shaded, choice, total| place(shaded, None, choice, total),
@@ -808,7 +825,7 @@ where
         }
         // No room: the rest from a new setup.
         let next = rows.1 + 1;
-        if again > 0 && (next as u32) < frame.height() {
+        if again > 0 && (next as u32) < height {
             stats.resetups += again;
             bins[usize::from(t)] = heads[next as usize];
             heads[next as usize] = t;
