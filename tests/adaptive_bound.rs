@@ -125,74 +125,58 @@ fn material(s: &mut Stream) -> Material {
     Material::new(ka as f32, kd as f32, ks as f32, n as f32, [255; 3]).unwrap()
 }
 
-#[test]
-fn the_bound_holds_against_dense_sampling() {
-    let mut s = Stream(0x2545_f491_4f6c_dd1d);
+/// Checks the bound on `cases` random pieces lit as `lighting` makes them
+/// (from the stream), and that it is given (and under 1/2 LSB) often
+/// enough: at least `min` times (and `min / 5`).
+fn check_cases(
+    seed: u64,
+    cases: usize,
+    min: usize,
+    lighting: impl Fn(&mut Stream, usize, Material) -> Lighting,
+) {
+    let mut s = Stream(seed);
     let (mut checked, mut proven_quadric) = (0, 0);
-    for case in 0..4000 {
+    for case in 0..cases {
         let unit = corners(&mut s, case);
-        let light = s.direction();
-        let material = material(&mut s);
-        let lighting = Lighting::new(q(light), ReflectionModel::Blinn, material).unwrap();
+        let m = material(&mut s);
+        let lighting = lighting(&mut s, case, m);
         let Some((e_g, e_q, b)) = sampled_errors(&unit, &lighting) else {
             continue;
         };
         // f64's own rounding: far below a raw step.
-        assert!(
-            e_g <= b.gouraud as f64 + 1e-6,
-            "case {case}: plane {e_g} > {} ({unit:?})",
-            b.gouraud
-        );
-        assert!(
-            e_q <= b.quadric as f64 + 1e-6,
-            "case {case}: quadric {e_q} > {} ({unit:?})",
-            b.quadric
-        );
+        let (g, q) = (b.gouraud as f64 + 1e-6, b.quadric as f64 + 1e-6);
+        assert!(e_g <= g, "case {case}: plane {e_g} > {g} ({unit:?})");
+        assert!(e_q <= q, "case {case}: quadric {e_q} > {q} ({unit:?})");
         checked += 1;
         // 0.5 LSB: the bound decides something.
         proven_quadric += usize::from(b.quadric < 1 << 15);
     }
     assert!(
-        checked > 1500 && proven_quadric > 300,
+        checked > min && proven_quadric > min / 5,
         "{checked} bounded, {proven_quadric} under 0.5 LSB"
     );
+}
+
+#[test]
+fn the_bound_holds_against_dense_sampling() {
+    check_cases(0x2545_f491_4f6c_dd1d, 4000, 1500, |s, _, m| {
+        Lighting::new(q(s.direction()), ReflectionModel::Blinn, m).unwrap()
+    });
 }
 
 /// Two and three lights at random levels: the bound summed over the
 /// lights holds too.
 #[test]
 fn the_bound_of_several_lights_holds_against_dense_sampling() {
-    let mut s = Stream(0x9e37_79b9_7f4a_7c15);
-    let (mut checked, mut proven_quadric) = (0, 0);
-    for case in 0..3000 {
-        let unit = corners(&mut s, case);
-        let material = material(&mut s);
+    check_cases(0x9e37_79b9_7f4a_7c15, 3000, 800, |s, case, m| {
         let level = |s: &mut Stream| (s.unit() * f64::from(VEC_ONE)) as i32;
-        let mut lighting = Lighting::new(q(s.direction()), ReflectionModel::Blinn, material)
+        let mut lighting = Lighting::new(q(s.direction()), ReflectionModel::Blinn, m)
             .unwrap()
-            .with_level(level(&mut s));
+            .with_level(level(s));
         for _ in 0..1 + case % 2 {
-            let (d, l) = (s.direction(), level(&mut s));
+            let (d, l) = (s.direction(), level(s));
             lighting = lighting.with_light(q(d), l).unwrap();
         }
-        let Some((e_g, e_q, b)) = sampled_errors(&unit, &lighting) else {
-            continue;
-        };
-        assert!(
-            e_g <= b.gouraud as f64 + 1e-6,
-            "case {case}: plane {e_g} > {}",
-            b.gouraud
-        );
-        assert!(
-            e_q <= b.quadric as f64 + 1e-6,
-            "case {case}: quadric {e_q} > {}",
-            b.quadric
-        );
-        checked += 1;
-        proven_quadric += usize::from(b.quadric < 1 << 15);
-    }
-    assert!(
-        checked > 800 && proven_quadric > 100,
-        "{checked} bounded, {proven_quadric} under 0.5 LSB"
-    );
+        lighting
+    });
 }

@@ -7,8 +7,8 @@ use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
 use quadshade::display::hash::HashTarget;
-use quadshade::display::highlight::highlight;
-use quadshade::display::palette;
+use quadshade::display::highlight::{highlight, Highlight};
+use quadshade::display::{palette, Palette};
 use quadshade::parts::*;
 use quadshade_harness::render::{layered_hash, HostStorage, Layering, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
@@ -43,9 +43,21 @@ fn frames<'s>(
     (diffuse, specular)
 }
 
-/// The hash of `scene` drawn in one pass, `rows` rows per strip, with
-/// `active` slots, and what the render counted.
-fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32, RenderStats) {
+/// A one-pass render as the renderer hands it over, or its refusal.
+type OnePass<'a> = Result<
+    FrameRenderer<'a, 'a, 'a, 'a, 'a, Palette<Rgb565>, (), Highlight<Rgb565>>,
+    RenderError<()>,
+>;
+
+/// Sets a one-pass render of `scene` up in `mode` with `active` slots and
+/// `slots` surface slots, and hands it to `f` with strip buffers of `rows`
+/// rows (`over_row`: whether they hold the layer's row).
+fn with_one_pass<R>(
+    scene: &Scene,
+    mode: ShadingMode,
+    (active, slots, rows, over_row): (usize, usize, u32, bool),
+    f: impl for<'a> FnOnce(OnePass<'a>, StripBuffers<'a, Rgb565>) -> R,
+) -> R {
     let camera = scene.camera(SIZE, SIZE);
     let (mut a, mut b) = (HostStorage::for_scene(scene), HostStorage::for_scene(scene));
     let (mut diffuse, mut specular) = frames(scene, &camera, (&mut a, &mut b));
@@ -54,7 +66,7 @@ fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32,
         highlight(Rgb565::BLACK),
     );
     let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, active);
-    let mut surfaces = vec![OverSlot::EMPTY; active];
+    let mut surfaces = vec![OverSlot::EMPTY; slots];
     let style = Style {
         mode,
         cull: Cull::Back,
@@ -66,31 +78,42 @@ fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32,
         palette: &white,
         surfaces: &mut surfaces,
     };
-    let mut render = render.with_over::<_, ()>(over).unwrap();
     let n = (SIZE * rows) as usize;
     let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let (mut row, mut over_row) = (
-        vec![Intensity::ZERO; SIZE as usize],
-        vec![Intensity::ZERO; SIZE as usize],
-    );
+    let width = SIZE as usize;
+    let (mut row, mut layer_row) = (vec![Intensity::ZERO; width], vec![Intensity::ZERO; width]);
     let strip = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         row: &mut row,
-        over_row: &mut over_row,
+        over_row: if over_row { &mut layer_row } else { &mut [] },
     };
-    let mut target = HashTarget::new(SIZE, SIZE);
-    let stats = render_frames_onto(
-        core::slice::from_mut(&mut render),
-        strip,
-        Rgb565::BLACK,
-        |s, px| {
-            let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(SIZE, s.rows));
-            target.fill_contiguous(&area, px.iter().copied())
+    f(render.with_over::<_, ()>(over), strip)
+}
+
+/// The hash of `scene` drawn in one pass, `rows` rows per strip, with
+/// `active` slots, and what the render counted.
+fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32, RenderStats) {
+    with_one_pass(
+        scene,
+        mode,
+        (active, active, rows, true),
+        |render, strip| {
+            let mut render = render.unwrap();
+            let mut target = HashTarget::new(SIZE, SIZE);
+            let stats = render_frames_onto(
+                core::slice::from_mut(&mut render),
+                strip,
+                Rgb565::BLACK,
+                |s, px| {
+                    let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(SIZE, s.rows));
+                    target.fill_contiguous(&area, px.iter().copied())
+                },
+            )
+            .unwrap();
+            (target.hash, stats)
         },
     )
-    .unwrap();
-    (target.hash, stats)
 }
 
 #[test]
@@ -164,31 +187,8 @@ fn a_layer_of_a_frame_has_the_nodes_of_a_frame_projected_again() {
 #[test]
 fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
     let scene = built_in("icosphere-2").unwrap();
-    let camera = scene.camera(SIZE, SIZE);
-    let (colours, white) = (
-        palette(scene.colour, Rgb565::BLACK),
-        highlight(Rgb565::BLACK),
-    );
     let attempt = |mode: ShadingMode, slots: usize| {
-        let (mut a, mut b) = (
-            HostStorage::for_scene(&scene),
-            HostStorage::for_scene(&scene),
-        );
-        let (mut diffuse, mut specular) = frames(&scene, &camera, (&mut a, &mut b));
-        let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, 8);
-        let mut surfaces = vec![OverSlot::EMPTY; slots];
-        let style = Style {
-            mode,
-            cull: Cull::Back,
-            palette: &colours,
-        };
-        let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
-        let over = OverLayer {
-            frame: &mut specular,
-            palette: &white,
-            surfaces: &mut surfaces,
-        };
-        render.with_over::<_, ()>(over).err()
+        with_one_pass(&scene, mode, (8, slots, 4, true), |r, _| r.err())
     };
     assert_eq!(attempt(ShadingMode::ADAPTIVE, 8), None);
     // A surface slot for every active slot.
@@ -197,41 +197,20 @@ fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
         Some(RenderError::StorageTooSmall)
     );
     assert_eq!(attempt(ShadingMode::Gouraud, 8), None);
-
     // A strip without a row for the layer holds no row of it.
-    let (mut a, mut b) = (
-        HostStorage::for_scene(&scene),
-        HostStorage::for_scene(&scene),
-    );
-    let (mut diffuse, mut specular) = frames(&scene, &camera, (&mut a, &mut b));
-    let mut buffers = RenderBuffers::new(scene.mesh.triangles.len(), SIZE, 8);
-    let mut surfaces = vec![OverSlot::EMPTY; 8];
-    let style = Style {
-        mode: ShadingMode::Gouraud,
-        cull: Cull::Back,
-        palette: &colours,
-    };
-    let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
-    let over = OverLayer {
-        frame: &mut specular,
-        palette: &white,
-        surfaces: &mut surfaces,
-    };
-    let mut render = render.with_over::<_, ()>(over).unwrap();
-    let n = (SIZE * 4) as usize;
-    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let mut row = vec![Intensity::ZERO; SIZE as usize];
-    let strip = StripBuffers {
-        colour: &mut colour,
-        depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
-    };
-    let drawn = render_frames_onto(
-        core::slice::from_mut(&mut render),
-        strip,
-        Rgb565::BLACK,
-        |_, _| Ok::<(), ()>(()),
+    let drawn = with_one_pass(
+        &scene,
+        ShadingMode::Gouraud,
+        (8, 8, 4, false),
+        |r, strip| {
+            let mut render = r.unwrap();
+            render_frames_onto(
+                core::slice::from_mut(&mut render),
+                strip,
+                Rgb565::BLACK,
+                |_, _| Ok::<(), ()>(()),
+            )
+        },
     );
     assert_eq!(drawn, Err(RenderError::BuffersTooSmall));
 }

@@ -63,8 +63,8 @@ use crate::placement::Placement;
 use crate::projection::DepthRange;
 use crate::raster::Cull;
 use crate::render::{
-    ActiveSlot, FrameRenderer, OverLayer, OverSlot, RenderStats, RenderStorage, StripBuffers,
-    Style, DEPTH_CLEAR,
+    ActiveSlot, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats, RenderStorage,
+    StripBuffers, Style, DEPTH_CLEAR,
 };
 use crate::scene::{screen_lighting, ObjectView};
 use heapless::Vec;
@@ -165,7 +165,7 @@ where
     where
         D: DrawTarget<Color = C>,
     {
-        self.draw_objects(target, camera, lit, &mut [object], None)
+        self.draw_objects(target, camera, lit, &mut [object], None, ())
     }
 
     /// Draws one frame of several objects, each with its own mesh,
@@ -215,23 +215,47 @@ where
     where
         D: DrawTarget<Color = C>,
     {
+        self.draw_scene_clocked(target, camera, lit, objects, ())
+    }
+
+    /// Draws one frame of several objects as [`Renderer::draw_scene`]
+    /// does, telling `clock` each phase as it starts (every object's
+    /// frame holds a copy: a `&RefCell` of one clock, say).
+    ///
+    /// # Errors
+    /// As [`Renderer::draw_scene`].
+    pub fn draw_scene_clocked<D, K>(
+        &mut self,
+        target: &mut D,
+        camera: &Camera,
+        lit: &(impl Lit + ?Sized),
+        objects: &mut [&mut dyn SceneObject],
+        clock: K,
+    ) -> Result<RenderStats, Error<D::Error>>
+    where
+        D: DrawTarget<Color = C>,
+        K: PhaseClock + Clone,
+    {
         let depth = DepthRange::around(camera, objects.iter().map(|o| o.reach()));
-        self.draw_objects(target, camera, lit, objects, depth)
+        self.draw_objects(target, camera, lit, objects, depth, clock)
     }
 
     /// Draws `objects` with their depth keys over `depth` (each its own
     /// when `None`), every layer a frame of its own.
-    fn draw_objects<D>(
+    fn draw_objects<D, K>(
         &mut self,
         target: &mut D,
         camera: &Camera,
         lit: &(impl Lit + ?Sized),
         objects: &mut [&mut dyn SceneObject],
         depth: Option<DepthRange>,
+        mut clock: K,
     ) -> Result<RenderStats, Error<D::Error>>
     where
         D: DrawTarget<Color = C>,
+        K: PhaseClock + Clone,
     {
+        clock.enter(Phase::Projection);
         check_size::<D, W, H>(target, camera)?;
         let view = ObjectView {
             camera,
@@ -267,7 +291,7 @@ where
         let mut rest: &mut [ActiveSlot] = &mut self.active;
         let mut over_rest: &mut [OverSlot] = &mut self.over;
         let mut heads = self.heads.iter_mut();
-        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, LayerMap<C>, ()>, OBJECTS> =
+        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, LayerMap<C>, K>, OBJECTS> =
             Vec::new();
         let mut layers = prepared.iter_mut().zip(&maps).peekable();
         while let Some(((p, _), map)) = layers.next() {
@@ -279,7 +303,8 @@ where
                 active,
                 plans: Some(&mut *p.plans),
             };
-            let mut r = FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, ())?;
+            let mut r =
+                FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, clock.clone())?;
             if let Some(((o, _), over_map)) = layers.next_if(|((_, over), _)| *over) {
                 let (surfaces, more) = core::mem::take(&mut over_rest).split_at_mut(per);
                 over_rest = more;

@@ -815,16 +815,19 @@ mod file_scene {
             let mut target = HashTarget::new(scene.width, scene.height);
             let t1 = now();
             let objects: &mut [&mut dyn SceneObject] = &mut [a, b];
+            let clock = core::cell::RefCell::new(PhaseTicks::default());
             let stats = renderer
-                .draw_scene(&mut target, &camera, &light, objects)
+                .draw_scene_clocked(&mut target, &camera, &light, objects, &clock)
                 .expect("the scene fits its renderer");
+            let mut phases = clock.into_inner();
+            phases.stop();
             let t2 = now();
             let line = FrameLine {
                 hash: target.hash,
                 prepare: 0,
                 draw: t2 - t1,
                 stats,
-                phases: [0; 5],
+                phases: phases.ticks,
             };
             let data = SceneData {
                 name: scene.name,

@@ -160,14 +160,7 @@ impl Layers<'_> {
         k: usize,
         quadric: bool,
     ) -> ([Intensity; 3], [Intensity; 3]) {
-        let own = [
-            [12, 0, 0],
-            [0, 12, 0],
-            [0, 0, 12],
-            [6, 6, 0],
-            [0, 6, 6],
-            [6, 0, 6],
-        ];
+        let own = split::OWN;
         let one = 1u8 << p.level();
         let vertex = [0, 1, 2].map(|c| {
             let w = p.weight[c];

@@ -71,7 +71,7 @@ const ENDS: [[usize; 2]; 6] = [[0, 0], [1, 1], [2, 2], [0, 1], [1, 2], [2, 0]];
 
 /// The six nodes in the piece's own barycentric weights, in 1/12 (the
 /// unit of [`SAMPLES`]).
-const OWN: [[i64; 3]; 6] = [
+pub(crate) const OWN: [[i64; 3]; 6] = [
     [12, 0, 0],
     [0, 12, 0],
     [0, 0, 12],

@@ -265,7 +265,8 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
 /// Renders several frames (the objects of one scene, prepared with one
 /// shared depth range) strip by strip through one depth test: each strip
 /// is cleared to `background`, every frame draws its rows onto it, and
-/// `sink` gets the strip's `width * rows` pixels.
+/// `sink` gets the strip's `width * rows` pixels (clearing and the sink
+/// counted as [`Phase::Output`] on the first frame's clock).
 ///
 /// # Errors
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
@@ -301,11 +302,13 @@ where
     while y0 < height {
         let rows = strip_rows.min(height - y0);
         let n = (width * rows) as usize;
+        renderers[0].clock.enter(Phase::Output);
         buffers.colour[..n].fill(background);
         buffers.depth[..n].fill(DEPTH_CLEAR);
         for r in renderers.iter_mut() {
             r.next_strip_onto(&mut buffers);
         }
+        renderers[0].clock.enter(Phase::Output);
         sink(Strip { y0, rows }, &buffers.colour[..n]).map_err(RenderError::Display)?;
         y0 += rows;
     }

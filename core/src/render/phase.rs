@@ -56,3 +56,12 @@ impl<C: PhaseClock + ?Sized> PhaseClock for &mut C {
         (**self).enter(phase);
     }
 }
+
+/// A clock several frame renderers share (the objects of one scene):
+/// each holds the reference.
+impl<C: PhaseClock> PhaseClock for &core::cell::RefCell<C> {
+    #[inline(always)]
+    fn enter(&mut self, phase: Phase) {
+        self.borrow_mut().enter(phase);
+    }
+}
