@@ -164,8 +164,8 @@ fn the_bound_holds_against_dense_sampling() {
     });
 }
 
-/// Two and three lights at random levels: the bound summed over the
-/// lights holds too.
+/// Two to `MAX_LIGHTS` lights at random levels: the bound summed over
+/// the lights holds too.
 #[test]
 fn the_bound_of_several_lights_holds_against_dense_sampling() {
     check_cases(0x9e37_79b9_7f4a_7c15, 3000, 800, |s, case, m| {
@@ -173,7 +173,8 @@ fn the_bound_of_several_lights_holds_against_dense_sampling() {
         let mut lighting = Lighting::new(q(s.direction()), ReflectionModel::Blinn, m)
             .unwrap()
             .with_level(level(s));
-        for _ in 0..1 + case % 2 {
+        let max = quadshade::light::MAX_LIGHTS;
+        for _ in 0..1 + case % (max - 1) {
             let (d, l) = (s.direction(), level(s));
             lighting = lighting.with_light(q(d), l).unwrap();
         }

@@ -91,7 +91,7 @@ proptest! {
     #[test]
     fn several_lights_sum_within_their_bounds(
         n in prop::array::uniform3(-1.0f64..1.0),
-        lights in prop::collection::vec((prop::array::uniform3(-1.0f64..1.0), 0.0f32..=1.0), 1..=4),
+        lights in prop::collection::vec((prop::array::uniform3(-1.0f64..1.0), 0.0f32..=1.0), 1..=quadshade::light::MAX_LIGHTS),
         ambient in 0.0f32..=1.0,
         k in prop::array::uniform3(0.0f32..1.0),
         shininess in 0u16..=200,
@@ -139,7 +139,7 @@ proptest! {
 }
 
 #[test]
-fn a_fifth_light_is_refused_and_one_light_at_level_1_keeps_its_bits() {
+fn a_light_too_many_is_refused_and_one_light_at_level_1_keeps_its_bits() {
     let m = Material::new(0.1, 0.6, 0.3, 20.0, [255; 3]).unwrap();
     let towards = Vec3q([0, 0, VEC_ONE]);
     let one = Lighting::new(towards, ReflectionModel::Blinn, m).unwrap();
@@ -150,10 +150,14 @@ fn a_fifth_light_is_refused_and_one_light_at_level_1_keeps_its_bits() {
     }
     assert!(many.with_light(towards, VEC_ONE).is_none());
     assert!(one.with_light(Vec3q::ZERO, VEC_ONE).is_none());
-    // Three more lights at half level in the same direction: 2.5 times the
-    // diffuse and specular terms.
+    // MAX_LIGHTS - 1 more lights at half level in the same direction:
+    // (MAX_LIGHTS + 1) / 2 times the diffuse and specular terms.
     let n = towards;
     let (a, b) = (one.intensity(n).to_bits(), many.intensity(n).to_bits());
     let ambient = (0.1 * 255.0 * 65536.0) as i32;
-    assert!(((b - ambient) - (a - ambient) * 5 / 2).abs() < 8, "{a} {b}");
+    let times = quadshade::light::MAX_LIGHTS as i32 + 1;
+    assert!(
+        ((b - ambient) * 2 - (a - ambient) * times).abs() < 16,
+        "{a} {b}"
+    );
 }

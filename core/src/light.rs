@@ -178,7 +178,7 @@ pub fn power(c: i32, n: u16) -> i32 {
 pub const DARK_MARGIN: i32 = VEC_ONE >> 10;
 
 /// The most directional lights one [`Lighting`] sums.
-pub const MAX_LIGHTS: usize = 4;
+pub const MAX_LIGHTS: usize = 2;
 
 /// One light of a [`Lighting`]: its direction and half vector (unit,
 /// screen frame) and the material's diffuse and specular coefficients

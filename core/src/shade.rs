@@ -151,8 +151,46 @@ pub struct OverNodes<'l, F> {
     pub lighting: &'l Lighting,
 }
 
-/// Midpoint intensities lit on demand, as a function.
-type LitMidpoints = fn() -> [Intensity; 3];
+/// The second layer of a setup: none (`()`, which sets nothing up and
+/// costs no stack), or the nodes of one ([`OverNodes`]), perhaps none.
+pub trait SecondLayer {
+    /// What its setup gives.
+    type Surface;
+    /// Its surface over the corners' raster and fit frame.
+    fn set_up(
+        self,
+        corners: &Corners,
+        surface: Surface,
+        raster: (&Setup, Result<FitFrame, crate::quadric::FitError>),
+    ) -> Self::Surface;
+}
+
+/// No second layer.
+impl SecondLayer for () {
+    type Surface = ();
+    #[inline(always)]
+    fn set_up(
+        self,
+        _: &Corners,
+        _: Surface,
+        _: (&Setup, Result<FitFrame, crate::quadric::FitError>),
+    ) {
+    }
+}
+
+/// A second layer, where a triangle has one.
+impl<F: FnOnce() -> [Intensity; 3]> SecondLayer for Option<OverNodes<'_, F>> {
+    type Surface = Option<OverSurface>;
+    #[inline(always)]
+    fn set_up(
+        self,
+        corners: &Corners,
+        surface: Surface,
+        raster: (&Setup, Result<FitFrame, crate::quadric::FitError>),
+    ) -> Option<OverSurface> {
+        self.map(|o| over_surface(corners, o, surface, raster))
+    }
+}
 
 /// A second surface over a [`ShadedTriangle`]'s pixels: the same raster,
 /// fit frame and depth, another layer's intensities (the specular layer
@@ -293,6 +331,24 @@ fn build_fill(
     }
 }
 
+/// The surface of `over` on the corners' raster and fit frame. Out of
+/// line, so that a setup without a second layer does not hold its frame
+/// (the M0's 16 KiB count).
+#[inline(never)]
+fn over_surface<F: FnOnce() -> [Intensity; 3]>(
+    corners: &Corners,
+    over: OverNodes<'_, F>,
+    surface: Surface,
+    (raster, frame): (&Setup, Result<FitFrame, crate::quadric::FitError>),
+) -> OverSurface {
+    let c = Corners {
+        vertex: over.vertex,
+        ..*corners
+    };
+    let (fill, _) = build_fill(&c, over.midpoints, surface, (raster, frame), over.lighting);
+    OverSurface { fill }
+}
+
 impl ShadedTriangle {
     /// Sets up one whole triangle with `surface`, at its first row in
     /// `window`. `midpoints` is asked only by quadrics, so the others never
@@ -300,6 +356,7 @@ impl ShadedTriangle {
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
+    #[inline]
     pub fn new(
         nodes: &TriangleNodes,
         midpoints: impl FnOnce() -> [Intensity; 3],
@@ -307,8 +364,7 @@ impl ShadedTriangle {
         surface: Surface,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
-        let no_over: Option<OverNodes<'_, LitMidpoints>> = None;
-        ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, no_over)
+        ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, ())
             .map(|(shaded, _)| shaded)
     }
 
@@ -322,14 +378,14 @@ impl ShadedTriangle {
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
     #[cfg_attr(thumb_v6m, inline(never))]
-    pub fn with_over<F: FnOnce() -> [Intensity; 3]>(
+    pub fn with_over<S: SecondLayer>(
         nodes: &TriangleNodes,
         midpoints: impl FnOnce() -> [Intensity; 3],
         lighting: &Lighting,
         surface: Surface,
         window: Window,
-        over: Option<OverNodes<'_, F>>,
-    ) -> Result<(ShadedTriangle, Option<OverSurface>), Reject> {
+        over: S,
+    ) -> Result<(ShadedTriangle, S::Surface), Reject> {
         let corners = Corners::of(nodes);
         let (w, h) = window.size;
         let raster = Setup::of(
@@ -343,14 +399,7 @@ impl ShadedTriangle {
             Ok(f) => DepthPlane::of(nodes, f),
             Err(_) => DepthPlane::nearest(nodes, origin),
         };
-        let over = over.map(|o| {
-            let c = Corners {
-                vertex: o.vertex,
-                ..corners
-            };
-            let (fill, _) = build_fill(&c, o.midpoints, surface, (&raster, frame), o.lighting);
-            OverSurface { fill }
-        });
+        let over = over.set_up(&corners, surface, (&raster, frame));
         let (fill, fallback) = build_fill(&corners, midpoints, surface, (&raster, frame), lighting);
         let shaded = ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
@@ -369,6 +418,7 @@ impl ShadedTriangle {
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
+    #[inline]
     pub fn piece(
         corners: &Corners,
         midpoints: impl FnOnce() -> [Intensity; 3],
@@ -377,9 +427,8 @@ impl ShadedTriangle {
         lighting: &Lighting,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
-        let no_over: Option<OverNodes<'_, LitMidpoints>> = None;
         let piece = (corners, depth);
-        ShadedTriangle::piece_with_over(piece, midpoints, surface, lighting, window, no_over)
+        ShadedTriangle::piece_with_over(piece, midpoints, surface, lighting, window, ())
             .map(|(shaded, _)| shaded)
     }
 
@@ -393,14 +442,14 @@ impl ShadedTriangle {
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
     #[cfg_attr(thumb_v6m, inline(never))]
-    pub fn piece_with_over<F: FnOnce() -> [Intensity; 3]>(
+    pub fn piece_with_over<S: SecondLayer>(
         (corners, depth): (&Corners, DepthPlane),
         midpoints: impl FnOnce() -> [Intensity; 3],
         surface: Surface,
         lighting: &Lighting,
         window: Window,
-        over: Option<OverNodes<'_, F>>,
-    ) -> Result<(ShadedTriangle, Option<OverSurface>), Reject> {
+        over: S,
+    ) -> Result<(ShadedTriangle, S::Surface), Reject> {
         let (w, h) = window.size;
         let raster = Setup::of(
             &corners.position,
@@ -408,14 +457,7 @@ impl ShadedTriangle {
         );
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
-        let over = over.map(|o| {
-            let c = Corners {
-                vertex: o.vertex,
-                ..*corners
-            };
-            let (fill, _) = build_fill(&c, o.midpoints, surface, (&raster, frame), o.lighting);
-            OverSurface { fill }
-        });
+        let over = over.set_up(corners, surface, (&raster, frame));
         let (fill, fallback) = build_fill(corners, midpoints, surface, (&raster, frame), lighting);
         let shaded = ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
@@ -490,7 +532,9 @@ impl ShadedTriangle {
     /// by `over_lighting`) into `over_out`, its span path `None` when its
     /// span guard refuses the row. Two per-pixel Phong surfaces of the
     /// same normals share each pixel's normal: one normalisation, two
-    /// lightings.
+    /// lightings. Out of line on ARMv6-M, so that a row of one layer does
+    /// not hold its frame (the M0's 16 KiB count).
+    #[cfg_attr(thumb_v6m, inline(never))]
     pub fn shade_rows(
         &self,
         lighting: &Lighting,

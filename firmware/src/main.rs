@@ -709,11 +709,12 @@ struct FrameLine {
 /// the stack while a frame draws.
 #[inline(never)]
 fn print_frame(scene: &SceneData, mode: ShadingMode, layers: u32, f: &FrameLine) {
+    // Projection: the prepare, or (the renderer of a scene) its phase.
     let p = &f.phases;
     hprintln!(
         "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={}",
         scene.name, mode, layers, scene.width, scene.height, scene.rows, scene.active, f.hash, f.prepare, f.draw, f.stats.pixels,
-        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare, p[1], p[2], p[3], p[4]
+        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4]
     );
 }
 

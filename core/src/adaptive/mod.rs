@@ -196,7 +196,7 @@ struct Context<'a> {
     depth: DepthPlane,
     window: Window,
     /// Both layers, when a second is drawn in the same pass.
-    layers: Option<Layers<'a>>,
+    layers: Option<&'a Layers<'a>>,
 }
 
 /// What a piece is handed to: its surface (and its second layer's), its
@@ -298,58 +298,107 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
                 }),
                 _ => None,
             };
-            let shaded = ShadedTriangle::with_over(
-                nodes,
-                || mids.get(),
-                lighting,
-                c.surface(),
-                window,
-                over_nodes,
-            );
-            if let Ok((mut s, o)) = shaded {
-                draw(&mut s, o, c, total);
-            }
+            let whole = (nodes, lighting, window);
+            draw_whole(whole, || mids.get(), over_nodes, (c, total), draw);
         }
         Plan::Split(children) => {
             cx.depth = DepthPlane::of_triangle(nodes, origin);
             // The children's corners include the root's midpoints.
             root.midpoint = decision_mids();
-            if let (Some(vertex), Some(second), Some(m)) =
-                (over_vertex, over_lighting, &mut over_mids)
-            {
-                cx.layers = Some(Layers {
-                    drawn,
-                    lighting: [lighting, second],
-                    vertex: [nodes.vertex, vertex],
-                    midpoint: [mids.get(), m.get()],
-                });
-            }
             counts.splits[0] += 1;
-            let Some(kids) = root.split_corners() else {
-                return Ok(());
-            };
-            for (i, (mut kid, child)) in kids.into_iter().zip(children).enumerate() {
-                let (lo, hi) = kid.rows();
-                if hi < window.rows.0 || lo > window.rows.1 {
-                    continue;
+            let split = (&root, children, samples.as_ref());
+            match (over_vertex, over_lighting, &mut over_mids) {
+                (Some(vertex), Some(second), Some(m)) => {
+                    let first = (lighting, &nodes.vertex, &mut mids);
+                    let layers = (drawn, first, (second, &vertex, m));
+                    draw_children_layers(split, &cx, layers, counts, (total, draw));
                 }
-                match child {
-                    Child::Surface(c) => {
-                        if c == Choice::Quadric {
-                            kid.midpoint =
-                                root.child_midpoints(i, cx.normal, decide, samples.as_ref());
-                        }
-                        emit(&kid, c, &cx, total, draw);
-                    }
-                    Child::Split => {
-                        kid.midpoint = root.child_midpoints(i, cx.normal, decide, samples.as_ref());
-                        split_and_emit(&kid, &cx, counts, total, draw);
-                    }
-                }
+                _ => draw_children(split, &cx, counts, (total, draw)),
             }
         }
     }
     Ok(())
+}
+
+/// Draws the children of the split `root` as `children` plans them: a
+/// surface, or another split. Out of line, so that the decisions' frame
+/// does not hold the four children (the M0's 16 KiB count).
+#[inline(never)]
+fn draw_children(
+    (root, children, samples): (&Piece, [Child; 4], Option<&[Intensity; 13]>),
+    cx: &Context<'_>,
+    counts: &mut AdaptiveCounts,
+    (total, draw): (usize, &mut Draw<'_>),
+) {
+    let Some(kids) = root.split_corners() else {
+        return;
+    };
+    // By reference: an array's iterator would copy the four pieces.
+    for (i, (kid, &child)) in kids.iter().zip(&children).enumerate() {
+        let mut kid = *kid;
+        let (lo, hi) = kid.rows();
+        if hi < cx.window.rows.0 || lo > cx.window.rows.1 {
+            continue;
+        }
+        match child {
+            Child::Surface(c) => {
+                if c == Choice::Quadric {
+                    kid.midpoint = root.child_midpoints(i, cx.normal, cx.lighting, samples);
+                }
+                emit(&kid, c, cx, total, draw);
+            }
+            Child::Split => {
+                kid.midpoint = root.child_midpoints(i, cx.normal, cx.lighting, samples);
+                split_and_emit(&kid, cx, counts, total, draw);
+            }
+        }
+    }
+}
+
+/// [`draw_children`] with a surface for each of two layers: each layer's
+/// lighting, vertex intensities and whole-triangle midpoints. Out of
+/// line, so that a triangle of one layer does not hold the layers.
+#[inline(never)]
+#[allow(clippy::type_complexity)]
+fn draw_children_layers<F: FnOnce() -> [Intensity; 3], G: FnOnce() -> [Intensity; 3]>(
+    split: (&Piece, [Child; 4], Option<&[Intensity; 13]>),
+    cx: &Context<'_>,
+    (drawn, first, second): (
+        bool,
+        (&Lighting, &[Intensity; 3], &mut Midpoints<F>),
+        (&Lighting, &[Intensity; 3], &mut Midpoints<G>),
+    ),
+    counts: &mut AdaptiveCounts,
+    draw: (usize, &mut Draw<'_>),
+) {
+    let layers = Layers {
+        drawn,
+        lighting: [first.0, second.0],
+        vertex: [*first.1, *second.1],
+        midpoint: [first.2.get(), second.2.get()],
+    };
+    let cx = Context {
+        layers: Some(&layers),
+        ..*cx
+    };
+    draw_children(split, &cx, counts, draw);
+}
+
+/// Sets up the whole triangle `nodes` with choice `c` (and its other
+/// layer, `over`) and draws it. Out of line, so that the decisions'
+/// frame does not hold a [`ShadedTriangle`] (the M0's 16 KiB count).
+#[inline(never)]
+fn draw_whole<F: FnOnce() -> [Intensity; 3]>(
+    (nodes, lighting, window): (&TriangleNodes, &Lighting, Window),
+    midpoints: impl FnOnce() -> [Intensity; 3],
+    over: Option<OverNodes<'_, F>>,
+    (c, total): (Choice, usize),
+    draw: &mut Draw<'_>,
+) {
+    let shaded = ShadedTriangle::with_over(nodes, midpoints, lighting, c.surface(), window, over);
+    if let Ok((mut s, o)) = shaded {
+        draw(&mut s, o, c, total);
+    }
 }
 
 /// Decides the root and, when it splits, each child (their midpoints
@@ -412,7 +461,9 @@ fn split_and_emit(
         emit(piece, Choice::Phong, cx, total, draw);
         return;
     };
-    for (i, mut kid) in kids.into_iter().enumerate() {
+    // By reference: an array's iterator would copy the four pieces.
+    for (i, kid) in kids.iter().enumerate() {
+        let mut kid = *kid;
         let (lo, hi) = kid.rows();
         if hi < cx.window.rows.0 || lo > cx.window.rows.1 {
             continue;
@@ -438,26 +489,46 @@ fn split_and_emit(
 }
 
 /// Sets up one leaf and draws it, if it has pixels in the target (with a
-/// surface for each layer, when there are two). Out of line, so the
+/// surface for each layer, when there are two), out of line, so the
 /// walk's frame does not hold a [`ShadedTriangle`] (the M0's 16 KiB
 /// count).
-#[inline(never)]
+#[inline(always)]
 fn emit(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
+    match cx.layers {
+        Some(layers) => emit_layers(piece, choice, cx, layers, (total, draw)),
+        None => emit_one(piece, choice, cx, total, draw),
+    }
+}
+
+/// [`emit`] of one layer.
+#[inline(never)]
+fn emit_one(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
     let corners = piece.corners(cx.normal);
-    let Some(layers) = &cx.layers else {
-        let mut shaded = ShadedTriangle::piece(
-            &corners,
-            || piece.midpoint,
-            choice.surface(),
-            cx.depth,
-            cx.lighting,
-            cx.window,
-        );
-        if let Ok(s) = &mut shaded {
-            draw(s, None, choice, total);
-        }
-        return;
-    };
+    // Borrowed in place: a triangle is too big to move for free.
+    let shaded = &mut ShadedTriangle::piece_with_over(
+        (&corners, cx.depth),
+        || piece.midpoint,
+        choice.surface(),
+        cx.lighting,
+        cx.window,
+        (),
+    );
+    if let Ok((s, ())) = shaded {
+        draw(s, None, choice, total);
+    }
+}
+
+/// [`emit`] with a surface for each of `layers`. Out of line, so that a
+/// leaf of one layer does not hold this frame.
+#[inline(never)]
+fn emit_layers(
+    piece: &Piece,
+    choice: Choice,
+    cx: &Context<'_>,
+    layers: &Layers<'_>,
+    (total, draw): (usize, &mut Draw<'_>),
+) {
+    let corners = piece.corners(cx.normal);
     let quadric = choice == Choice::Quadric;
     let first = layers.relit(piece, cx.normal, 0, quadric);
     let second = layers

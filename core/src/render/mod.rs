@@ -44,7 +44,7 @@ use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::point::GridTriangle;
 use crate::raster::{self, Cull, Reject};
-use crate::scene::{Frame, TriangleNodes};
+use crate::scene::{Frame, MidpointLight, TriangleNodes};
 use crate::shade::{Fallback, OverNodes, OverSurface, ShadedTriangle, Window};
 use crate::span::SpanPath;
 
@@ -257,9 +257,6 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
     stats: RenderStats,
     clock: K,
     over: Option<OverLayer<'f, 'm, 's, 'p, 'r, O>>,
-    /// Both layers' lighting together, for adaptive shading's decisions
-    /// (with an over layer).
-    whole: Option<Lighting>,
 }
 
 /// Renders several frames (the objects of one scene, prepared with one
@@ -464,7 +461,6 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: None,
-            whole: None,
         })
     }
 
@@ -524,10 +520,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: _,
-            whole: _,
         } = self;
-        let (first, second) = (frame.lighting(), over.frame.lighting());
-        let whole = first.with_material(first.material().with_specular_of(second.material()));
         Ok(FrameRenderer {
             frame,
             style,
@@ -540,7 +533,6 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
             stats,
             clock,
             over: Some(over),
-            whole: Some(whole),
         })
     }
 }
@@ -673,7 +665,6 @@ where
             stats,
             clock,
             over,
-            whole,
             ..
         } = self;
         let Some(nodes) = frame.triangle(usize::from(t)) else {
@@ -686,18 +677,6 @@ where
             cull: style.cull,
             rows: (rows.0, i32::MAX),
         };
-        // The over layer's node and darkness, before its midpoints borrow
-        // it.
-        let skip_dark = over
-            .as_ref()
-            .is_some_and(|o| o.palette.keeps_below_at_zero());
-        let layer_nodes = over.as_ref().and_then(|o| {
-            let n = o.frame.triangle(usize::from(t))?;
-            Some((
-                n,
-                !(skip_dark && is_dark(o.frame, usize::from(t), style.mode)),
-            ))
-        });
         let (lighting, mut mids) = frame.split_lighting();
         let free = active.len() - *active_len;
         // Whether this triangle's surfaces go to the active list: all of
@@ -706,16 +685,15 @@ where
         let mut again = 0;
         let mut adaptive = stats.adaptive;
         let mut drawn = RenderStats::default();
-        let (over_split, mut over_rest) = match over {
-            Some(o) => (
-                Some(o.frame.split_lighting()),
-                Some((&mut *o.surfaces, o.palette)),
-            ),
+        let (over_frame, mut over_rest) = match over {
+            Some(o) => (Some(&mut *o.frame), Some((&mut *o.surfaces, o.palette))),
             None => (None, None),
         };
-        let over_lighting = over_split.as_ref().map(|(l, _)| *l);
+        let skip_dark = over_rest
+            .as_ref()
+            .is_some_and(|(_, p)| p.keeps_below_at_zero());
         let mut place = |shaded: &mut ShadedTriangle,
-                         over: Option<OverSurface>,
+                         over: Option<(&OverSurface, &Lighting)>,
                          choice: Option<Choice>,
                          total: usize| {
             drawn.setups += 1;
@@ -732,13 +710,13 @@ where
                     triangle: t,
                 });
                 if let Some((surfaces, _)) = &mut over_rest {
-                    surfaces[*active_len] = OverSlot(over);
+                    surfaces[*active_len] = OverSlot(over.map(|(s, _)| *s));
                 }
                 *active_len += 1;
                 return;
             }
-            let layer = match (&over, &over_rest, over_lighting) {
-                (Some(surface), Some((_, palette)), Some(lighting)) => Some(Over {
+            let layer = match (&over, &over_rest) {
+                (Some((surface, lighting)), Some((_, palette))) => Some(Over {
                     surface,
                     lighting,
                     palette: *palette,
@@ -761,63 +739,24 @@ where
             }
         };
         let t_index = usize::from(t);
-        let shaded = match (over_split, layer_nodes, style.mode.rule()) {
-            (Some((layer_lighting, mut layer_mids)), layer_nodes, SurfaceRule::Fixed(surface)) => {
-                let over_nodes = layer_nodes
-                    .filter(|(_, drawn)| *drawn)
-                    .map(|(n, _)| OverNodes {
-                        vertex: n.vertex,
-                        midpoints: move || layer_mids.lit(t_index, &n),
-                        lighting: layer_lighting,
-                    });
-                ShadedTriangle::with_over(
-                    &nodes,
-                    || mids.lit(t_index, &nodes),
-                    lighting,
-                    surface,
-                    window,
-                    over_nodes,
-                )
-                .map(|(mut shaded, over)| place(&mut shaded, over, None, 1))
-            }
-            (
-                Some((layer_lighting, mut layer_mids)),
-                layer_nodes,
-                SurfaceRule::Adaptive { budget },
-            ) => {
-                let whole = whole.as_ref().unwrap_or(lighting);
-                // A dark layer is decided with, not drawn: the other
-                // keeps its bits.
-                let over = layer_nodes.map(|(n, drawn)| AdaptiveOver {
-                    vertex: n.vertex,
-                    midpoints: move || layer_mids.lit(t_index, &n),
-                    lighting: layer_lighting,
-                    whole,
-                    drawn,
-                });
-                adaptive::shade_triangle(
-                    &nodes,
-                    || mids.lit(t_index, &nodes),
-                    lighting,
-                    budget,
-                    window,
-                    plans.as_deref_mut().and_then(|p| p.get_mut(t_index)),
-                    &mut adaptive,
-                    over,
-                    &mut |shaded, over, choice, total| place(shaded, over, Some(choice), total),
-                )
-            }
-            (None, _, _) => shade_triangle(
+        let plan = plans.as_deref_mut().and_then(|p| p.get_mut(t_index));
+        let shaded = match over_frame {
+            None => shade_triangle(
                 &nodes,
                 || mids.lit(t_index, &nodes),
                 lighting,
                 style.mode,
                 window,
-                (
-                    plans.as_deref_mut().and_then(|p| p.get_mut(t_index)),
-                    &mut adaptive,
-                ),
+                (plan, &mut adaptive),
                 &mut |shaded, choice, total| place(shaded, None, choice, total),
+            ),
+            Some(layer) => shade_with_over(
+                (&nodes, &mut mids, lighting),
+                (layer, t_index, skip_dark),
+                style.mode,
+                window,
+                (plan, &mut adaptive),
+                &mut place,
             ),
         };
         stats.adaptive = adaptive;
@@ -832,6 +771,105 @@ where
             stats.resetups += again;
             bins[usize::from(t)] = heads[next as usize];
             heads[next as usize] = t;
+        }
+    }
+}
+
+/// Sets up and draws one triangle in a fixed `surface`. Out of line on
+/// ARMv6-M, so that adaptive shading's deeper frames do not sit on its
+/// triangle (the M0's 16 KiB count).
+#[cfg_attr(thumb_v6m, inline(never))]
+fn shade_fixed(
+    (nodes, midpoints, lighting): (&TriangleNodes, impl FnOnce() -> [Intensity; 3], &Lighting),
+    surface: Surface,
+    window: Window,
+    draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>, usize),
+) -> Result<(), Reject> {
+    // Borrowed in place: a triangle is too big to move for free.
+    match &mut ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, ()) {
+        Ok((shaded, ())) => draw(shaded, None, 1),
+        Err(e) => return Err(*e),
+    }
+    Ok(())
+}
+
+/// What a setup hands each surface to: the surface, its over layer's
+/// surface and lighting, adaptive shading's choice, and how many surfaces
+/// the triangle has.
+type Place<'p> =
+    dyn FnMut(&mut ShadedTriangle, Option<(&OverSurface, &Lighting)>, Option<Choice>, usize) + 'p;
+
+/// Shades triangle `t` (its `nodes`, the frame's midpoints and lighting)
+/// with the over layer `layer` in the same pass, in `mode`: a dark layer
+/// (`skip_dark`) gets no surface. Out of line, so that a frame without
+/// an over layer does not hold its frame (the M0's 16 KiB count).
+#[cfg_attr(thumb_v6m, inline(never))]
+fn shade_with_over(
+    (nodes, mids, lighting): (&TriangleNodes, &mut MidpointLight<'_>, &Lighting),
+    (layer, t, skip_dark): (&mut Frame<'_, '_>, usize, bool),
+    mode: ShadingMode,
+    window: Window,
+    (plan, counts): (Option<&mut u16>, &mut AdaptiveCounts),
+    place: &mut Place<'_>,
+) -> Result<(), Reject> {
+    let layer_nodes = layer.triangle(t);
+    // A dark layer is decided with, not drawn: the other keeps its bits.
+    let drawn = !(skip_dark && is_dark(layer, t, mode));
+    let (layer_lighting, mut layer_mids) = layer.split_lighting();
+    match mode.rule() {
+        SurfaceRule::Fixed(surface) => {
+            let over_nodes = layer_nodes.filter(|_| drawn).map(|n| OverNodes {
+                vertex: n.vertex,
+                midpoints: move || layer_mids.lit(t, &n),
+                lighting: layer_lighting,
+            });
+            let (mut shaded, over) = ShadedTriangle::with_over(
+                nodes,
+                || mids.lit(t, nodes),
+                lighting,
+                surface,
+                window,
+                over_nodes,
+            )?;
+            place(
+                &mut shaded,
+                over.as_ref().map(|o| (o, layer_lighting)),
+                None,
+                1,
+            );
+            Ok(())
+        }
+        SurfaceRule::Adaptive { budget } => {
+            // Both layers' lighting together, for the decisions.
+            let both = lighting
+                .material()
+                .with_specular_of(layer_lighting.material());
+            let whole = lighting.with_material(both);
+            let over = layer_nodes.map(|n| AdaptiveOver {
+                vertex: n.vertex,
+                midpoints: move || layer_mids.lit(t, &n),
+                lighting: layer_lighting,
+                whole: &whole,
+                drawn,
+            });
+            adaptive::shade_triangle(
+                nodes,
+                || mids.lit(t, nodes),
+                lighting,
+                budget,
+                window,
+                plan,
+                counts,
+                over,
+                &mut |shaded, over, choice, total| {
+                    place(
+                        shaded,
+                        over.as_ref().map(|o| (o, layer_lighting)),
+                        Some(choice),
+                        total,
+                    );
+                },
+            )
         }
     }
 }
@@ -919,12 +957,7 @@ pub fn shade_triangle(
 ) -> Result<(), Reject> {
     match mode.rule() {
         SurfaceRule::Fixed(surface) => {
-            // Borrowed in place: a triangle is too big to move for free.
-            match &mut ShadedTriangle::new(nodes, midpoints, lighting, surface, window) {
-                Ok(shaded) => draw(shaded, None, 1),
-                Err(e) => return Err(*e),
-            }
-            Ok(())
+            shade_fixed((nodes, midpoints, lighting), surface, window, draw)
         }
         SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(
             nodes,
