@@ -532,9 +532,7 @@ impl ShadedTriangle {
     /// by `over_lighting`) into `over_out`, its span path `None` when its
     /// span guard refuses the row. Two per-pixel Phong surfaces of the
     /// same normals share each pixel's normal: one normalisation, two
-    /// lightings. Out of line on ARMv6-M, so that a row of one layer does
-    /// not hold its frame (the M0's 16 KiB count).
-    #[cfg_attr(thumb_v6m, inline(never))]
+    /// lightings.
     pub fn shade_rows(
         &self,
         lighting: &Lighting,

@@ -47,8 +47,7 @@ pub(super) fn write_span<M: ColourMap>(
 /// holds, as [`write_span`] does, with a second layer drawn over each:
 /// `over_palette`'s [`ColourMap::combine`] of `intensity.1[j]` over
 /// `palette`'s `intensity.0[j]`.
-#[cfg_attr(not(thumb_v6m), inline)]
-#[cfg_attr(thumb_v6m, inline(never))]
+#[inline]
 pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
     (triangle, x0, y): (u16, u32, u32),
     intensity: (&[Intensity], &[Intensity]),
