@@ -8,6 +8,8 @@ use quadshade::parts::{ColourMap, Intensity};
 use quadshade_harness::methods;
 use quadshade_harness::scene_file::{self, FramePlan};
 
+mod two_lights;
+
 /// A layer map that draws every triangle: the render before the skip.
 struct DrawsAll(LayerMap<Rgb888>);
 
@@ -75,22 +77,13 @@ fn white_highlights_skip_their_dark_triangles() {
 
 #[test]
 fn coloured_lights_skip_their_dark_triangles() {
-    let dir = std::env::temp_dir().join(format!("quadshade-dark-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("two-lights.json");
-    std::fs::write(
-        &path,
-        r#"{"camera": {"eye": [0, 0.6, 3.6]}, "ambient": [0.06, 0.06, 0.12],
-            "lights": [{"directional": [-0.5, 0.8, 1.0], "colour": [1, 1, 1]},
-                       {"directional": [0.9, -0.2, -0.4], "colour": [0.3, 0.4, 0.9]}],
-            "objects": [
-              {"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
-               "material": {"colour": [0.9, 0.2, 0.1], "kd": 0.6, "ks": 0.3, "shininess": 40}},
-              {"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
-               "material": {"colour": [0.2, 0.6, 0.9], "kd": 0.5, "ks": 0.4, "shininess": 30}}]}"#,
-    )
-    .unwrap();
-    same_bits_fewer_triangles(&path.to_string_lossy(), (160, 120));
+    // The second light faces away from much of both objects.
+    let (_, path) = two_lights::write(
+        "dark",
+        r#"{"directional": [-0.5, 0.8, 1.0], "colour": [1, 1, 1]},
+           {"directional": [0.9, -0.2, -0.4], "colour": [0.3, 0.4, 0.9]}"#,
+    );
+    same_bits_fewer_triangles(&path, (160, 120));
 }
 
 mod faint_nodes {

@@ -9,6 +9,8 @@ use quadshade_harness::scene_file::{self, SceneSpec};
 use quadshade_harness::scenes::built_in;
 use std::path::Path;
 
+mod two_lights;
+
 fn spec(json: &str) -> SceneSpec {
     scene_file::parse(json).unwrap()
 }
@@ -224,22 +226,11 @@ fn the_built_in_scene_is_within_one_lsb_per_channel() {
 #[test]
 fn coloured_lights_and_ambient_add_up_per_channel() {
     use quadshade_harness::scene_report;
-    let dir = std::env::temp_dir().join(format!("quadshade-scene-colour-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("colour.json");
-    std::fs::write(
-        &path,
-        r#"{"camera": {"eye": [0, 0.6, 3.6]}, "ambient": [0.06, 0.06, 0.12],
-            "lights": [{"directional": [-0.5, 0.8, 1.0], "colour": [1, 0.9, 0.8]},
-                       {"directional": [0.8, 0.2, 0.6], "colour": [0.3, 0.4, 0.9]}],
-            "objects": [
-              {"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
-               "material": {"colour": [0.9, 0.2, 0.1], "kd": 0.6, "ks": 0.3, "shininess": 40}},
-              {"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
-               "material": {"colour": [0.2, 0.6, 0.9], "kd": 0.5, "ks": 0.4, "shininess": 30}}]}"#,
-    )
-    .unwrap();
-    let path = path.to_string_lossy().to_string();
+    let (dir, path) = two_lights::write(
+        "scene-colour",
+        r#"{"directional": [-0.5, 0.8, 1.0], "colour": [1, 0.9, 0.8]},
+           {"directional": [0.8, 0.2, 0.6], "colour": [0.3, 0.4, 0.9]}"#,
+    );
     let file = scene_file::load(&path).unwrap();
     // Per object: the ambient and the first light's diffuse term, the
     // second light's diffuse term, and each light's highlight.
