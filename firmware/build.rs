@@ -119,6 +119,19 @@ fn f(x: f32) -> String {
     format!("f32::from_bits(0x{:08x})", x.to_bits())
 }
 
+/// The firmware's `CameraData` of camera `c`.
+fn camera_data(c: &quadshade_harness::scenes::CameraParams) -> String {
+    format!(
+        "CameraData {{ eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {} }}",
+        v3(c.eye),
+        v3(c.target),
+        v3(c.up),
+        f(c.fov_y),
+        f(c.near),
+        f(c.far)
+    )
+}
+
 fn v3(v: [f32; 3]) -> String {
     format!("[{}, {}, {}]", f(v[0]), f(v[1]), f(v[2]))
 }
@@ -180,8 +193,8 @@ fn main() {
         let _ = writeln!(
             list,
             "    SceneData {{ name: {:?}, width: {}, height: {}, rows: {}, active: {}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, \
-             triangles: &TRIANGLES_{k}, edge_map: &EDGE_MAP_{k}, edges: {}, centre: {}, half: {}, eye: {}, target: {}, \
-             up: {}, fov_y: {}, near: {}, far: {}, light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
+             triangles: &TRIANGLES_{k}, edge_map: &EDGE_MAP_{k}, edges: {}, centre: {}, half: {}, camera: {}, \
+             light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
             shot.scene,
             shot.size.0,
             shot.size.1,
@@ -190,12 +203,7 @@ fn main() {
             m.edges,
             v3(m.packing.centre),
             v3(m.packing.half),
-            v3(c.eye),
-            v3(c.target),
-            v3(c.up),
-            f(c.fov_y),
-            f(c.near),
-            f(c.far),
+            camera_data(&c),
             v3(s.light),
             f(ka),
             f(kd),
@@ -311,15 +319,10 @@ fn file_scene(src: &mut String, layered: bool) {
     let _ = writeln!(
         src,
         "pub const FILE_SCENE: FileSceneData = FileSceneData {{ name: {NAME:?}, width: {}, height: {}, \
-         eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {}, lights: &[{}], ambient: {}, blinn: {}, objects: [\n{objects}    ] }};",
+         camera: {}, lights: &[{}], ambient: {}, blinn: {}, objects: [\n{objects}    ] }};",
         SIZE.0,
         SIZE.1,
-        v3(c.eye),
-        v3(c.target),
-        v3(c.up),
-        f(c.fov_y),
-        f(c.near),
-        f(c.far),
+        camera_data(&c),
         lights.join(", "),
         f(file.ambient[0]),
         file.model == ReflectionModel::Blinn
