@@ -57,8 +57,14 @@ enum Fill {
     Phong([Plane; 3]),
 }
 
-/// A triangle's depth plane, local to its origin: pieces of a split
-/// triangle share their whole triangle's, so a split changes no depth bit.
+/// A triangle's depth plane, local to its origin.
+///
+/// Ownership invariant: every piece of a split uses its whole triangle's
+/// depth plane (and edges that tile the whole's), and a pixel's depth is
+/// the plane's value at that pixel whatever column its span starts at
+/// ([`DepthPlane::at`] does not clamp). So each pixel gets the same depth
+/// key, and the same owner, in every mode, at every strip height and
+/// with any active list.
 #[derive(Clone, Copy, Debug)]
 pub struct DepthPlane {
     plane: Plane,
@@ -104,11 +110,18 @@ impl DepthPlane {
     }
 
     /// Depth at pixel `(x, y)` of the triangle, Q15.15: exact in wrapping
-    /// `i32` (see [`Plane::value_wrapping`]), clamped to `0..`.
+    /// `i32` (see [`Plane::value_wrapping`]).
+    ///
+    /// Never clamped here: a span steps on from this value, so a clamp at
+    /// its first pixel would shift every later pixel by what it cut, and a
+    /// piece of a split (whose spans start inside its whole's) would get
+    /// other depths than the whole. Unclamped, every pixel's depth is the
+    /// plane's value there whatever column its span starts at, so each
+    /// pixel has the same depth key, and the same owner, in every mode;
+    /// the key clamps per pixel.
     fn at(&self, x: i32, y: i32) -> i32 {
         self.plane
             .value_wrapping(x - self.origin.0, y - self.origin.1)
-            .max(0)
     }
 }
 
@@ -623,6 +636,34 @@ fn phong_row(planes: &[Plane; 3], lighting: &Lighting, u0: i32, v: i32, out: &mu
         *slot = lighting.intensity(unit);
         for c in 0..3 {
             n[c] = n[c].saturating_add(step[c]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pixels_depth_does_not_depend_on_where_its_span_starts() {
+        // Depth 0 near the origin and a little below it on one side, as
+        // rounding leaves it at a triangle's nearest corner.
+        let depth = DepthPlane {
+            plane: Plane {
+                d: 65_011_712,
+                e: 65_011_712,
+                f: -3,
+            },
+            origin: (0, 0),
+        };
+        for y in -2..3 {
+            for start in -3..3 {
+                let mut z = depth.at(start, y);
+                for x in start..start + 8 {
+                    assert_eq!(z, depth.at(x, y), "span from {start} at ({x}, {y})");
+                    z = z.wrapping_add(depth.plane.d);
+                }
+            }
         }
     }
 }

@@ -70,7 +70,9 @@ pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
 }
 
 /// The depth key of triangle `id` at depth `z`: inside the triangle the
-/// depth stays in 0..2^30, 15 bits above the 16 of the triangle.
+/// depth stays in 0..2^30 but for the plane's rounding (a little below 0
+/// at the nearest corner), so it is clamped here, pixel by pixel, and put
+/// 15 bits above the 16 of the triangle.
 #[inline(always)]
 fn key(z: i32, id: u32) -> u32 {
     ((z >> 15).clamp(0, 0xfffe) as u32) << 16 | id
