@@ -1,19 +1,13 @@
-//! The OBJ reader takes any bytes: a mesh or a one-line error naming its
-//! line, never a panic; a mesh it accepts has every index in range.
+//! The obj reader takes any bytes: a result that holds what it claims, or
+//! a one-line error, never a panic
+//! ([`quadshade_harness::hostile_input::obj_bytes`]).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quadshade_harness::obj;
+use quadshade_harness::hostile_input;
 
 fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    match obj::parse(&text, "fuzz.obj") {
-        Ok(m) => {
-            for &(p, n) in m.triangles.iter().flatten() {
-                assert!(p < m.positions.len());
-                assert!(n.is_none_or(|n| n < m.normals.len()));
-            }
-        }
-        Err(e) => assert!(!e.to_string().contains('\n')),
+    if let Err(e) = hostile_input::obj_bytes(data) {
+        panic!("{e}");
     }
 });
