@@ -355,3 +355,22 @@ fn the_renderer_draws_the_scene_file_path_bits() {
         .join()
         .unwrap();
 }
+
+#[test]
+fn a_scene_of_no_objects_clears_the_target_to_the_background() {
+    use quadshade::object::SceneObject;
+    let camera = Camera::builder()
+        .eye([0.0, 0.0, 4.0])
+        .viewport(SIZE, SIZE)
+        .build()
+        .unwrap();
+    let light = Light::directional([0.3, 0.5, 1.0]);
+    let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLUE));
+    let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::RED);
+    let objects: &mut [&mut dyn SceneObject] = &mut [];
+    let stats = renderer
+        .draw_scene(&mut fb, &camera, &light, objects)
+        .unwrap();
+    assert_eq!(stats, RenderStats::default());
+    assert!(fb.pixels.iter().all(|&c| c == Rgb565::BLUE));
+}

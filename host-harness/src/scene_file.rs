@@ -205,6 +205,69 @@ fn grey(c: [f32; 3]) -> Option<f32> {
     (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
 }
 
+/// Largest scene file read, bytes: a scene names its meshes, it does not
+/// hold them.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// Most lights a scene file may have: each further one is a layer drawn.
+pub const MAX_FILE_LIGHTS: usize = 8;
+
+/// Most objects a scene file may have.
+pub const MAX_FILE_OBJECTS: usize = 64;
+
+/// Largest absolute value of a position, translation or scale: a scene
+/// beyond it is out of any camera's reach in `f32`.
+pub const MAX_COORDINATE: f32 = 1e6;
+
+/// `values` are finite and within [`MAX_COORDINATE`].
+fn coordinates(field: &str, values: &[f32]) -> Result<(), String> {
+    match values
+        .iter()
+        .find(|v| !(v.is_finite() && v.abs() <= MAX_COORDINATE))
+    {
+        Some(v) => Err(format!(
+            "{field}: {v}: each value finite and within {MAX_COORDINATE:e}"
+        )),
+        None => Ok(()),
+    }
+}
+
+/// `values` are each in 0..=1.
+fn unit(field: &str, values: &[f32]) -> Result<(), String> {
+    match values.iter().find(|v| !(0.0..=1.0).contains(*v)) {
+        Some(v) => Err(format!("{field}: {v}: each value in 0..=1")),
+        None => Ok(()),
+    }
+}
+
+/// A direction: finite and not zero.
+fn direction(field: &str, v: [f32; 3]) -> Result<(), String> {
+    coordinates(field, &v)?;
+    if v.iter().all(|x| x.abs() < 1e-12) {
+        return Err(format!("{field}: zero length: a direction needs one"));
+    }
+    Ok(())
+}
+
+/// The mesh file `name` of a scene in `dir`: a relative path that stays
+/// inside the scene's folder (no root, no `..`).
+fn mesh_path(dir: &Path, name: &str) -> Result<std::path::PathBuf, String> {
+    use std::path::Component;
+    let path = Path::new(name);
+    if name.is_empty() {
+        return Err("empty: a path relative to the scene file or builtin:NAME".into());
+    }
+    if !path
+        .components()
+        .all(|c| matches!(c, Component::Normal(_) | Component::CurDir))
+    {
+        return Err(format!(
+            "'{name}': a mesh path stays inside the scene file's folder (relative, no ..)"
+        ));
+    }
+    Ok(dir.join(path))
+}
+
 /// The built-in scene files, by name: `--scene-file builtin:NAME`.
 pub const BUILT_IN: [&str; 1] = ["two-objects"];
 
@@ -238,6 +301,14 @@ pub fn load(path: &str) -> Result<FileScene, String> {
     if let Some(name) = path.strip_prefix("builtin:") {
         return built_in(name);
     }
+    let size = std::fs::metadata(path)
+        .map_err(|e| format!("{path}: {e}"))?
+        .len();
+    if size > MAX_FILE_BYTES {
+        return Err(format!(
+            "{path}: {size} bytes; a scene file has at most {MAX_FILE_BYTES}"
+        ));
+    }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
     let spec = parse(&text).map_err(|e| format!("{path}: {e}"))?;
     from_spec(&spec, Path::new(path).parent().unwrap_or(Path::new(".")))
@@ -250,10 +321,13 @@ pub fn load(path: &str) -> Result<FileScene, String> {
 /// One line naming the field (`objects[0].material.ks: invalid type ...`).
 pub fn parse(json: &str) -> Result<SceneSpec, String> {
     let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let spec = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let field = e.path().to_string();
         format!("{field}: {}", e.inner())
-    })
+    })?;
+    // Nothing but white space after the scene.
+    de.end().map_err(|e| format!("after the scene: {e}"))?;
+    Ok(spec)
 }
 
 /// What the core can draw of `spec`; meshes load relative to `dir`.
@@ -266,29 +340,69 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
         "phong" => ReflectionModel::Phong,
         other => return Err(format!("model: '{other}': expected blinn or phong")),
     };
-    let unit = |c: [f32; 3]| c.iter().all(|x| (0.0..=1.0).contains(x));
-    if !unit(spec.ambient) {
-        return Err("ambient: each channel in 0..=1".into());
+    let c = &spec.camera;
+    coordinates("camera.eye", &c.eye)?;
+    coordinates("camera.target", &c.target)?;
+    direction("camera.up", c.up)?;
+    if !(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0) {
+        return Err(format!(
+            "camera.fov_y_deg: {}: between 0 and 180 degrees",
+            c.fov_y_deg
+        ));
     }
+    unit("ambient", &spec.ambient)?;
     if spec.lights.is_empty() {
         return Err("lights: at least one directional light".into());
+    }
+    if spec.lights.len() > MAX_FILE_LIGHTS {
+        return Err(format!(
+            "lights: {} lights; at most {MAX_FILE_LIGHTS}",
+            spec.lights.len()
+        ));
+    }
+    if spec.objects.len() > MAX_FILE_OBJECTS {
+        return Err(format!(
+            "objects: {} objects; at most {MAX_FILE_OBJECTS}",
+            spec.objects.len()
+        ));
     }
     let mut lights = Vec::new();
     for (i, light) in spec.lights.iter().enumerate() {
         if light.point.is_some() {
             return Err(format!("lights[{i}].point: point lights are not drawn yet"));
         }
-        let direction = light
+        let towards = light
             .directional
             .ok_or_else(|| format!("lights[{i}]: needs `directional`"))?;
-        if !unit(light.colour) {
-            return Err(format!("lights[{i}].colour: each channel in 0..=1"));
-        }
-        lights.push((direction, light.colour));
+        direction(&format!("lights[{i}].directional"), towards)?;
+        unit(&format!("lights[{i}].colour"), &light.colour)?;
+        lights.push((towards, light.colour));
     }
     let mut objects = Vec::new();
     for (i, o) in spec.objects.iter().enumerate() {
         let field = |f: &str| format!("objects[{i}].{f}");
+        let m = &o.material;
+        unit(&field("material.colour"), &m.colour)?;
+        for (name, k) in [("ka", m.ka), ("kd", m.kd), ("ks", m.ks)] {
+            unit(&field(&format!("material.{name}")), &[k])?;
+        }
+        let most = f32::from(quadshade::light::MAX_SHININESS);
+        if !(0.0..=most).contains(&m.shininess) {
+            return Err(format!(
+                "{}: {}: between 0 and {most}",
+                field("material.shininess"),
+                m.shininess
+            ));
+        }
+        if !(o.scale > 0.0 && o.scale <= MAX_COORDINATE) {
+            return Err(format!(
+                "{}: {}: positive and at most {MAX_COORDINATE:e}",
+                field("scale"),
+                o.scale
+            ));
+        }
+        coordinates(&field("rotate_deg"), &o.rotate_deg)?;
+        coordinates(&field("translate"), &o.translate)?;
         let mesh = match o.mesh.strip_prefix("builtin:") {
             Some(name) => {
                 scenes::built_in(name)
@@ -296,26 +410,16 @@ pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
                     .mesh
             }
             None => {
-                let p = dir.join(&o.mesh);
+                let p = mesh_path(dir, &o.mesh).map_err(|e| format!("{}: {e}", field("mesh")))?;
                 HostMesh::load(&p.to_string_lossy())
                     .map_err(|e| format!("{}: {e}", field("mesh")))?
             }
         };
-        let m = &o.material;
-        let colour = m.colour.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
-        if m.colour.iter().any(|c| !(0.0..=1.0).contains(c)) {
-            return Err(format!(
-                "{}: each channel in 0..=1",
-                field("material.colour")
-            ));
-        }
+        let colour = m.colour.map(|c| (c * 255.0).round() as u8);
         let coefficients = [m.ka, m.kd, m.ks, m.shininess];
         let [ka, kd, ks, n] = coefficients;
         let material = Material::new(ka, kd, ks, n, colour)
             .map_err(|e| format!("{}: {e:?}", field("material")))?;
-        if !(o.scale > 0.0 && o.scale.is_finite()) {
-            return Err(format!("{}: {}: must be positive", field("scale"), o.scale));
-        }
         let mut placement = Placement::IDENTITY;
         if o.fit {
             let (c, r) = mesh.bounds();
@@ -742,6 +846,10 @@ pub fn render_mapped<M: ColourMap>(
         })
     })?
     .map_err(|e| format!("{e:?}"))?;
+    if out.is_empty() {
+        // No frame to draw (no objects): the background alone.
+        out = vec![background; (w * camera.height()) as usize];
+    }
     Ok((out, stats))
 }
 

@@ -113,7 +113,8 @@ where
 /// same camera and one shared [`crate::projection::DepthRange`]), into
 /// `target`, strip by strip: each strip is cleared to `background` once,
 /// every object draws its rows onto it through the one depth test, and the
-/// strip goes out in one `fill_contiguous`.
+/// strip goes out in one `fill_contiguous`. No frames (a scene of no
+/// objects): the whole target is cleared to `background`.
 ///
 /// # Errors
 /// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
@@ -131,7 +132,14 @@ where
     K: PhaseClock,
     O: ColourMap<Colour = D::Color>,
 {
-    let width = renderers.first().map_or(0, |r| r.frame().width());
+    let Some(width) = renderers.first().map(|r| r.frame().width()) else {
+        // No frame: what is drawn is the background alone.
+        let area = target.bounding_box();
+        target
+            .fill_solid(&area, background)
+            .map_err(RenderError::Display)?;
+        return Ok(RenderStats::default());
+    };
     render_frames_onto(renderers, buffers, background, |strip, colours| {
         let area = Rectangle::new(Point::new(0, strip.y0 as i32), Size::new(width, strip.rows));
         target.fill_contiguous(&area, colours.iter().copied())
