@@ -187,7 +187,7 @@ fn a_light_of_zero_length_is_refused() {
     );
     refused(r#"{"lights": [{"colour": [1, 1, 1]}]}"#, "lights[0]");
     refused(r#"{"lights": []}"#, "lights");
-    let many = vec![r#"{"directional": [0, 0, 1]}"#; 9].join(", ");
+    let many = [r#"{"directional": [0, 0, 1]}"#; 9].join(", ");
     refused(&format!(r#"{{"lights": [{many}]}}"#), "lights");
 }
 
@@ -216,9 +216,7 @@ fn colours_out_of_range_are_refused() {
 fn exponents_zero_and_very_large() {
     // Zero is a defined material: the highlight is ks everywhere it faces.
     let dir = folder("exponents");
-    let zero = format!(
-        r#"{{"objects": [{{"mesh": "builtin:icosphere-1", "material": {{"shininess": 0}}}}]}}"#
-    );
+    let zero = with_object(r#""material": {"shininess": 0}"#);
     assert!(load_in(&dir, &zero).is_ok());
     let mut bytes = vec![9, 9];
     bytes.extend_from_slice(zero.as_bytes());
@@ -239,6 +237,6 @@ fn exponents_zero_and_very_large() {
 
 #[test]
 fn too_many_objects_are_refused() {
-    let many = vec![OBJECT; 65].join(", ");
+    let many = [OBJECT; 65].join(", ");
     refused(&format!(r#"{{"objects": [{many}]}}"#), "objects");
 }
