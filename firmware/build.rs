@@ -6,7 +6,9 @@
 //! Boards: the BBC micro:bit (Cortex-M0, 16 KiB RAM; `thumbv6m-none-eabi`),
 //! the MPS2 AN385 running the same ARMv6-M code on its Cortex-M3 with 4 MiB
 //! of RAM (`thumbv6m-none-eabi`, feature `an385`), and the MPS2 AN386
-//! (Cortex-M4F; `thumbv7em-none-eabihf`).
+//! (Cortex-M4F; `thumbv7em-none-eabihf`). Feature `stack-probe` builds
+//! the micro:bit's frames with 4 MiB of RAM, to run on the AN385 and
+//! measure their stack however deep it goes.
 
 use quadshade::light::ReflectionModel;
 use quadshade_harness::scenes;
@@ -85,8 +87,21 @@ const RP2040_EXAMPLE: Shot = Shot {
     active: 64,
 };
 
-fn board(target: &str, an385: bool, layered: bool) -> Board {
-    if target.starts_with("thumbv6m") && !an385 {
+/// The colour of the span benches' palette.
+const SPAN_COLOUR: [u8; 3] = [255, 200, 80];
+
+fn board(target: &str, an385: bool, layered: bool, stack_probe: bool) -> Board {
+    if target.starts_with("thumbv6m") && stack_probe {
+        // The micro:bit's frames and code with the AN385's 4 MiB of RAM:
+        // its stack measured however deep it goes, for what the micro:bit
+        // would have left.
+        Board {
+            memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
+            shots: &SMALL,
+            ram_bytes: 4 << 20,
+            layered: false,
+        }
+    } else if target.starts_with("thumbv6m") && !an385 {
         // BBC micro:bit (nRF51822): 256 KiB flash, 16 KiB RAM.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 256K\n RAM : ORIGIN = 0x20000000, LENGTH = 16K }\n",
@@ -115,6 +130,22 @@ fn board(target: &str, an385: bool, layered: bool) -> Board {
     }
 }
 
+/// A `static` palette of `colour` on black, as the firmware's frames draw
+/// it: 512 bytes of flash, not of RAM.
+fn palette_static(name: &str, colour: [u8; 3]) -> String {
+    use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+    let p = quadshade::display::palette(colour, Rgb565::BLACK);
+    let entries: Vec<String> = p
+        .colours
+        .iter()
+        .map(|c| format!("Rgb565::new({}, {}, {})", c.r(), c.g(), c.b()))
+        .collect();
+    format!(
+        "static {name}: Palette<Rgb565> = Palette {{ colours: [{}], background: Rgb565::BLACK }};",
+        entries.join(", ")
+    )
+}
+
 fn f(x: f32) -> String {
     format!("f32::from_bits(0x{:08x})", x.to_bits())
 }
@@ -141,7 +172,8 @@ fn main() {
     let an385 = std::env::var_os("CARGO_FEATURE_AN385").is_some();
     let layered = std::env::var_os("CARGO_FEATURE_LAYERED").is_some();
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    let b = board(&target, an385, layered);
+    let stack_probe = std::env::var_os("CARGO_FEATURE_STACK_PROBE").is_some();
+    let b = board(&target, an385, layered, stack_probe);
     std::fs::write(out.join("memory.x"), b.memory).expect("write memory.x");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=build.rs");
@@ -188,13 +220,14 @@ fn main() {
             m.edge_map.len(),
             join(m.edge_map.iter().map(|t| format!("{t:?}")).collect())
         );
+        let _ = writeln!(src, "{}", palette_static(&format!("PALETTE_{k}"), s.colour));
         let c = s.camera_params();
         let [ka, kd, ks, n] = s.coefficients;
         let _ = writeln!(
             list,
             "    SceneData {{ name: {:?}, width: {}, height: {}, rows: {}, active: {}, positions: &POSITIONS_{k}, normals: &NORMALS_{k}, \
              triangles: &TRIANGLES_{k}, edge_map: &EDGE_MAP_{k}, edges: {}, centre: {}, half: {}, camera: {}, \
-             light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, blinn: {} }},",
+             light: {}, coefficients: [{}, {}, {}, {}], colour: {:?}, palette: &PALETTE_{k}, blinn: {} }},",
             shot.scene,
             shot.size.0,
             shot.size.1,
@@ -213,6 +246,7 @@ fn main() {
             s.model == ReflectionModel::Blinn
         );
     }
+    let _ = writeln!(src, "{}", palette_static("SPAN_PALETTE", SPAN_COLOUR));
     let _ = writeln!(
         src,
         "pub static SCENES: [SceneData; {}] = [\n{list}];",

@@ -45,6 +45,8 @@ pub struct SceneData {
     light: [f32; 3],
     coefficients: [f32; 4],
     colour: [u8; 3],
+    /// The palette of `colour` on black, in flash.
+    palette: &'static Palette<Rgb565>,
     blinn: bool,
 }
 
@@ -210,8 +212,7 @@ fn spans(s: &mut Storage) {
     };
     let q = Quadric::fit(&tri.into(), (0, 0), &nodes).expect("a real triangle");
     let plane = Quadric::fit_linear(&tri.into(), (0, 0), &nodes.vertex).expect("a real triangle");
-    set_palette(&mut s.palette, [255, 200, 80]);
-    let (palette, out, row) = (&s.palette, &mut s.row[..N], &mut s.colour[..N]);
+    let (palette, out, row) = (&SPAN_PALETTE, &mut s.row[..N], &mut s.colour[..N]);
     for surface in SPAN_SURFACES {
         let t0 = now();
         for r in 0..REPS {
@@ -366,20 +367,40 @@ fn parts(s: &mut Storage) {
     });
 }
 
-/// The word painted over the free stack at start.
+/// The word painted over the free stack.
 const PAINT: u32 = 0x5EED_F00D;
+
+/// Most bytes painted below the stack pointer: on a board of megabytes
+/// the stack is measured, not the whole RAM painted.
+const PAINT_WINDOW: usize = 64 << 10;
 
 extern "C" {
     /// End of .bss and .data (cortex-m-rt): the stack may grow down to it.
     static __sheap: u32;
+    /// Top of the stack (cortex-m-rt): the end of RAM.
+    static _stack_start: u32;
 }
 
-/// Paints the free stack between the end of the statics and 256 bytes
-/// below the current stack pointer.
+/// Bytes of RAM the statics take: from the start of RAM to their end.
+fn statics_bytes() -> usize {
+    let top = core::ptr::addr_of!(_stack_start) as usize;
+    core::ptr::addr_of!(__sheap) as usize - (top - RAM_BYTES)
+}
+
+/// The lowest address painted: the end of the statics, or
+/// [`PAINT_WINDOW`] below the stack's top.
+fn paint_bottom() -> usize {
+    let top = core::ptr::addr_of!(_stack_start) as usize;
+    (core::ptr::addr_of!(__sheap) as usize).max(top.saturating_sub(PAINT_WINDOW))
+}
+
+/// Paints the free stack between [`paint_bottom`] and 256 bytes below the
+/// current stack pointer. Out of line, so that its own frame is above
+/// what it paints.
+#[inline(never)]
 fn paint_stack() {
-    let bottom = core::ptr::addr_of!(__sheap) as usize;
     let top = cortex_m::register::msp::read() as usize - 256;
-    let mut p = bottom;
+    let mut p = paint_bottom();
     while p < top {
         // SAFETY: [bottom, top) is RAM that no live frame uses yet.
         unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
@@ -388,15 +409,40 @@ fn paint_stack() {
 }
 
 /// Bytes of stack never used since [`paint_stack`]: the painted words
-/// still intact above the end of the statics.
+/// still intact above [`paint_bottom`].
 fn stack_free() -> usize {
-    let bottom = core::ptr::addr_of!(__sheap) as usize;
+    let bottom = paint_bottom();
     let mut p = bottom;
     // SAFETY: reads of RAM between the statics and the stack pointer.
     while unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
         p += 4;
     }
     p - bottom
+}
+
+/// The deepest the stack went since [`paint_stack`], bytes below its top.
+fn stack_deepest() -> usize {
+    core::ptr::addr_of!(_stack_start) as usize - paint_bottom() - stack_free()
+}
+
+/// The deepest stack of the run before the last [`repaint_stack`].
+static DEEPEST: AtomicU32 = AtomicU32::new(0);
+
+/// The deepest stack since the last paint, kept in [`DEEPEST`], then a
+/// new paint: what follows is measured on its own.
+fn repaint_stack() -> usize {
+    let deepest = stack_deepest();
+    // One thread: a load and a store are enough (ARMv6-M has no atomic
+    // read-modify-write).
+    let kept = DEEPEST.load(Ordering::Relaxed);
+    DEEPEST.store(kept.max(deepest as u32), Ordering::Relaxed);
+    paint_stack();
+    deepest
+}
+
+/// The deepest stack of the whole run, bytes below its top.
+fn run_deepest() -> usize {
+    (DEEPEST.load(Ordering::Relaxed) as usize).max(stack_deepest())
 }
 
 /// Every buffer of the largest frame, caller storage as a firmware has it.
@@ -410,7 +456,6 @@ struct Storage {
     colour: [Rgb565; (MAX_WIDTH * STRIP_ROWS) as usize],
     depth: [u32; (MAX_WIDTH * STRIP_ROWS) as usize],
     row: [Intensity; MAX_WIDTH as usize],
-    palette: Palette<Rgb565>,
     /// The specular layer of white highlights (empty on boards that do
     /// not draw them).
     layer: LayerStorage,
@@ -443,15 +488,32 @@ static mut STORAGE: Storage = Storage {
         over_row: [Intensity::ZERO; LAYER_WIDTH],
         highlight: [const { None }; LAYERED as usize],
     },
-    palette: Palette {
-        colours: [Rgb565::BLACK; 256],
-        background: Rgb565::BLACK,
-    },
 };
 
 #[entry]
 fn main() -> ! {
     paint_stack();
+    // SAFETY: the only reference to STORAGE, taken once, before any use.
+    #[allow(unsafe_code)]
+    let s = unsafe { &mut *core::ptr::addr_of_mut!(STORAGE) };
+    // Each step out of line: what one step keeps on the stack is gone
+    // before the next, and the frames draw below a main of a few words.
+    start(s);
+    draw_scenes(s);
+    #[cfg(file_scene)]
+    if PROFILE.is_none() {
+        file_scene::render_all();
+    }
+    finish();
+    loop {
+        cortex_m::asm::bkpt();
+    }
+}
+
+/// SysTick counting, the calibration, the storage's sizes and the parts'
+/// benches (when not profiling one frame).
+#[inline(never)]
+fn start(s: &mut Storage) {
     let mut core = cortex_m::Peripherals::take().expect("first take");
     core.SYST.set_clock_source(SystClkSource::Core);
     core.SYST.set_reload(RELOAD);
@@ -471,9 +533,6 @@ fn main() -> ! {
         calibration
     );
 
-    // SAFETY: the only reference to STORAGE, taken once, before any use.
-    #[allow(unsafe_code)]
-    let s = unsafe { &mut *core::ptr::addr_of_mut!(STORAGE) };
     // Bytes of caller storage per item, as this target lays them out.
     hprintln!(
         "memory vertex={} edge={} triangle={} active={} strip_px={} row_px={}",
@@ -489,7 +548,11 @@ fn main() -> ! {
         spans(s);
         parts(s);
     }
+}
 
+/// Every frame of every scene, a line each, its stack measured.
+#[inline(never)]
+fn draw_scenes(s: &mut Storage) {
     for scene in &SCENES {
         let bounds = Bounds {
             centre: scene.centre,
@@ -505,34 +568,42 @@ fn main() -> ! {
         } else {
             ReflectionModel::Phong
         };
-        set_palette(&mut s.palette, scene.colour);
         for mode in MODES {
             if PROFILE
                 .is_some_and(|(n, m)| n != scene.name || ShadingMode::parse(m).ok() != Some(mode))
             {
                 continue;
             }
-            let line = render_frame(scene, (mesh, &camera), (model, material), mode, s);
+            repaint_stack();
+            let mut line = render_frame(scene, (mesh, &camera), (model, material), mode, s);
+            line.stack = repaint_stack();
             print_frame(scene, mode, 1, &line);
         }
         // A white or dull material needs no second layer.
         if LAYERED && PROFILE.is_none() && Layer::of(material).count() == 2 {
             for mode in LAYERED_MODES {
-                let line = render_layered(scene, (mesh, &camera), (model, material), mode, s);
+                repaint_stack();
+                let mut line = render_layered(scene, (mesh, &camera), (model, material), mode, s);
+                line.stack = repaint_stack();
                 print_frame(scene, mode, 2, &line);
             }
         }
     }
-    #[cfg(file_scene)]
-    if PROFILE.is_none() {
-        file_scene::render_all();
-    }
-    hprintln!("stack never-used={} ram={}", stack_free(), RAM_BYTES);
+}
+
+/// The run's deepest stack, and the exit.
+#[inline(never)]
+fn finish() {
+    let deepest = run_deepest();
+    hprintln!(
+        "stack never-used={} ram={} statics={} deepest={}",
+        RAM_BYTES - statics_bytes() - deepest,
+        RAM_BYTES,
+        statics_bytes(),
+        deepest
+    );
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
-    loop {
-        cortex_m::asm::bkpt();
-    }
 }
 
 /// Renders one frame of `scene` in `mode` into a hashing target. Out of
@@ -575,7 +646,7 @@ fn render_frame(
     let style = Style {
         mode,
         cull: Cull::Back,
-        palette: &s.palette,
+        palette: scene.palette,
     };
     let mut phases = PhaseTicks::default();
     let stats = draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
@@ -583,6 +654,7 @@ fn render_frame(
     phases.stop();
     let t2 = now();
     FrameLine {
+        stack: 0,
         hash: target.hash,
         prepare: t1 - t0,
         draw: t2 - t1,
@@ -623,7 +695,6 @@ fn render_layered(
         colour,
         depth,
         row,
-        palette,
         layer,
     } = s;
     let highlight = layer
@@ -654,7 +725,7 @@ fn render_layered(
     let style = Style {
         mode,
         cull: Cull::Back,
-        palette: &*palette,
+        palette: scene.palette,
     };
     let storage = RenderStorage {
         bins: &mut bins[..nt],
@@ -690,6 +761,7 @@ fn render_layered(
     phases.stop();
     let t2 = now();
     FrameLine {
+        stack: 0,
         hash: target.hash,
         prepare: t1 - t0,
         draw: t2 - t1,
@@ -701,6 +773,9 @@ fn render_layered(
 /// What one frame measured.
 struct FrameLine {
     hash: u32,
+    /// The deepest stack while it drew, bytes below the stack's top (0
+    /// until measured).
+    stack: usize,
     prepare: u64,
     draw: u64,
     stats: RenderStats,
@@ -714,17 +789,10 @@ fn print_frame(scene: &SceneData, mode: ShadingMode, layers: u32, f: &FrameLine)
     // Projection: the prepare, or (the renderer of a scene) its phase.
     let p = &f.phases;
     hprintln!(
-        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={}",
+        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={}",
         scene.name, mode, layers, scene.width, scene.height, scene.rows, scene.active, f.hash, f.prepare, f.draw, f.stats.pixels,
-        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4]
+        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack
     );
-}
-
-/// The palette of `colour` into `palette`. Out of line, so that its
-/// temporaries (half a kilobyte each) leave the stack before a frame.
-#[inline(never)]
-fn set_palette(palette: &mut Palette<Rgb565>, colour: [u8; 3]) {
-    *palette = quadshade::display::palette(colour, Rgb565::BLACK);
 }
 
 /// Camera `c` on a `width x height` viewport. Out of line, so that its
@@ -798,6 +866,7 @@ mod file_scene {
         for mode in LAYERED_MODES {
             renderer.set_mode(mode);
             let mut target = HashTarget::new(scene.width, scene.height);
+            repaint_stack();
             let t1 = now();
             let objects: &mut [&mut dyn SceneObject] = &mut [a, b];
             let clock = core::cell::RefCell::new(PhaseTicks::default());
@@ -808,6 +877,7 @@ mod file_scene {
             phases.stop();
             let t2 = now();
             let line = FrameLine {
+                stack: repaint_stack(),
                 hash: target.hash,
                 prepare: 0,
                 draw: t2 - t1,

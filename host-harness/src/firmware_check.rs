@@ -43,6 +43,9 @@ pub struct FrameLine {
     pub active: u64,
     /// Ticks per phase, in [`Phase::ALL`] order (projection is `prepare`).
     pub phases: [u64; 5],
+    /// The deepest stack while the frame drew, bytes below the stack's
+    /// top, when the firmware says.
+    pub stack: Option<u64>,
 }
 
 impl FrameLine {
@@ -90,6 +93,8 @@ pub struct Log {
     pub parts: Vec<PartLine>,
     /// Bytes of stack the firmware never touched, when it says.
     pub stack_free: Option<u64>,
+    /// Bytes of RAM its statics take, when it says.
+    pub statics: Option<u64>,
     /// Bytes of storage per item on the target, when it says: vertex,
     /// edge, triangle, active slot, strip pixel, row pixel.
     pub memory: Option<[u64; 6]>,
@@ -111,6 +116,7 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
     let mut spans = Vec::new();
     let mut parts = Vec::new();
     let mut stack_free = None;
+    let mut statics = None;
     let mut memory = None;
     let mut done = false;
     for (n, line) in text.lines().enumerate() {
@@ -150,6 +156,10 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                     num("spans_ticks")?,
                     num("output_ticks")?,
                 ],
+                stack: f
+                    .get("stack")
+                    .map(|v| v.parse().map_err(|_| at("bad stack")))
+                    .transpose()?,
             });
         } else if line.starts_with("part ") {
             parts.push(PartLine {
@@ -168,6 +178,10 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
             ]);
         } else if line.starts_with("stack ") {
             stack_free = Some(num("never-used")?);
+            statics = f
+                .get("statics")
+                .map(|v| v.parse().map_err(|_| at("bad statics")))
+                .transpose()?;
         } else if line.starts_with("span ") {
             spans.push(SpanLine {
                 method: get("method")?.to_string(),
@@ -194,8 +208,54 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
         spans,
         parts,
         stack_free,
+        statics,
         memory,
     })
+}
+
+/// Bytes of stack a board must have left under every frame.
+pub const STACK_MARGIN: u64 = 512;
+
+/// What every frame of `log` would leave of a board with `ram` bytes of
+/// RAM: `ram - statics - deepest stack`, the frames' table, and the frames
+/// that leave less than [`STACK_MARGIN`]. A log measured on a board of
+/// more RAM (the micro:bit's code on the AN385) tells what the smaller
+/// board would have left, however deep the stack went.
+///
+/// # Errors
+/// A log without the statics' size or a frame's stack.
+pub fn stack_room(log: &Log, ram: u64, machine: &str) -> Result<(String, usize), String> {
+    let statics = log
+        .statics
+        .ok_or_else(|| format!("{machine}: the log gives no statics' size"))?;
+    let mut out = format!(
+        "{machine}: stack of each frame, and what {ram} bytes of RAM would leave \
+         ({statics} of statics, at least {STACK_MARGIN} needed)\n{:<12} {:<18} {:>8} {:>8}\n",
+        "scene", "mode", "stack", "left"
+    );
+    let mut short = 0;
+    for f in &log.frames {
+        let stack = f
+            .stack
+            .ok_or_else(|| format!("{machine}: frame {} {} gives no stack", f.scene, f.mode))?;
+        let left = ram as i64 - statics as i64 - stack as i64;
+        let bad = left < STACK_MARGIN as i64;
+        short += usize::from(bad);
+        let _ = writeln!(
+            out,
+            "{:<12} {:<18} {:>8} {:>8}{}",
+            f.scene,
+            if f.layers == 2 {
+                format!("{}+white", f.mode)
+            } else {
+                f.mode.clone()
+            },
+            stack,
+            left,
+            if bad { "  too little" } else { "" }
+        );
+    }
+    Ok((out, short))
 }
 
 /// The host's hash of one frame.
@@ -440,4 +500,49 @@ pub fn same_counts(a: &Log, b: &Log, names: (&str, &str)) -> (String, usize) {
         out.push_str("no frame in common\n");
     }
     (out, differ)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A log of two frames, their stacks given, and the statics' size.
+    fn log(stacks: [u64; 2], statics: u64) -> String {
+        let frame = |mode: &str, stack: u64| {
+            format!(
+                "frame scene=icosphere-1 mode={mode} layers=1 size=8x8 rows=2 active=3 hash=0 \
+                 prepare_ticks=1 draw_ticks=1 pixels=1 spans=1 setups=1 resetups=0 \
+                 projection_ticks=0 lighting_ticks=0 setup_ticks=0 spans_ticks=0 output_ticks=0 stack={stack}\n"
+            )
+        };
+        format!(
+            "calibration instructions=100 ticks=10\n{}{}stack never-used=9 ram=99 statics={statics} deepest=1\ndone\n",
+            frame("gouraud", stacks[0]),
+            frame("adaptive", stacks[1])
+        )
+    }
+
+    #[test]
+    fn a_frame_that_leaves_less_than_the_margin_is_counted() {
+        let ok = parse(&log([3000, 4000], 10_000), "ok").unwrap();
+        assert_eq!(stack_room(&ok, 16_384, "m").unwrap().1, 0);
+        // 16384 - 10000 - 5900 = 484: under 512.
+        let short = parse(&log([3000, 5900], 10_000), "short").unwrap();
+        let (table, n) = stack_room(&short, 16_384, "m").unwrap();
+        assert_eq!(n, 1);
+        assert!(table.contains("484  too little"), "{table}");
+        // Exactly the margin is enough.
+        let edge = parse(&log([3000, 16_384 - 10_000 - 512], 10_000), "edge").unwrap();
+        assert_eq!(stack_room(&edge, 16_384, "m").unwrap().1, 0);
+    }
+
+    #[test]
+    fn a_log_without_stacks_cannot_be_checked() {
+        let text = log([1, 1], 10).replace(" stack=1", "");
+        let parsed = parse(&text, "old").unwrap();
+        assert!(stack_room(&parsed, 16_384, "m").is_err());
+        let text = log([1, 1], 10).replace(" statics=10", "");
+        let parsed = parse(&text, "old").unwrap();
+        assert!(stack_room(&parsed, 16_384, "m").is_err());
+    }
 }

@@ -77,6 +77,12 @@ enum Command {
         /// count the same instructions.
         #[arg(long)]
         same_as: Option<String>,
+        /// The RAM, bytes, of the board the frames are for: each frame's
+        /// stack must leave at least 512 bytes of it beside the statics
+        /// (the micro:bit's 16384, checked on a log of its code measured
+        /// with more RAM).
+        #[arg(long)]
+        stack_room: Option<u64>,
     },
     /// The comparison picture: modes side by side over their error heat
     /// maps (the README's picture is `assets/comparison.png`).
@@ -268,9 +274,24 @@ fn run(cli: Cli) -> Result<(), String> {
             log,
             machine,
             same_as,
+            stack_room,
         } => {
             let text = std::fs::read_to_string(&log).map_err(|e| format!("{log}: {e}"))?;
             let parsed = firmware_check::parse(&text, &log)?;
+            if let Some(ram) = stack_room {
+                let (table, short) = firmware_check::stack_room(&parsed, ram, &machine)?;
+                print!("{table}");
+                if short > 0 {
+                    return Err(format!(
+                        "{log}: {short} frames would leave less than {} bytes of stack in {ram} bytes of RAM",
+                        firmware_check::STACK_MARGIN
+                    ));
+                }
+                println!(
+                    "{machine}: every frame leaves at least {} bytes in {ram}\n",
+                    firmware_check::STACK_MARGIN
+                );
+            }
             let (table, mismatches) = firmware_check::check(&parsed, &machine)?;
             print!("{table}");
             if mismatches > 0 {
