@@ -120,6 +120,8 @@ fn deep_nesting_is_refused() {
 fn unknown_and_missing_fields_are_named() {
     refused(r#"{"objects": [], "shadows": true}"#, "shadows");
     refused(r#"{"objects": []} {"objects": []}"#, "after the scene");
+    // A key the file gives, line break and all, on one line.
+    refused(r#"{"camera": {"fov_\nt": 3}}"#, r"fov_\nt");
     refused(
         &with_object(r#""material": {"gloss": 3}"#),
         "objects[0].material",

@@ -9,6 +9,7 @@ pub mod baseline;
 pub mod charts;
 pub mod fine_maps;
 pub mod firmware_check;
+pub mod fixed_hash;
 pub mod framebuffer;
 pub mod hostile_input;
 pub mod images;

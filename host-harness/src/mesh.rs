@@ -2,9 +2,9 @@
 //! firmware would store it), normals computed where a file has none, the
 //! edge map.
 
+use crate::fixed_hash::FixedHashMap;
 use crate::obj::{self, Obj, ParseError};
 use quadshade::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh, SceneError};
-use std::collections::HashMap;
 
 /// A mesh the harness owns.
 #[derive(Debug, Clone)]
@@ -164,7 +164,7 @@ impl HostMesh {
         triangles: &[[usize; 3]],
     ) -> Result<HostMesh, String> {
         // Weld by exact position.
-        let mut weld: HashMap<[u32; 3], usize> = HashMap::new();
+        let mut weld: FixedHashMap<[u32; 3], usize> = FixedHashMap::default();
         let pos_id: Vec<usize> = positions
             .iter()
             .map(|p| {
@@ -191,7 +191,7 @@ impl HostMesh {
         let cos_crease = CREASE_DEGREES.to_radians().cos();
         let mut out_pos = Vec::new();
         let mut out_nrm = Vec::new();
-        let mut ids: HashMap<(usize, [u32; 3]), usize> = HashMap::new();
+        let mut ids: FixedHashMap<(usize, [u32; 3]), usize> = FixedHashMap::default();
         let mut out_tris = Vec::with_capacity(faces.len());
         for (t, n_f) in &faces {
             let unit_f = normalised(*n_f).unwrap_or([0.0, 0.0, 1.0]);

@@ -6,7 +6,7 @@
 //! Written here rather than taken from `tobj` so that a malformed line is
 //! reported with its number, as the harness promises.
 
-use std::collections::HashMap;
+use crate::fixed_hash::FixedHashMap;
 use std::fmt;
 
 /// A parsed OBJ: positions, optional normals, triangles of
@@ -180,7 +180,7 @@ pub type Corner = (usize, Option<usize>);
 /// Unique corners as vertices: the corners, and each triangle as vertex
 /// indices.
 pub(crate) fn unify(obj: &Obj) -> (Vec<Corner>, Vec<[usize; 3]>) {
-    let mut ids: HashMap<Corner, usize> = HashMap::new();
+    let mut ids: FixedHashMap<Corner, usize> = FixedHashMap::default();
     let mut corners = Vec::new();
     let tris = obj
         .triangles

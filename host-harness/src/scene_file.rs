@@ -323,11 +323,26 @@ pub fn parse(json: &str) -> Result<SceneSpec, String> {
     let de = &mut serde_json::Deserializer::from_str(json);
     let spec = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let field = e.path().to_string();
-        format!("{field}: {}", e.inner())
+        // Field names come from the file: a key may hold a line break.
+        printable(&format!("{field}: {}", e.inner()))
     })?;
     // Nothing but white space after the scene.
     de.end().map_err(|e| format!("after the scene: {e}"))?;
     Ok(spec)
+}
+
+/// `text` on one line: control characters (a line break inside a key the
+/// file gave, say) written as escapes.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// What the core can draw of `spec`; meshes load relative to `dir`.

@@ -1,11 +1,11 @@
 //! The built-in scenes: icospheres, a torus, the Stanford bunny; and the
 //! scene setup (camera, light, material) shared by every command.
 
+use crate::fixed_hash::FixedHashMap;
 use crate::mesh::HostMesh;
 use crate::obj;
 use quadshade::camera::Camera;
 use quadshade::light::{Material, ReflectionModel};
-use std::collections::HashMap;
 
 /// The bunny, from the project's assets.
 const BUNNY_OBJ: &str = include_str!("../../assets/bunny.obj");
@@ -203,7 +203,7 @@ pub fn icosphere(level: u32) -> HostMesh {
         [9, 8, 1],
     ];
     for _ in 0..level {
-        let mut mid: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut mid: FixedHashMap<(usize, usize), usize> = FixedHashMap::default();
         let mut midpoint = |a: usize, b: usize, pos: &mut Vec<[f32; 3]>| {
             *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
                 let (p, q) = (pos[a], pos[b]);
