@@ -62,9 +62,9 @@ enum Fill {
 /// Ownership invariant: every piece of a split uses its whole triangle's
 /// depth plane (and edges that tile the whole's), and a pixel's depth is
 /// the plane's value at that pixel whatever column its span starts at
-/// ([`DepthPlane::at`] does not clamp). So each pixel gets the same depth
-/// key, and the same owner, in every mode, at every strip height and
-/// with any active list.
+/// (the plane is not clamped at a span's first pixel). So each pixel gets
+/// the same depth key, and the same owner, in every mode, at every strip
+/// height and with any active list.
 #[derive(Clone, Copy, Debug)]
 pub struct DepthPlane {
     plane: Plane,
