@@ -120,7 +120,16 @@ fn deep_nesting_is_refused() {
 fn unknown_and_missing_fields_are_named() {
     refused(r#"{"objects": [], "shadows": true}"#, "shadows");
     refused(r#"{"objects": []} {"objects": []}"#, "after the scene");
-    // A key the file gives, line break and all, on one line.
+    // Text from the file, line breaks and all, on one line.
+    refused(r#"{"model": "bli\nnn"}"#, r"bli\nnn");
+    refused(
+        r#"{"objects": [{"mesh": "builtin:icosphere-6"}]}"#,
+        "icosphere-0 to icosphere-5",
+    );
+    refused(
+        r#"{"objects": [{"mesh": "builtin:icosphere-99"}]}"#,
+        "objects[0].mesh",
+    );
     refused(r#"{"camera": {"fov_\nt": 3}}"#, r"fov_\nt");
     refused(
         &with_object(r#""material": {"gloss": 3}"#),

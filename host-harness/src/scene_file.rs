@@ -348,8 +348,14 @@ fn printable(text: &str) -> String {
 /// What the core can draw of `spec`; meshes load relative to `dir`.
 ///
 /// # Errors
-/// As [`load`], without the file's name.
+/// As [`load`], without the file's name; on one line, whatever text the
+/// file put into it.
 pub fn from_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
+    check_spec(spec, dir).map_err(|e| printable(&e))
+}
+
+/// [`from_spec`], its errors as they come.
+fn check_spec(spec: &SceneSpec, dir: &Path) -> Result<FileScene, String> {
     let model = match spec.model.as_str() {
         "blinn" => ReflectionModel::Blinn,
         "phong" => ReflectionModel::Phong,

@@ -147,7 +147,13 @@ pub fn built_in(name: &str) -> Result<Scene, String> {
             .strip_prefix("icosphere-")
             .and_then(|l| l.parse::<u32>().ok())
         {
-            Some(level) if level <= 6 => icosphere(level),
+            Some(level) if level <= MAX_ICOSPHERE_LEVEL => icosphere(level),
+            Some(level) => {
+                return Err(format!(
+                    "scene '{name}': icosphere-{level} has more triangles than a mesh holds; \
+                     icosphere-0 to icosphere-{MAX_ICOSPHERE_LEVEL} fit"
+                ))
+            }
             _ => {
                 return Err(format!(
                     "unknown scene '{name}' (built in: {})",
@@ -159,8 +165,13 @@ pub fn built_in(name: &str) -> Result<Scene, String> {
     Ok(Scene::standard(mesh))
 }
 
-/// An icosahedron subdivided `level` times onto the unit sphere; normals
-/// are the exact sphere normals.
+/// The finest icosphere a mesh holds: level 5 has 20,480 triangles, level
+/// 6 would have 81,920 (a mesh has fewer than 65,535).
+pub const MAX_ICOSPHERE_LEVEL: u32 = 5;
+
+/// An icosahedron subdivided `level` times (at most
+/// [`MAX_ICOSPHERE_LEVEL`]) onto the unit sphere; normals are the exact
+/// sphere normals.
 #[must_use]
 pub fn icosphere(level: u32) -> HostMesh {
     let t = (1.0 + 5f32.sqrt()) / 2.0;
