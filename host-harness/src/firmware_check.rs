@@ -54,6 +54,16 @@ impl FrameLine {
     pub const fn frame_ticks(&self) -> u64 {
         self.prepare_ticks + self.draw_ticks
     }
+
+    /// The mode as the tables name it: `+white` for white highlights.
+    #[must_use]
+    pub fn label(&self) -> String {
+        if self.layers == 2 {
+            format!("{}+white", self.mode)
+        } else {
+            self.mode.clone()
+        }
+    }
 }
 
 /// One `part` line: one function timed alone, `reps` calls.
@@ -245,11 +255,7 @@ pub fn stack_room(log: &Log, ram: u64, machine: &str) -> Result<(String, usize),
             out,
             "{:<12} {:<18} {:>8} {:>8}{}",
             f.scene,
-            if f.layers == 2 {
-                format!("{}+white", f.mode)
-            } else {
-                f.mode.clone()
-            },
+            f.label(),
             stack,
             left,
             if bad { "  too little" } else { "" }
@@ -351,11 +357,7 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
             out,
             "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
             f.scene,
-            if f.layers == 2 {
-                format!("{}+white", f.mode)
-            } else {
-                f.mode.clone()
-            },
+            f.label(),
             format!("{}x{}", f.size.0, f.size.1),
             f.rows,
             frame / 1e6,
