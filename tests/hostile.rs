@@ -6,9 +6,10 @@ use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
 use proptest::prelude::*;
 use quadshade::display::hash::HashTarget;
-use quadshade::light::MaterialError;
+use quadshade::error::{
+    Error, FrameError, LightError, MaterialError, MeshError, RenderError, Storage, StorageTooSmall,
+};
 use quadshade::parts::*;
-use quadshade::scene::SceneError;
 use quadshade_harness::render::RenderBuffers;
 use quadshade_harness::{obj, trifile};
 
@@ -76,7 +77,7 @@ fn render(
     tris: &[[u16; 3]],
     w: u32,
     h: u32,
-) -> Result<[Drawn; MODES.len()], SceneError> {
+) -> Result<[Drawn; MODES.len()], Error> {
     let packed = pack(positions, normals);
     let mesh = Mesh::new(&packed.positions, &packed.normals, tris, packed.bounds)?;
     let mut vertices = vec![VertexNode::default(); positions.len()];
@@ -197,11 +198,18 @@ fn degenerate_triangles_draw_nothing() {
 fn bad_meshes_and_lights_are_errors() {
     assert_eq!(
         render(&TRI, &UP, &[[0, 1, 3]], 32, 32),
-        Err(SceneError::IndexOutOfRange)
+        Err(Error::Mesh(MeshError::IndexOutOfRange {
+            triangle: 0,
+            index: 3,
+            vertices: 3
+        }))
     );
     assert_eq!(
         render(&TRI, &UP[..2], &[[0, 1, 2]], 32, 32),
-        Err(SceneError::NormalCount)
+        Err(Error::Mesh(MeshError::NormalCount {
+            positions: 3,
+            normals: 2
+        }))
     );
     let packed = pack(&TRI, &UP);
     let mesh = Mesh::new(
@@ -225,7 +233,10 @@ fn bad_meshes_and_lights_are_errors() {
             material(),
             storage,
         );
-        assert_eq!(r.err(), Some(SceneError::BadLight));
+        assert_eq!(
+            r.err(),
+            Some(FrameError::Light(LightError::Direction { light: 0 }))
+        );
     }
     let storage = FrameStorage {
         vertices: &mut v[..2],
@@ -239,7 +250,14 @@ fn bad_meshes_and_lights_are_errors() {
         material(),
         storage,
     );
-    assert_eq!(r.err(), Some(SceneError::StorageTooSmall));
+    assert_eq!(
+        r.err(),
+        Some(FrameError::Storage(StorageTooSmall {
+            storage: Storage::Vertices,
+            needs: 3,
+            has: 2
+        }))
+    );
 }
 
 #[test]
@@ -310,19 +328,39 @@ fn buffers_too_small_are_an_error() {
             Rgb565::BLACK
         )
         .err(),
-        Some(RenderError::BuffersTooSmall)
+        Some(RenderError::Storage(StorageTooSmall {
+            storage: Storage::Strip,
+            needs: 32,
+            has: 16
+        }))
     );
     // Bins, row heads or plans shorter than the mesh and the target.
     let (mut bins, mut short_heads, mut heads) = ([0u16; 1], [0u16; 31], [0u16; 32]);
     let (mut no_bins, mut short_plans) = ([0u16; 0], [0u16; 0]);
     let (mut more_bins, mut more_heads) = ([0u16; 1], [0u16; 32]);
-    for (bins, heads, plans) in [
-        (&mut bins[..], &mut short_heads[..], None),
-        (&mut no_bins[..], &mut heads[..], None),
+    let short = |storage, needs, has| StorageTooSmall {
+        storage,
+        needs,
+        has,
+    };
+    for (bins, heads, plans, lacking) in [
+        (
+            &mut bins[..],
+            &mut short_heads[..],
+            None,
+            short(Storage::Rows, 32, 31),
+        ),
+        (
+            &mut no_bins[..],
+            &mut heads[..],
+            None,
+            short(Storage::Triangles, 1, 0),
+        ),
         (
             &mut more_bins[..],
             &mut more_heads[..],
             Some(&mut short_plans[..]),
+            short(Storage::Triangles, 1, 0),
         ),
     ] {
         let (mut c, mut d, mut r) = ([Rgb565::BLACK; 64], [0u32; 64], [Intensity::ZERO; 32]);
@@ -349,7 +387,7 @@ fn buffers_too_small_are_an_error() {
                 Rgb565::BLACK
             )
             .err(),
-            Some(RenderError::StorageTooSmall)
+            Some(RenderError::Storage(lacking))
         );
     }
     assert_eq!(

@@ -9,6 +9,7 @@ use embedded_graphics::primitives::Rectangle;
 use quadshade::display::hash::HashTarget;
 use quadshade::display::highlight::{highlight, Highlight};
 use quadshade::display::{palette, Palette};
+use quadshade::error::{RenderError, Storage, StorageTooSmall};
 use quadshade::parts::*;
 use quadshade_harness::render::{layered_hash, HostStorage, Layering, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
@@ -194,7 +195,11 @@ fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
     // A surface slot for every active slot.
     assert_eq!(
         attempt(ShadingMode::Gouraud, 7),
-        Some(RenderError::StorageTooSmall)
+        Some(RenderError::Storage(StorageTooSmall {
+            storage: Storage::LayerSurfaces,
+            needs: 8,
+            has: 7
+        }))
     );
     assert_eq!(attempt(ShadingMode::Gouraud, 8), None);
     // A strip without a row for the layer holds no row of it.
@@ -212,5 +217,12 @@ fn an_over_layer_is_refused_where_it_cannot_be_drawn() {
             )
         },
     );
-    assert_eq!(drawn, Err(RenderError::BuffersTooSmall));
+    assert_eq!(
+        drawn,
+        Err(RenderError::Storage(StorageTooSmall {
+            storage: Storage::Strip,
+            needs: SIZE as usize,
+            has: 0
+        }))
+    );
 }

@@ -4,6 +4,7 @@
 
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
+use quadshade::error::{LightError, Storage, StorageTooSmall};
 use quadshade::light::Lit;
 use quadshade::prelude::*;
 use quadshade::render::{ActiveSlot, OverSlot, StripBuffers};
@@ -118,22 +119,29 @@ fn sizes_it_was_not_made_for_are_refused() {
     );
 
     let dark = Light::directional([0.0; 3]);
-    assert!(matches!(
+    assert_eq!(
         renderer.draw(&mut fb, &camera, &dark, &mut ball),
-        Err(Error::Scene(_))
-    ));
+        Err(Error::Light(LightError::Direction { light: 0 }))
+    );
 
+    let short = |storage, needs, has| {
+        Some(Error::Storage(StorageTooSmall {
+            storage,
+            needs,
+            has,
+        }))
+    };
     assert_eq!(
         object::<41, 80, 120, 1>(&scene).err(),
-        Some(Error::StorageTooSmall)
+        short(Storage::Vertices, 42, 41)
     );
     assert_eq!(
         object::<42, 79, 120, 1>(&scene).err(),
-        Some(Error::StorageTooSmall)
+        short(Storage::Triangles, 80, 79)
     );
     assert_eq!(
         object::<42, 80, 119, 1>(&scene).err(),
-        Some(Error::StorageTooSmall)
+        short(Storage::Edges, 120, 119)
     );
 }
 
@@ -257,7 +265,7 @@ fn objects_of_one_scene_share_one_depth_test() {
 }
 
 #[test]
-fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
+fn two_layers_of_storage_draw_white_highlights_in_one_pass() {
     use quadshade::display::hash::HashTarget;
     use quadshade_harness::render::{layered_hash, Layering};
     let scene = built_in("icosphere-2").unwrap();
@@ -265,8 +273,10 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
     let camera = scene.camera(SIZE, SIZE);
     let light = Light::directional(scene.light).with_model(scene.model);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
-    // Fixed surfaces draw both layers in one pass, adaptive shading in
-    // two: either gives the bits of two frames drawn one after the other.
+    // Every mode draws both layers in one pass, as the harness's one-pass
+    // path does; in a fixed surface that is the picture of two frames
+    // drawn one after the other (adaptive shading decides once for both
+    // layers, so its bits are its own).
     for mode in ShadingMode::NAMED {
         renderer.set_mode(mode);
         let mut target = HashTarget::new(SIZE, SIZE);
@@ -278,6 +288,13 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
             layered_hash(&scene, &camera, mode, 16, Layering::OnePass),
             "{mode:?}"
         );
+        if mode != ShadingMode::ADAPTIVE {
+            assert_eq!(
+                target.hash,
+                layered_hash(&scene, &camera, mode, 16, Layering::TwoFrames),
+                "{mode:?}: one pass against two frames"
+            );
+        }
         // One layer of storage: the highlights tinted, another picture.
         let mut tinted = object::<162, 320, 480, 1>(&scene).unwrap();
         let mut one = HashTarget::new(SIZE, SIZE);
@@ -296,7 +313,11 @@ fn two_layers_of_storage_draw_white_highlights_as_the_firmware_does() {
     let mut target = HashTarget::new(SIZE, SIZE);
     assert_eq!(
         small.draw(&mut target, &camera, &light, &mut ball),
-        Err(Error::StorageTooSmall)
+        Err(Error::Storage(StorageTooSmall {
+            storage: Storage::Frames,
+            needs: 2,
+            has: 1
+        }))
     );
 }
 

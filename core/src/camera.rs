@@ -6,6 +6,7 @@
 //! glam's scalar path and libm give the same correctly rounded operations
 //! on every target, so host and MCU build the same projection.
 
+use crate::error::CameraError;
 use glam::{Mat4, Vec3, Vec4};
 
 /// A perspective camera.
@@ -125,24 +126,11 @@ impl Camera {
     }
 }
 
-/// Why a camera was refused.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CameraError {
-    /// A position or direction is not finite, `eye == target`, or `up`
-    /// is parallel to the view direction.
-    Orientation,
-    /// The field of view is not inside (0, 180) degrees.
-    FieldOfView,
-    /// The depth range is not `0 < near < far`, both finite.
-    DepthRange,
-    /// The viewport is empty or wider or taller than 32767 pixels.
-    Viewport,
-}
-
 /// Builds a [`Camera`] by named parts.
 ///
 /// ```
-/// use quadshade::camera::{Camera, CameraError};
+/// use quadshade::camera::Camera;
+/// use quadshade::error::CameraError;
 /// let camera = Camera::builder()
 ///     .eye([0.0, 0.9, 3.4])
 ///     .target([0.0, 0.0, 0.0])

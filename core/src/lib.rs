@@ -10,31 +10,36 @@
 //! 3. fill each scanline by the paper's multiplication-free recurrences
 //!    ([`fill_span`], [`SpanMethod`]) in Q16.16 ([`Intensity`]), bit-exact.
 //!
-//! Data flows one way, each arrow one function:
+//! Data flows one way, each arrow one function. What
+//! `renderer::Renderer::draw` runs for an [`object::Object`]:
 //!
-//! [`mesh::pack_positions`] / [`mesh::pack_normals`] (once per mesh) ->
-//! [`scene::Frame::prepare`] (every vertex projected in fixed point,
-//! [`projection::Projection`]) ->
+//! [`object::Object::new`] (once per mesh: [`mesh::pack_positions`],
+//! [`mesh::pack_normals`], [`mesh::build_edge_map`]) ->
+//! [`scene::screen_lighting`] (once per frame: the lights turned into the
+//! screen frame) -> [`object::SceneObject::prepare_layers`] (every vertex
+//! projected in fixed point, [`scene::Frame::prepare_lit`]; a specular
+//! layer copies that projection, [`scene::Frame::layer_of`]) ->
 //! [`render::FrameRenderer::new`] (culling and binning by first row; the
-//! nodes the survivors need lit once) ->
-//! [`render::FrameRenderer::next_strip`] (per strip: triangles set up as
-//! they start, [`shade::ShadedTriangle::new`] with the mode's surface or
-//! [`adaptive::shade_triangle`] choosing one per triangle or piece; every
-//! active triangle's rows through [`shade::ShadedTriangle::shade_row`],
-//! span fill and the depth-tested strip) ->
-//! `display::embedded_graphics::draw_frame` (one `fill_contiguous` per
-//! strip into the `DrawTarget`; `draw_frames_onto` for several objects
-//! through one depth test).
+//! nodes the survivors need lit once; [`render::FrameRenderer::with_over`]
+//! for the specular layer) -> `display::embedded_graphics::draw_frames_onto`
+//! -> [`render::render_frames_onto`] (per strip, every frame through one
+//! depth test: [`render::FrameRenderer::next_strip_onto`] sets triangles
+//! up as they start, [`shade::ShadedTriangle::new`] with the mode's
+//! surface or [`adaptive::shade_triangle`] choosing one per triangle or
+//! piece, and shades every active triangle's rows, span fill and depth
+//! test) -> one `fill_contiguous` per strip into the `DrawTarget`.
 //!
-//! `renderer::Renderer` and [`object::Object`] wrap all of it with storage
-//! sized by const generics ([`prelude`]); [`parts`] has the pieces for
-//! programs that bring their own storage.
+//! [`parts`] has the same pieces for programs that bring their own
+//! storage: [`scene::Frame::prepare`] in place of the object, and
+//! `draw_frame` in place of the renderer.
 //!
-//! Lower modules never import higher ones: numbers ([`intensity`],
-//! [`num`], [`vector`], [`point`]) <- [`quadric`], [`span`], [`raster`],
-//! [`light`], [`mesh`], [`placement`] <- [`projection`] <- [`shade`],
-//! [`scene`] <- [`adaptive`] <- [`render`] <- [`display`] <- [`error`],
-//! [`object`] <- `renderer`.
+//! Lower modules never import higher ones (`tests/layering.rs` checks it),
+//! lowest first: the numbers ([`num`], [`alu`], [`intensity`], [`vector`],
+//! [`point`]), [`error`], the surface and the scanline ([`quadric`],
+//! [`span`], [`raster`]), [`mode`], the mesh and the world ([`mesh`],
+//! [`placement`], [`camera`], [`projection`], [`light`]), one frame's nodes
+//! ([`scene`]), one triangle ([`shade`]), [`adaptive`], the strip loop
+//! ([`render`]), [`display`], [`object`], `renderer`.
 //!
 //! `#![no_std]`, no allocation, no float per vertex, in the fit, the
 //! lighting or any span filler (`f32` once per frame, for the camera), and
@@ -111,8 +116,8 @@ pub mod parts {
     pub use crate::raster::Cull;
     pub use crate::render::render_frames_onto;
     pub use crate::render::{
-        ActiveSlot, ColourMap, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderError,
-        RenderStats, RenderStorage, StripBuffers, Style,
+        ActiveSlot, ColourMap, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats,
+        RenderStorage, StripBuffers, Style,
     };
     pub use crate::scene::{EdgeCache, Frame, FrameStorage, VertexNode};
     pub use crate::span::SpanMethod;

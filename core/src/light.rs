@@ -23,6 +23,7 @@
 //! No float runs here once a [`Material`] exists (its constructor converts
 //! from `f32` once), so this runs on FPU-less cores with the same bits.
 
+use crate::error::{LightError, MaterialError};
 use crate::intensity::{Intensity, FRAC_BITS};
 use crate::num::mul_full;
 use crate::vector::{Vec3q, VEC_FRAC, VEC_ONE};
@@ -34,15 +35,6 @@ pub enum ReflectionModel {
     Blinn,
     /// `R . V`, R the reflection of L about N.
     Phong,
-}
-
-/// Why a material was refused.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MaterialError {
-    /// A coefficient is NaN or outside [0, 1].
-    Coefficient,
-    /// The shininess is NaN or outside [0, 10000].
-    Shininess,
 }
 
 /// Largest accepted specular exponent.
@@ -69,7 +61,8 @@ impl Material {
     /// A coefficient outside [0, 1] or an exponent outside [0, 10000].
     ///
     /// ```
-    /// use quadshade::light::{Material, MaterialError};
+    /// use quadshade::error::MaterialError;
+    /// use quadshade::light::Material;
     /// assert!(Material::new(0.1, 0.6, 0.3, 20.0, [255, 255, 255]).is_ok());
     /// assert_eq!(Material::new(f32::NAN, 0.6, 0.3, 20.0, [0; 3]), Err(MaterialError::Coefficient));
     /// assert_eq!(Material::new(0.1, 0.6, 0.3, 1e5, [0; 3]), Err(MaterialError::Shininess));
@@ -461,7 +454,8 @@ impl Lighting {
 /// Builds a [`Material`] by named parts.
 ///
 /// ```
-/// use quadshade::light::{Material, MaterialError};
+/// use quadshade::error::MaterialError;
+/// use quadshade::light::Material;
 /// let plastic = Material::builder()
 ///     .colour([255, 170, 60])
 ///     .ambient(0.1)
@@ -626,7 +620,7 @@ impl Lit for Light {
 /// assert_eq!(lights.lights().len(), 2);
 /// // A third is more than the storage holds.
 /// assert!(lights.with(Light::directional([0.0, 1.0, 0.0])).is_err());
-/// # Ok::<(), quadshade::scene::SceneError>(())
+/// # Ok::<(), quadshade::error::LightError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lights<const N: usize> {
@@ -655,12 +649,12 @@ impl<const N: usize> Lights<N> {
     /// The same lights and `light`.
     ///
     /// # Errors
-    /// [`crate::scene::SceneError::StorageTooSmall`] when `N` lights are
-    /// there already.
-    pub fn with(mut self, light: Light) -> Result<Self, crate::scene::SceneError> {
-        self.lights
-            .push(light)
-            .map_err(|_| crate::scene::SceneError::StorageTooSmall)?;
+    /// [`LightError::TooMany`] when `N` lights are there already.
+    pub fn with(mut self, light: Light) -> Result<Self, LightError> {
+        self.lights.push(light).map_err(|_| LightError::TooMany {
+            lights: N + 1,
+            max: N,
+        })?;
         Ok(self)
     }
 }
@@ -693,33 +687,37 @@ impl Lighting {
     /// light's reflection model.
     ///
     /// # Errors
-    /// [`crate::scene::SceneError::BadLight`] for no light, a zero or
+    /// [`LightError`]: no light, more than [`MAX_LIGHTS`], a zero or
     /// non-finite direction, a coloured light or ambient (three channel
-    /// intensities, drawn by layers of their own), or more than
-    /// [`MAX_LIGHTS`] lights.
+    /// intensities, drawn by layers of their own).
     pub fn of_lit(
         lit: &(impl Lit + ?Sized),
         screen: impl Fn([f32; 3]) -> Option<Vec3q>,
         material: Material,
-    ) -> Result<Lighting, crate::scene::SceneError> {
-        use crate::scene::SceneError::BadLight;
+    ) -> Result<Lighting, LightError> {
         let lights = lit.lights();
         if lights.len() > MAX_LIGHTS {
-            return Err(BadLight);
-        }
-        let ambient = grey(lit.ambient()).ok_or(BadLight)?;
-        let mut lighting: Option<Lighting> = None;
-        for light in lights {
-            let level = level_q28(light.level().ok_or(BadLight)?);
-            let direction = screen(light.direction).ok_or(BadLight)?;
-            lighting = Some(match lighting {
-                None => Lighting::new(direction, light.model, material)
-                    .ok_or(BadLight)?
-                    .with_level(level),
-                Some(l) => l.with_light(direction, level).ok_or(BadLight)?,
+            return Err(LightError::TooMany {
+                lights: lights.len(),
+                max: MAX_LIGHTS,
             });
         }
-        Ok(lighting.ok_or(BadLight)?.with_ambient(level_q28(ambient)))
+        let ambient = grey(lit.ambient()).ok_or(LightError::Ambient)?;
+        let mut lighting: Option<Lighting> = None;
+        for (k, light) in lights.iter().enumerate() {
+            let level = level_q28(light.level().ok_or(LightError::Colour { light: k })?);
+            let direction = LightError::Direction { light: k };
+            let unit = screen(light.direction).ok_or(direction)?;
+            lighting = Some(match lighting {
+                None => Lighting::new(unit, light.model, material)
+                    .ok_or(direction)?
+                    .with_level(level),
+                Some(l) => l.with_light(unit, level).ok_or(direction)?,
+            });
+        }
+        Ok(lighting
+            .ok_or(LightError::NoLight)?
+            .with_ambient(level_q28(ambient)))
     }
 }
 

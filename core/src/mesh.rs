@@ -21,19 +21,11 @@
 //! (within 3e-5 rad), a zero or non-finite one packs to zero and is lit as
 //! ambient.
 
-/// Why a mesh or a frame was refused.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SceneError {
-    /// `normals.len() != positions.len()`.
-    NormalCount,
-    /// A triangle names a vertex that does not exist, or the mesh has more
-    /// than 65535 triangles.
-    IndexOutOfRange,
-    /// Caller storage is shorter than the mesh needs.
-    StorageTooSmall,
-    /// The light direction is zero or not finite.
-    BadLight,
-}
+use crate::error::{MeshError, Storage, StorageTooSmall};
+
+/// The most triangles a mesh holds: render storage numbers them by `u16`,
+/// and `u16::MAX` ends a bin list.
+pub const MAX_TRIANGLES: usize = u16::MAX as usize - 1;
 
 /// The packed position of a vertex that is not finite.
 pub const INVALID_POSITION: [i16; 3] = [i16::MIN; 3];
@@ -63,11 +55,12 @@ impl Bounds {
 /// Packs `positions` into `out` (one entry each) and returns the box.
 ///
 /// # Errors
-/// [`SceneError::StorageTooSmall`] when `out` is shorter.
-pub fn pack_positions(positions: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<Bounds, SceneError> {
-    if out.len() < positions.len() {
-        return Err(SceneError::StorageTooSmall);
-    }
+/// [`StorageTooSmall`] when `out` is shorter.
+pub fn pack_positions(
+    positions: &[[f32; 3]],
+    out: &mut [[i16; 3]],
+) -> Result<Bounds, StorageTooSmall> {
+    StorageTooSmall::check(Storage::Vertices, positions.len(), out.len())?;
     let finite = |p: &[f32; 3]| p.iter().all(|c| c.is_finite());
     let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
     for p in positions.iter().filter(|p| finite(p)) {
@@ -104,11 +97,9 @@ pub fn pack_positions(positions: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<Bo
 /// ±32767; zero or non-finite normals pack to zero.
 ///
 /// # Errors
-/// [`SceneError::StorageTooSmall`] when `out` is shorter.
-pub fn pack_normals(normals: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<(), SceneError> {
-    if out.len() < normals.len() {
-        return Err(SceneError::StorageTooSmall);
-    }
+/// [`StorageTooSmall`] when `out` is shorter.
+pub fn pack_normals(normals: &[[f32; 3]], out: &mut [[i16; 3]]) -> Result<(), StorageTooSmall> {
+    StorageTooSmall::check(Storage::Vertices, normals.len(), out.len())?;
     for (q, n) in out.iter_mut().zip(normals) {
         let max = n.iter().fold(0.0f32, |m, c| m.max(c.abs()));
         *q = if max > 0.0 && max.is_finite() && n.iter().all(|c| c.is_finite()) {
@@ -131,26 +122,37 @@ pub struct Mesh<'a> {
 
 impl<'a> Mesh<'a> {
     /// A mesh, validated: one normal per position, every index in range,
-    /// at most 65535 triangles (render storage indexes them by `u16`).
+    /// at most [`MAX_TRIANGLES`] triangles.
     ///
     /// # Errors
-    /// [`SceneError::NormalCount`], [`SceneError::IndexOutOfRange`].
+    /// [`MeshError`] naming the first thing wrong.
     pub fn new(
         positions: &'a [[i16; 3]],
         normals: &'a [[i16; 3]],
         triangles: &'a [[u16; 3]],
         bounds: Bounds,
-    ) -> Result<Mesh<'a>, SceneError> {
+    ) -> Result<Mesh<'a>, MeshError> {
         if normals.len() != positions.len() {
-            return Err(SceneError::NormalCount);
+            return Err(MeshError::NormalCount {
+                positions: positions.len(),
+                normals: normals.len(),
+            });
         }
-        if triangles.len() >= usize::from(u16::MAX)
-            || triangles
-                .iter()
-                .flatten()
-                .any(|&i| usize::from(i) >= positions.len())
-        {
-            return Err(SceneError::IndexOutOfRange);
+        if triangles.len() > MAX_TRIANGLES {
+            return Err(MeshError::TooManyTriangles {
+                triangles: triangles.len(),
+                max: MAX_TRIANGLES,
+            });
+        }
+        let vertices = positions.len();
+        for (triangle, t) in triangles.iter().enumerate() {
+            if let Some(&index) = t.iter().find(|&&i| usize::from(i) >= vertices) {
+                return Err(MeshError::IndexOutOfRange {
+                    triangle,
+                    index,
+                    vertices,
+                });
+            }
         }
         Ok(Mesh {
             positions,
@@ -195,16 +197,15 @@ pub type EdgeKey = (u16, u16, u32);
 /// `map` `T`. `O(T log T)`, no allocation.
 ///
 /// # Errors
-/// [`SceneError::StorageTooSmall`].
+/// [`StorageTooSmall`] naming the scratch or the map.
 pub fn build_edge_map(
     triangles: &[[u16; 3]],
     scratch: &mut [EdgeKey],
     map: &mut [[u32; 3]],
-) -> Result<usize, SceneError> {
+) -> Result<usize, StorageTooSmall> {
     let n = triangles.len();
-    if scratch.len() < 3 * n || map.len() < n {
-        return Err(SceneError::StorageTooSmall);
-    }
+    StorageTooSmall::check(Storage::EdgeScratch, 3 * n, scratch.len())?;
+    StorageTooSmall::check(Storage::Triangles, n, map.len())?;
     let scratch = &mut scratch[..3 * n];
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
@@ -241,7 +242,11 @@ mod tests {
         assert_eq!(&all[..], &[0, 1, 2, 2, 3, 4]);
         assert_eq!(
             build_edge_map(&tris, &mut scratch[..5], &mut map),
-            Err(SceneError::StorageTooSmall)
+            Err(StorageTooSmall {
+                storage: Storage::EdgeScratch,
+                needs: 6,
+                has: 5
+            })
         );
     }
 
@@ -251,11 +256,18 @@ mod tests {
         let b = Bounds::default();
         assert_eq!(
             Mesh::new(&p, &p[..2], &[[0, 1, 2]], b).err(),
-            Some(SceneError::NormalCount)
+            Some(MeshError::NormalCount {
+                positions: 3,
+                normals: 2
+            })
         );
         assert_eq!(
             Mesh::new(&p, &p, &[[0, 1, 3]], b).err(),
-            Some(SceneError::IndexOutOfRange)
+            Some(MeshError::IndexOutOfRange {
+                triangle: 0,
+                index: 3,
+                vertices: 3
+            })
         );
         assert!(Mesh::new(&[], &[], &[], b).is_ok());
     }

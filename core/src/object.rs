@@ -21,20 +21,26 @@
 //! triangle and 4 per edge in RAM.
 
 use crate::camera::Camera;
-use crate::error::Error;
+use crate::error::{Error, FrameError, MeshError, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
 use crate::light::{Layer, Lighting, Lit, Material};
-use crate::mesh::{
-    build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh, SceneError,
-};
+use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh};
 use crate::placement::Placement;
 use crate::scene::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 use heapless::Vec;
+
+/// What an object of no layers of storage lacks.
+const NO_LAYERS: StorageTooSmall = StorageTooSmall {
+    storage: Storage::Layers,
+    needs: 1,
+    has: 0,
+};
 
 /// A mesh of at most `V` vertices, `T` triangles and `E` edges, packed,
 /// with its material and its per-frame storage.
 ///
 /// ```
+/// use quadshade::error::{Storage, StorageTooSmall};
 /// use quadshade::prelude::*;
 /// let positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
 /// let material = Material::builder().colour([255, 200, 80]).build()?;
@@ -42,7 +48,10 @@ use heapless::Vec;
 /// assert_eq!(triangle.triangles(), 1);
 /// // Too little edge storage is an error, not a wrong picture.
 /// let short = Object::<3, 1, 2>::new(&positions, &[[0.0, 0.0, 1.0]; 3], &[[0, 1, 2]], material);
-/// assert_eq!(short.err(), Some(Error::StorageTooSmall));
+/// assert_eq!(
+///     short.err(),
+///     Some(Error::Storage(StorageTooSmall { storage: Storage::Edges, needs: 3, has: 2 }))
+/// );
 /// # Ok::<(), Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -105,20 +114,23 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
     /// with `24 T` bytes of stack.
     ///
     /// # Errors
-    /// [`Error::StorageTooSmall`] when the mesh has more than `V`
-    /// vertices, `T` triangles or `E` edges; [`Error::Scene`] when a
-    /// normal is missing or an index is out of range.
+    /// [`Error::Storage`] when the mesh has more than `V` vertices, `T`
+    /// triangles or `E` edges; [`Error::Mesh`] when a normal is missing or
+    /// an index is out of range.
     pub fn new(
         positions: &[[f32; 3]],
         normals: &[[f32; 3]],
         triangles: &[[u16; 3]],
         material: Material,
     ) -> Result<Self, Error> {
-        if positions.len() > V || triangles.len() > T {
-            return Err(Error::StorageTooSmall);
-        }
+        StorageTooSmall::check(Storage::Vertices, positions.len(), V)?;
+        StorageTooSmall::check(Storage::Triangles, triangles.len(), T)?;
         if normals.len() != positions.len() {
-            return Err(SceneError::NormalCount.into());
+            return Err(MeshError::NormalCount {
+                positions: positions.len(),
+                normals: normals.len(),
+            }
+            .into());
         }
         let mut object = Object {
             positions: [[0; 3]; V],
@@ -150,9 +162,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
             scratch.as_flattened_mut(),
             &mut object.edge_map[..nt],
         )?;
-        if edges > E {
-            return Err(Error::StorageTooSmall);
-        }
+        StorageTooSmall::check(Storage::Edges, edges, E)?;
         object.edge_count = edges;
         Ok(object)
     }
@@ -182,13 +192,13 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
     /// per-triangle storage.
     ///
     /// # Errors
-    /// [`SceneError::BadLight`] for lights [`Lighting::of_lit`] refuses;
-    /// [`SceneError::StorageTooSmall`] for an object of no layers.
+    /// [`FrameError::Light`] for lights [`Lighting::of_lit`] refuses;
+    /// [`FrameError::Storage`] for an object of no layers.
     pub fn prepare(
         &mut self,
         camera: &Camera,
         lit: &(impl Lit + ?Sized),
-    ) -> Result<PreparedObject<'_>, SceneError> {
+    ) -> Result<PreparedObject<'_>, FrameError> {
         let lighting = crate::scene::screen_lighting(camera, lit, self.material)?;
         let view = ObjectView {
             camera,
@@ -200,7 +210,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         frames
             .pop()
             .map(|(_, p)| p)
-            .ok_or(SceneError::StorageTooSmall)
+            .ok_or(FrameError::Storage(NO_LAYERS))
     }
 
     /// One frame per `(layer, material)` of `parts`, each in a layer of
@@ -210,18 +220,21 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         view: &ObjectView<'_>,
         lighting: &Lighting,
         parts: Vec<(Layer, Material), 2>,
-    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, FrameError> {
         let view = ObjectView {
             placement: self.placement,
             ..*view
         };
         let (nv, nt) = (self.vertex_count, self.triangle_count);
-        let mesh = Mesh::new(
+        // Checked when the object was made.
+        let Ok(mesh) = Mesh::new(
             &self.positions[..nv],
             &self.normals[..nv],
             &self.triangles[..nt],
             self.bounds,
-        )?;
+        ) else {
+            return Ok(Vec::new());
+        };
         let (edge_map, edges) = (&self.edge_map[..nt], self.edge_count);
         let mut storage = self.layers.iter_mut();
         let mut parts = parts.into_iter();
@@ -229,12 +242,16 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         let Some((layer, m)) = parts.next() else {
             return Ok(out);
         };
-        let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+        let s = storage.next().ok_or(NO_LAYERS)?;
         let first = s.prepare(mesh, edge_map, edges, &view, lighting.with_material(m))?;
         // A second layer copies the first's projection.
         let second = match parts.next() {
             Some((l, m)) => {
-                let s = storage.next().ok_or(SceneError::StorageTooSmall)?;
+                let s = storage.next().ok_or(StorageTooSmall {
+                    storage: Storage::Layers,
+                    needs: 2,
+                    has: LAYERS,
+                })?;
                 Some((l, s.layer_of(&first, edge_map, edges, m)?))
             }
             None => None,
@@ -256,7 +273,7 @@ impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
         edges: usize,
         view: &ObjectView<'_>,
         lighting: Lighting,
-    ) -> Result<PreparedObject<'a>, SceneError> {
+    ) -> Result<PreparedObject<'a>, StorageTooSmall> {
         let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
         let storage = FrameStorage {
             vertices: &mut self.nodes[..nv],
@@ -281,7 +298,7 @@ impl<const V: usize, const T: usize, const E: usize> LayerStorage<V, T, E> {
         edge_map: &'a [[u32; 3]],
         edges: usize,
         material: Material,
-    ) -> Result<PreparedObject<'a>, SceneError> {
+    ) -> Result<PreparedObject<'a>, StorageTooSmall> {
         let (nv, nt) = (
             first.frame.vertices().len(),
             first.frame.mesh().triangles().len(),
@@ -319,12 +336,12 @@ pub trait SceneObject {
     /// diffuse and the specular layer ([`Layer::of`]).
     ///
     /// # Errors
-    /// [`SceneError::StorageTooSmall`] for an object of no layers.
+    /// [`FrameError::Storage`] for an object of no layers.
     fn prepare_layers(
         &mut self,
         view: &ObjectView<'_>,
         lighting: &Lighting,
-    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError>;
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, FrameError>;
 }
 
 impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> SceneObject
@@ -347,7 +364,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> SceneO
         &mut self,
         view: &ObjectView<'_>,
         lighting: &Lighting,
-    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, SceneError> {
+    ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, FrameError> {
         let parts = if LAYERS >= 2 {
             Layer::of(self.material).collect()
         } else {

@@ -54,7 +54,7 @@ use embedded_graphics::prelude::*;
 use crate::camera::Camera;
 use crate::display::embedded_graphics::draw_frames_onto;
 use crate::display::highlight::{Channels, LayerMap};
-use crate::error::Error;
+use crate::error::{Error, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
 use crate::light::Lit;
 use crate::mode::ShadingMode;
@@ -152,8 +152,9 @@ where
     /// # Errors
     /// [`Error::TargetSize`] when the target's bounding box or the
     /// camera's viewport is not `W x H` at the origin; the object's
-    /// [`Error::Scene`] (a light [`crate::light::Lighting::of_lit`]
-    /// refuses: zero, coloured, too many); [`Error::Display`] passes the
+    /// [`Error::Light`] (a light [`crate::light::Lighting::of_lit`]
+    /// refuses: zero, coloured, too many); [`Error::Storage`] naming the
+    /// const generic that is too small; [`Error::Display`] passes the
     /// target's error through.
     pub fn draw<D, const V: usize, const T: usize, const E: usize, const LAYERS: usize>(
         &mut self,
@@ -203,8 +204,8 @@ where
     /// ```
     ///
     /// # Errors
-    /// As [`Renderer::draw`]; [`Error::StorageTooSmall`] for more than
-    /// `OBJECTS` objects.
+    /// As [`Renderer::draw`]; [`Error::Storage`] for more than `OBJECTS`
+    /// frames.
     pub fn draw_scene<D>(
         &mut self,
         target: &mut D,
@@ -264,6 +265,11 @@ where
         };
         // An object's second layer is drawn over its first in the same
         // pass.
+        let frames = StorageTooSmall {
+            storage: Storage::Frames,
+            needs: OBJECTS + 1,
+            has: OBJECTS,
+        };
         let mut maps: Vec<LayerMap<C>, OBJECTS> = Vec::new();
         let mut prepared: Vec<(PreparedObject<'_>, bool), OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
@@ -275,10 +281,8 @@ where
                 .enumerate()
             {
                 maps.push(LayerMap::of(layer, colour, self.background))
-                    .map_err(|_| Error::StorageTooSmall)?;
-                prepared
-                    .push((p, k > 0))
-                    .map_err(|_| Error::StorageTooSmall)?;
+                    .map_err(|_| frames)?;
+                prepared.push((p, k > 0)).map_err(|_| frames)?;
             }
         }
         let passes = prepared.iter().filter(|(_, over)| !over).count();
@@ -299,7 +303,7 @@ where
             rest = more;
             let storage = RenderStorage {
                 bins: &mut *p.bins,
-                heads: heads.next().ok_or(Error::StorageTooSmall)?,
+                heads: heads.next().ok_or(frames)?,
                 active,
                 plans: Some(&mut *p.plans),
             };

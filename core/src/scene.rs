@@ -17,9 +17,10 @@
 //! (3 lightings per triangle, no storage).
 
 use crate::camera::Camera;
+use crate::error::{FrameError, LightError, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
 use crate::light::{Light, Lighting, Lit, Material, ReflectionModel};
-pub use crate::mesh::{build_edge_map, EdgeKey, Mesh, SceneError};
+use crate::mesh::Mesh;
 use crate::placement::Placement;
 use crate::point::SubpixelPoint;
 use crate::projection::{DepthRange, ProjectedVertex, Projection};
@@ -28,7 +29,7 @@ use crate::vector::Vec3q;
 /// The midpoint cache: the mesh's edge map and one intensity per edge.
 #[derive(Debug)]
 pub struct EdgeCache<'m, 's> {
-    /// The edge map of [`build_edge_map`], one entry per triangle.
+    /// The edge map of [`crate::mesh::build_edge_map`], one entry per triangle.
     pub map: &'m [[u32; 3]],
     /// One intensity per edge of the map.
     pub midpoints: &'s mut [Intensity],
@@ -188,7 +189,7 @@ impl<'m, 's> Frame<'m, 's> {
     /// the light in world space.
     ///
     /// # Errors
-    /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
+    /// [`FrameError`]: the storage or the light.
     #[cfg_attr(thumb_v6m, inline(never))]
     pub fn prepare(
         mesh: Mesh<'m>,
@@ -197,7 +198,7 @@ impl<'m, 's> Frame<'m, 's> {
         model: ReflectionModel,
         material: Material,
         storage: FrameStorage<'m, 's>,
-    ) -> Result<Frame<'m, 's>, SceneError> {
+    ) -> Result<Frame<'m, 's>, FrameError> {
         let view = ObjectView {
             camera,
             placement: Placement::IDENTITY,
@@ -211,7 +212,7 @@ impl<'m, 's> Frame<'m, 's> {
     /// the placement, and the depth keys span `view.depth`.
     ///
     /// # Errors
-    /// [`SceneError::StorageTooSmall`], [`SceneError::BadLight`].
+    /// [`FrameError`]: the storage or the light.
     pub fn prepare_placed(
         mesh: Mesh<'m>,
         view: &ObjectView<'_>,
@@ -219,27 +220,29 @@ impl<'m, 's> Frame<'m, 's> {
         model: ReflectionModel,
         material: Material,
         storage: FrameStorage<'m, 's>,
-    ) -> Result<Frame<'m, 's>, SceneError> {
+    ) -> Result<Frame<'m, 's>, FrameError> {
         let light = Light::directional(light).with_model(model);
         let lighting = screen_lighting(view.camera, &light, material)?;
-        Frame::prepare_lit(mesh, view, lighting, storage)
+        Ok(Frame::prepare_lit(mesh, view, lighting, storage)?)
     }
 
     /// As [`Frame::prepare_placed`], lit by `lighting` (in the screen frame
     /// of `view`'s camera, [`screen_lighting`]).
     ///
     /// # Errors
-    /// [`SceneError::StorageTooSmall`].
+    /// [`StorageTooSmall`] naming the vertices, the edge map or the
+    /// midpoints.
     pub fn prepare_lit(
         mesh: Mesh<'m>,
         view: &ObjectView<'_>,
         lighting: Lighting,
         storage: FrameStorage<'m, 's>,
-    ) -> Result<Frame<'m, 's>, SceneError> {
+    ) -> Result<Frame<'m, 's>, StorageTooSmall> {
         let camera = view.camera;
         let (nv, nt) = (mesh.positions().len(), mesh.triangles().len());
-        if storage.vertices.len() < nv || storage.edges.as_ref().is_some_and(|e| e.map.len() < nt) {
-            return Err(SceneError::StorageTooSmall);
+        StorageTooSmall::check(Storage::Vertices, nv, storage.vertices.len())?;
+        if let Some(e) = &storage.edges {
+            StorageTooSmall::check(Storage::Triangles, nt, e.map.len())?;
         }
         let projection = Projection::placed(camera, mesh.bounds(), &view.placement, view.depth);
         let vertices = &mut storage.vertices[..nv];
@@ -254,9 +257,7 @@ impl<'m, 's> Frame<'m, 's> {
                     .map(|&e| e as usize + 1)
                     .max()
                     .unwrap_or(0);
-                if midpoints.len() < count {
-                    return Err(SceneError::StorageTooSmall);
-                }
+                StorageTooSmall::check(Storage::Edges, count, midpoints.len())?;
                 Some((&map[..nt], &mut midpoints[..count]))
             }
             None => None,
@@ -279,27 +280,25 @@ impl<'m, 's> Frame<'m, 's> {
     /// `first`'s view and light.
     ///
     /// # Errors
-    /// [`SceneError::StorageTooSmall`].
+    /// [`StorageTooSmall`] naming the vertices, the edge map or the
+    /// midpoints.
     pub fn layer_of(
         first: &Frame<'m, '_>,
         material: Material,
         storage: FrameStorage<'m, 's>,
-    ) -> Result<Frame<'m, 's>, SceneError> {
+    ) -> Result<Frame<'m, 's>, StorageTooSmall> {
         let (nv, nt) = (first.vertices.len(), first.mesh.triangles().len());
         let edges = match storage.edges {
             Some(EdgeCache { map, midpoints }) => {
                 let count = first.edges.as_ref().map_or(0, |(_, m)| m.len());
-                if map.len() < nt || midpoints.len() < count {
-                    return Err(SceneError::StorageTooSmall);
-                }
+                StorageTooSmall::check(Storage::Triangles, nt, map.len())?;
+                StorageTooSmall::check(Storage::Edges, count, midpoints.len())?;
                 Some((&map[..nt], &mut midpoints[..count]))
             }
             None => None,
         };
-        let vertices = storage
-            .vertices
-            .get_mut(..nv)
-            .ok_or(SceneError::StorageTooSmall)?;
+        StorageTooSmall::check(Storage::Vertices, nv, storage.vertices.len())?;
+        let vertices = &mut storage.vertices[..nv];
         for (node, from) in vertices.iter_mut().zip(first.vertices.iter()) {
             *node = VertexNode::of(from.projected());
         }
@@ -490,12 +489,12 @@ impl<'m, 's> Frame<'m, 's> {
 /// direction turned into the screen frame ([`Lighting::of_lit`]).
 ///
 /// # Errors
-/// [`SceneError::BadLight`], as [`Lighting::of_lit`].
+/// [`LightError`], as [`Lighting::of_lit`].
 pub fn screen_lighting(
     camera: &Camera,
     lit: &(impl Lit + ?Sized),
     material: Material,
-) -> Result<Lighting, SceneError> {
+) -> Result<Lighting, LightError> {
     let screen =
         |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
     Lighting::of_lit(lit, screen, material)

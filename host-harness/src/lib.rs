@@ -7,7 +7,6 @@
 pub mod animate;
 pub mod baseline;
 pub mod charts;
-pub mod fine_maps;
 pub mod firmware_check;
 pub mod fixed_hash;
 pub mod framebuffer;

@@ -4,7 +4,8 @@
 
 use crate::fixed_hash::FixedHashMap;
 use crate::obj::{self, Obj, ParseError};
-use quadshade::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh, SceneError};
+use quadshade::error::MeshError;
+use quadshade::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
 
 /// A mesh the harness owns.
 #[derive(Debug, Clone)]
@@ -101,7 +102,7 @@ impl HostMesh {
     ///
     /// # Errors
     /// As [`Mesh::new`].
-    pub fn core(&self) -> Result<Mesh<'_>, SceneError> {
+    pub fn core(&self) -> Result<Mesh<'_>, MeshError> {
         Mesh::new(
             &self.packed_positions,
             &self.packed_normals,

@@ -3,8 +3,8 @@
 //! map that keeps the raw Q16.16 intensity and the triangle of each pixel.
 
 use crate::scenes::Scene;
+use quadshade::error::Error;
 use quadshade::parts::*;
-use quadshade::scene::SceneError;
 
 /// One probed pixel: the raw intensity and the triangle, or nothing.
 pub type Probe = Option<(Intensity, u32)>;
@@ -95,8 +95,8 @@ pub fn prepare<'s>(
     scene: &'s Scene,
     camera: &Camera,
     storage: &'s mut HostStorage,
-) -> Result<Frame<'s, 's>, SceneError> {
-    Frame::prepare(
+) -> Result<Frame<'s, 's>, Error> {
+    Ok(Frame::prepare(
         scene.mesh.core()?,
         camera,
         scene.light,
@@ -109,7 +109,7 @@ pub fn prepare<'s>(
                 midpoints: &mut storage.midpoints,
             }),
         },
-    )
+    )?)
 }
 
 /// Renders a prepared frame `strip_rows` rows at a time with `active`

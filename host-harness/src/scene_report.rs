@@ -8,10 +8,10 @@
 //! object in two layers, the tinted diffuse light and the white highlight
 //! over it ([`quadshade::display::highlight`]).
 
-use crate::fine_maps::{FineMaps, SceneMap};
 use crate::images;
 use crate::metrics::{screen_direction, screen_triangles};
 use crate::reference::{self, Lighting, Model, ScreenTri};
+use crate::scene_file::fine_maps::{FineMaps, SceneMap};
 use crate::scene_file::{self, FileScene, FramePlan};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::camera::Camera;

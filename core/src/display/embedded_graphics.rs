@@ -38,11 +38,12 @@ use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
 
 use super::palette::palette;
+use crate::error::RenderError;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
 use crate::render::{
-    render_frames_onto, ColourMap, FrameRenderer, Phase, PhaseClock, RenderError, RenderStats,
-    RenderStorage, StripBuffers, Style,
+    render_frames_onto, ColourMap, FrameRenderer, PhaseClock, RenderStats, RenderStorage,
+    StripBuffers, Style,
 };
 use crate::scene::Frame;
 
@@ -50,9 +51,9 @@ use crate::scene::Frame;
 /// buffers allow, colours from the material colour scaled by intensity.
 ///
 /// # Errors
-/// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
-/// [`RenderError::StorageTooSmall`] when the render storage is too short;
-/// [`RenderError::Display`] passes the target's error through.
+/// [`RenderError::Storage`] when the buffers hold no full row or the
+/// render storage is too short; [`RenderError::Display`] passes the
+/// target's error through.
 pub fn draw_frame<D>(
     target: &mut D,
     frame: &mut Frame<'_, '_>,
@@ -84,7 +85,7 @@ pub fn draw_frame_mapped<D, M, K>(
     target: &mut D,
     frame: &mut Frame<'_, '_>,
     style: Style<'_, M>,
-    mut buffers: StripBuffers<'_, D::Color>,
+    buffers: StripBuffers<'_, D::Color>,
     storage: RenderStorage<'_>,
     clock: K,
 ) -> Result<RenderStats, RenderError<D::Error>>
@@ -93,20 +94,12 @@ where
     M: ColourMap<Colour = D::Color>,
     K: PhaseClock,
 {
-    let width = frame.width();
-    if buffers.rows(width) == 0 {
-        return Err(RenderError::BuffersTooSmall);
+    if buffers.rows(frame.width()) == 0 {
+        return Err(buffers.too_small(frame.width(), false).into());
     }
-    let mut renderer = FrameRenderer::new(frame, style, storage, clock)?;
-    while let Some(strip) = renderer.next_strip(&mut buffers) {
-        renderer.clock().enter(Phase::Output);
-        let area = Rectangle::new(Point::new(0, strip.y0 as i32), Size::new(width, strip.rows));
-        let n = (width * strip.rows) as usize;
-        target
-            .fill_contiguous(&area, buffers.colour[..n].iter().copied())
-            .map_err(RenderError::Display)?;
-    }
-    Ok(renderer.stats())
+    let background = style.palette.background();
+    let renderer = FrameRenderer::new(frame, style, storage, clock)?;
+    draw_frames_onto(target, &mut [renderer], buffers, background)
 }
 
 /// Draws several frames, the objects of one scene (each prepared with the
@@ -117,7 +110,7 @@ where
 /// objects): the whole target is cleared to `background`.
 ///
 /// # Errors
-/// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
+/// [`RenderError::Storage`] when the buffers hold no full row;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the target's error through.
 pub fn draw_frames_onto<D, M, K, O>(

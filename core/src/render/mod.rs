@@ -39,6 +39,7 @@ pub use phase::{Phase, PhaseClock};
 
 pub use crate::adaptive::AdaptiveCounts;
 use crate::adaptive::{self, AdaptiveOver, Choice};
+use crate::error::{RenderError, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
@@ -78,6 +79,22 @@ impl<C> StripBuffers<'_, C> {
             return 0;
         }
         (self.colour.len().min(self.depth.len()) / w) as u32
+    }
+
+    /// What these buffers lack for one row of `width` pixels.
+    /// `over`: a frame drawn with an over layer, which needs its row too.
+    pub(crate) fn too_small(&self, width: u32, over: bool) -> StorageTooSmall {
+        let w = width.max(1) as usize;
+        let has = self.row.len().min(self.colour.len()).min(self.depth.len());
+        let has = match over {
+            true => has.min(self.over_row.len()),
+            false => has,
+        };
+        StorageTooSmall {
+            storage: Storage::Strip,
+            needs: w,
+            has,
+        }
     }
 
     /// How many rows of `width` pixels these buffers hold for a frame
@@ -209,20 +226,6 @@ impl RenderStats {
     }
 }
 
-/// Why a frame could not be drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RenderError<E> {
-    /// The strip buffers hold no full row of the target.
-    BuffersTooSmall,
-    /// [`RenderStorage`] is shorter than the mesh or the target needs.
-    StorageTooSmall,
-    /// Frames drawn onto one strip, or the layers of one frame, differ in
-    /// size.
-    MixedSizes,
-    /// The display refused a write.
-    Display(E),
-}
-
 /// How a frame is drawn: the shading mode, culling, and the colours.
 #[derive(Clone, Copy, Debug)]
 pub struct Style<'p, M> {
@@ -267,7 +270,7 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
 /// counted as [`Phase::Output`] on the first frame's clock).
 ///
 /// # Errors
-/// [`RenderError::BuffersTooSmall`] when the buffers hold no full row;
+/// [`RenderError::Storage`] when the buffers hold no full row;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the sink's error through.
 pub fn render_frames_onto<M, K, O, E>(
@@ -294,7 +297,7 @@ where
     let over = renderers.iter().any(|r| r.over.is_some());
     let strip_rows = buffers.rows_for(width, over);
     if strip_rows == 0 {
-        return Err(RenderError::BuffersTooSmall);
+        return Err(buffers.too_small(width, over).into());
     }
     let mut y0 = 0;
     while y0 < height {
@@ -380,7 +383,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// starts (`()` when nobody is counting).
     ///
     /// # Errors
-    /// [`RenderError::StorageTooSmall`] when the bins, the row heads or the
+    /// [`RenderError::Storage`] when the bins, the row heads or the
     /// plans are shorter than the mesh and the target need.
     #[cfg_attr(thumb_v6m, inline(never))]
     pub fn new<E>(
@@ -391,9 +394,10 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     ) -> Result<Self, RenderError<E>> {
         let triangles = frame.mesh().triangles().len();
         let height = frame.height() as usize;
-        let plans_short = storage.plans.as_ref().is_some_and(|p| p.len() < triangles);
-        if storage.bins.len() < triangles || storage.heads.len() < height || plans_short {
-            return Err(RenderError::StorageTooSmall);
+        StorageTooSmall::check(Storage::Triangles, triangles, storage.bins.len())?;
+        StorageTooSmall::check(Storage::Rows, height, storage.heads.len())?;
+        if let Some(p) = &storage.plans {
+            StorageTooSmall::check(Storage::Triangles, triangles, p.len())?;
         }
         let bins = &mut storage.bins[..triangles];
         let heads = &mut storage.heads[..height];
@@ -473,7 +477,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     ///
     /// # Errors
     /// [`RenderError::MixedSizes`] when the layer's mesh or target differs
-    /// in size; [`RenderError::StorageTooSmall`] when its surfaces are
+    /// in size; [`RenderError::Storage`] when its surfaces are
     /// fewer than the active list's slots. Its strips then need
     /// [`StripBuffers::over_row`].
     pub fn with_over<O, E>(
@@ -489,9 +493,8 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
         {
             return Err(RenderError::MixedSizes);
         }
-        if over.surfaces.len() < self.active.len() {
-            return Err(RenderError::StorageTooSmall);
-        }
+        let surfaces = (self.active.len(), over.surfaces.len());
+        StorageTooSmall::check(Storage::LayerSurfaces, surfaces.0, surfaces.1)?;
         self.clock.enter(Phase::Lighting);
         over.frame.begin_render();
         let skip_dark = over.palette.keeps_below_at_zero();

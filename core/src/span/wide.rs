@@ -224,7 +224,7 @@ mod tests {
 
     #[test]
     fn promoted_q16_coefficients_give_the_exact_bits() {
-        let q = crate::Quadric {
+        let q = crate::quadric::Quadric {
             a: -3,
             b: 5,
             c: 7,

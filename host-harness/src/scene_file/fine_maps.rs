@@ -3,7 +3,8 @@
 //! ([`quadshade::display::fine`], rounded once), every other frame
 //! through its layer map.
 
-use crate::scene_file::{drawn_over, Colouring, FileScene, FramePlan};
+use super::plan::{drawn_over, Colouring, FramePlan};
+use super::FileScene;
 use embedded_graphics::pixelcolor::Rgb888;
 use quadshade::display::fine::{FineDiffuse, FineHighlight, FineTables};
 use quadshade::display::highlight::{Channels, LayerMap};
