@@ -428,17 +428,24 @@ proptest! {
         }
     }
 
-    /// The file parsers take any text without panicking.
+    /// The file parsers take any text of their words: an OBJ mesh whose
+    /// indices are in range, a tri file that renders in every mode, or
+    /// an error on one line; never a panic.
     #[test]
-    fn fuzz_the_parsers(lines in prop::collection::vec(
+    fn any_text_parses_to_a_valid_mesh_or_one_line_error(lines in prop::collection::vec(
         prop::collection::vec(prop_oneof![
             Just("v".to_string()), Just("vn".to_string()), Just("f".to_string()), Just("tri".to_string()),
             Just("light".to_string()), Just("model".to_string()), Just("material".to_string()), Just("blinn".to_string()),
             Just("nan".to_string()), Just("1//2".to_string()), Just("-1".to_string()), Just("0".to_string()),
             "[0-9]{1,3}(\\.[0-9])?".prop_map(|s| s), "\\PC{0,6}".prop_map(|s| s),
         ], 0..18).prop_map(|w| w.join(" ")), 0..12)) {
+        // What the fuzz targets check: an OBJ result whose indices are in
+        // range, a tri file that renders in every mode, or a one-line
+        // error.
         let text = lines.join("\n");
-        let _ = obj::parse(&text, "fuzz.obj");
-        let _ = trifile::parse(&text, "fuzz.tri");
+        let obj = quadshade_harness::hostile_input::obj_bytes(text.as_bytes());
+        prop_assert!(obj.is_ok(), "{:?}", obj);
+        let tri = quadshade_harness::hostile_input::tri_bytes(text.as_bytes());
+        prop_assert!(tri.is_ok(), "{:?}", tri);
     }
 }

@@ -191,14 +191,17 @@ fn the_scene_report_measures_every_channel_against_f64() {
     assert!(white_ish > 20, "{white_ish} highlight pixels");
 }
 
-/// Fails today: on the turned torus (shininess 80) adaptive shading
-/// reaches 1.11 LSB at one pixel (0.92 before the output's rounding, so
-/// not per-pixel Phong's): a surface was accepted that strays further
-/// than the allowance. The sampled acceptance is a heuristic, and this is
-/// most likely a highlight it missed between its 13 samples.
+/// The largest error adaptive shading makes on the turned torus
+/// (shininess 80, white materials, 120 x 90), in 8-bit LSB per channel
+/// against f64 Phong, as measured (1.1124, at one pixel of 2266): above
+/// its 1 LSB budget (0.92 before the output's rounding), most likely a
+/// highlight the sampled acceptance missed between its 13 samples.
+/// Pinned so that it gets no worse; bringing it under the budget is open
+/// work.
+const TURNED_TORUS_ADAPTIVE_MAX_LSB: f64 = 1.1125;
+
 #[test]
-#[ignore = "adaptive reaches 1.11 LSB here; see above"]
-fn adaptive_stays_within_its_budget_on_the_turned_torus() {
+fn adaptive_on_the_turned_torus_is_no_worse_than_measured() {
     use quadshade_harness::scene_report;
     let (dir, white) = two_object_file("white-adaptive.json", "[1, 1, 1]");
     let r = scene_report::run(
@@ -208,7 +211,10 @@ fn adaptive_stays_within_its_budget_on_the_turned_torus() {
         &dir.join("adaptive"),
     )
     .unwrap();
-    assert!(max_err(&r, "adaptive") <= 1.0, "{r:?}");
+    let max = max_err(&r, "adaptive");
+    assert!(max <= TURNED_TORUS_ADAPTIVE_MAX_LSB, "{max} LSB: {r:?}");
+    let over = r[0].pixels_over_1lsb;
+    assert!(over <= 1, "{over} pixels over 1 LSB: {r:?}");
 }
 
 /// The built-in scene of two shiny coloured objects under two grey

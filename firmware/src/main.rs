@@ -21,7 +21,8 @@ use embedded_graphics::prelude::{DrawTarget, Point, RgbColor, Size};
 use embedded_graphics::primitives::Rectangle;
 use panic_semihosting as _;
 use quadshade::display::hash::HashTarget;
-use quadshade::display::highlight::{highlight, Highlight, Layer};
+use quadshade::display::highlight::{highlight, Highlight};
+use quadshade::light::Layer;
 use quadshade::parts::*;
 use quadshade::Surface;
 

@@ -200,7 +200,8 @@ pub fn layered_hash(
     use embedded_graphics::prelude::*;
     use embedded_graphics::primitives::Rectangle;
     use quadshade::display::hash::HashTarget;
-    use quadshade::display::highlight::{Layer, LayerMap};
+    use quadshade::display::highlight::LayerMap;
+    use quadshade::light::Layer;
     let mesh = scene.mesh.core().expect("a built-in mesh is valid");
     let material = scene.material();
     let layers: Vec<(Layer, Material)> = Layer::of(material).collect();

@@ -5,13 +5,14 @@
 
 use crate::reference::{Model, ScreenTri};
 use crate::trifile::TriFile;
-use quadshade::adaptive::{AdaptiveCounts, Window};
+use quadshade::adaptive::AdaptiveCounts;
 use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
 use quadshade::raster::Cull;
 use quadshade::render::shade_triangle;
 use quadshade::scene::TriangleNodes;
 use quadshade::shade::ShadedTriangle;
+use quadshade::shade::Window;
 use quadshade::vector::{Vec3q, VEC_ONE};
 use quadshade::{Intensity, SubpixelPoint};
 

@@ -28,8 +28,7 @@ use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::raster::{self, Reject};
 use crate::scene::TriangleNodes;
-pub use crate::shade::Window;
-use crate::shade::{Corners, DepthPlane, OverNodes, OverSurface, ShadedTriangle};
+use crate::shade::{Corners, DepthPlane, OverNodes, OverSurface, ShadedTriangle, Window};
 use crate::vector::Vec3q;
 use estimate::{choose, Basis, Decision, Estimate};
 use plan::{Child, Plan};
@@ -213,8 +212,8 @@ pub type Draw<'d> = dyn FnMut(&mut ShadedTriangle, Option<OverSurface>, Choice, 
 /// triangle's [`Plan`] across calls ([`plan::UNDECIDED`]: not made yet),
 /// so later setups skip the first levels' decisions.
 ///
-/// Out of line, so that its frame is paid for only here (the M0's 16 KiB
-/// count).
+/// Out of line, so that its frame is paid for only here (the micro:bit's stack budget,
+/// `docs/design.md`).
 ///
 /// # Errors
 /// [`Reject`] when the triangle has no pixels.
@@ -322,7 +321,7 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
 
 /// Draws the children of the split `root` as `children` plans them: a
 /// surface, or another split. Out of line, so that the decisions' frame
-/// does not hold the four children (the M0's 16 KiB count).
+/// does not hold the four children (the micro:bit's stack budget, `docs/design.md`).
 #[inline(never)]
 fn draw_children(
     (root, children, samples): (&Piece, [Child; 4], Option<&[Intensity; 13]>),
@@ -386,7 +385,7 @@ fn draw_children_layers<F: FnOnce() -> [Intensity; 3], G: FnOnce() -> [Intensity
 
 /// Sets up the whole triangle `nodes` with choice `c` (and its other
 /// layer, `over`) and draws it. Out of line, so that the decisions'
-/// frame does not hold a [`ShadedTriangle`] (the M0's 16 KiB count).
+/// frame does not hold a [`ShadedTriangle`] (the micro:bit's stack budget, `docs/design.md`).
 #[inline(never)]
 fn draw_whole<F: FnOnce() -> [Intensity; 3]>(
     (nodes, lighting, window): (&TriangleNodes, &Lighting, Window),
@@ -490,8 +489,8 @@ fn split_and_emit(
 
 /// Sets up one leaf and draws it, if it has pixels in the target (with a
 /// surface for each layer, when there are two), out of line, so the
-/// walk's frame does not hold a [`ShadedTriangle`] (the M0's 16 KiB
-/// count).
+/// walk's frame does not hold a [`ShadedTriangle`] (the micro:bit's stack budget,
+/// `docs/design.md`).
 #[inline(always)]
 fn emit(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
     match cx.layers {

@@ -10,7 +10,7 @@
 
 use super::Palette;
 use crate::intensity::Intensity;
-pub use crate::light::Layer;
+use crate::light::Layer;
 use crate::render::ColourMap;
 use embedded_graphics::pixelcolor::{Bgr565, Bgr888, Rgb565, Rgb888, RgbColor};
 

@@ -3,8 +3,9 @@
 
 use super::{grey, FileScene};
 use embedded_graphics::pixelcolor::Rgb888;
-use quadshade::display::highlight::{tinted, Channels, Layer, LayerMap};
+use quadshade::display::highlight::{tinted, Channels, LayerMap};
 use quadshade::display::lit_palette;
+use quadshade::light::Layer;
 use quadshade::light::{Light, Lights, Material, ReflectionModel, MAX_LIGHTS};
 
 /// One frame of a scene: an object drawn in one layer under one light.

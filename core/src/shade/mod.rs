@@ -16,6 +16,12 @@
 //! beyond Q16.16: slivers, sub-pixel triangles) does the triangle fall
 //! back, quadric to Gouraud to flat, and the fallback is counted.
 
+mod depth_plane;
+mod phong;
+
+pub use depth_plane::DepthPlane;
+use phong::{phong_row, phong_rows};
+
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::Surface;
@@ -55,74 +61,6 @@ enum Fill {
     /// The wide fit of [`SpanMethod::Wide`], every span guarded.
     Wide(WideQuadric),
     Phong([Plane; 3]),
-}
-
-/// A triangle's depth plane, local to its origin.
-///
-/// Ownership invariant: every piece of a split uses its whole triangle's
-/// depth plane (and edges that tile the whole's), and a pixel's depth is
-/// the plane's value at that pixel whatever column its span starts at
-/// (the plane is not clamped at a span's first pixel). So each pixel gets
-/// the same depth key, and the same owner, in every mode, at every strip
-/// height and with any active list.
-#[derive(Clone, Copy, Debug)]
-pub struct DepthPlane {
-    plane: Plane,
-    origin: (i32, i32),
-}
-
-impl DepthPlane {
-    /// The depth plane of a whole triangle in its fit frame (local to the
-    /// frame's origin); a triangle whose depth gradient leaves `i32` gets
-    /// its nearest vertex depth.
-    #[must_use]
-    pub fn of(nodes: &TriangleNodes, frame: &FitFrame) -> DepthPlane {
-        match Plane::fit_in(frame, nodes.depth) {
-            Ok(plane) => DepthPlane {
-                plane,
-                origin: frame.origin(),
-            },
-            Err(_) => DepthPlane::nearest(nodes, frame.origin()),
-        }
-    }
-
-    /// The depth plane of a whole triangle, local to `origin`.
-    #[must_use]
-    pub fn of_triangle(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
-        match FitFrame::new(&GridTriangle::new(nodes.position), origin) {
-            Ok(f) => DepthPlane::of(nodes, &f),
-            Err(_) => DepthPlane::nearest(nodes, origin),
-        }
-    }
-
-    /// The constant plane at a triangle's nearest vertex depth, for a
-    /// triangle no plane can be fitted to.
-    #[must_use]
-    pub fn nearest(nodes: &TriangleNodes, origin: (i32, i32)) -> DepthPlane {
-        DepthPlane {
-            plane: Plane {
-                d: 0,
-                e: 0,
-                f: nodes.depth[0].min(nodes.depth[1]).min(nodes.depth[2]),
-            },
-            origin,
-        }
-    }
-
-    /// Depth at pixel `(x, y)` of the triangle, Q15.15: exact in wrapping
-    /// `i32` (see [`Plane::value_wrapping`]).
-    ///
-    /// Never clamped here: a span steps on from this value, so a clamp at
-    /// its first pixel would shift every later pixel by what it cut, and a
-    /// piece of a split (whose spans start inside its whole's) would get
-    /// other depths than the whole. Unclamped, every pixel's depth is the
-    /// plane's value there whatever column its span starts at, so each
-    /// pixel has the same depth key, and the same owner, in every mode;
-    /// the key clamps per pixel.
-    fn at(&self, x: i32, y: i32) -> i32 {
-        self.plane
-            .value_wrapping(x - self.origin.0, y - self.origin.1)
-    }
 }
 
 /// Where a triangle is drawn: the target size, culling, and the rows the
@@ -346,7 +284,7 @@ fn build_fill(
 
 /// The surface of `over` on the corners' raster and fit frame. Out of
 /// line, so that a setup without a second layer does not hold its frame
-/// (the M0's 16 KiB count).
+/// (the micro:bit's stack budget, `docs/design.md`).
 #[inline(never)]
 fn over_surface<F: FnOnce() -> [Intensity; 3]>(
     corners: &Corners,
@@ -386,7 +324,7 @@ impl ShadedTriangle {
     /// triangle lit by another layer, drawn over it pixel for pixel.
     ///
     /// Out of line on ARMv6-M, so that its frame is paid for only here
-    /// (the M0's 16 KiB count).
+    /// (the micro:bit's stack budget, `docs/design.md`).
     ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
@@ -450,7 +388,7 @@ impl ShadedTriangle {
     /// triangle's other layer).
     ///
     /// Out of line on ARMv6-M, so that its frame is paid for only here
-    /// (the M0's 16 KiB count).
+    /// (the micro:bit's stack budget, `docs/design.md`).
     ///
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
@@ -598,71 +536,6 @@ impl ShadedTriangle {
             Fill::Phong(planes) => {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)
-            }
-        }
-    }
-}
-
-/// Per-pixel Phong of two layers of the same normals, as [`phong_row`]
-/// for each: one normalisation per pixel, each layer's lighting.
-fn phong_rows(
-    planes: &[Plane; 3],
-    (first, second): (&Lighting, &Lighting),
-    u0: i32,
-    v: i32,
-    (out, over_out): (&mut [Intensity], &mut [Intensity]),
-) {
-    let mut n = planes.map(|p| p.value_wrapping(u0, v));
-    let step = planes.map(|p| p.d);
-    for (slot, over_slot) in out.iter_mut().zip(over_out.iter_mut()) {
-        let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);
-        *slot = first.intensity(unit);
-        *over_slot = second.intensity(unit);
-        for c in 0..3 {
-            n[c] = n[c].saturating_add(step[c]);
-        }
-    }
-}
-
-/// Per-pixel Phong: each normal component stepped linearly along the row,
-/// normalised, lit.
-fn phong_row(planes: &[Plane; 3], lighting: &Lighting, u0: i32, v: i32, out: &mut [Intensity]) {
-    // Inside the triangle each component is a convex combination of the
-    // corners' (Q4.20, under 2^21): exact in wrapping i32.
-    let mut n = planes.map(|p| p.value_wrapping(u0, v));
-    let step = planes.map(|p| p.d);
-    for slot in out.iter_mut() {
-        let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);
-        *slot = lighting.intensity(unit);
-        for c in 0..3 {
-            n[c] = n[c].saturating_add(step[c]);
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_pixels_depth_does_not_depend_on_where_its_span_starts() {
-        // Depth 0 near the origin and a little below it on one side, as
-        // rounding leaves it at a triangle's nearest corner.
-        let depth = DepthPlane {
-            plane: Plane {
-                d: 65_011_712,
-                e: 65_011_712,
-                f: -3,
-            },
-            origin: (0, 0),
-        };
-        for y in -2..3 {
-            for start in -3..3 {
-                let mut z = depth.at(start, y);
-                for x in start..start + 8 {
-                    assert_eq!(z, depth.at(x, y), "span from {start} at ({x}, {y})");
-                    z = z.wrapping_add(depth.plane.d);
-                }
             }
         }
     }

@@ -1,0 +1,196 @@
+//! Lights as a program gives them, in `f32` world directions, and the
+//! one conversion of them into a [`Lighting`] in the screen frame.
+
+use super::{Lighting, Material, ReflectionModel, MAX_LIGHTS};
+use crate::error::LightError;
+use crate::vector::{Vec3q, VEC_ONE};
+
+/// A directional light: the direction towards it in world space, its
+/// colour, and the reflection model of its highlights.
+///
+/// ```
+/// use quadshade::light::{Light, ReflectionModel};
+/// let light = Light::directional([0.5, 0.6, 1.0]).with_model(ReflectionModel::Phong);
+/// assert_eq!(light.model, ReflectionModel::Phong);
+/// assert_eq!(light.colour, [1.0; 3]);
+/// let fill = Light::directional([-1.0, 0.2, 0.5]).with_colour([0.4; 3]);
+/// assert_eq!(fill.level(), Some(0.4));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Towards the light, world space; any length but zero.
+    pub direction: [f32; 3],
+    /// Red, green and blue, each in [0, 1].
+    pub colour: [f32; 3],
+    /// The specular term's model.
+    pub model: ReflectionModel,
+}
+
+impl Light {
+    /// A white light from `direction` (towards it, world space), Blinn's
+    /// highlights.
+    #[must_use]
+    pub const fn directional(direction: [f32; 3]) -> Light {
+        Light {
+            direction,
+            colour: [1.0; 3],
+            model: ReflectionModel::Blinn,
+        }
+    }
+
+    /// The same light with another reflection model.
+    #[must_use]
+    pub const fn with_model(self, model: ReflectionModel) -> Light {
+        Light { model, ..self }
+    }
+
+    /// The same light in another colour.
+    #[must_use]
+    pub const fn with_colour(self, colour: [f32; 3]) -> Light {
+        Light { colour, ..self }
+    }
+
+    /// The level of a grey light (its three channels equal, in [0, 1]);
+    /// `None` for a coloured one.
+    #[must_use]
+    pub fn level(&self) -> Option<f32> {
+        grey(self.colour)
+    }
+}
+
+/// The level of a grey colour, in [0, 1].
+fn grey(c: [f32; 3]) -> Option<f32> {
+    (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
+}
+
+/// What lights a frame: directional lights and an ambient colour.
+pub trait Lit {
+    /// The lights.
+    fn lights(&self) -> &[Light];
+    /// The ambient light's colour, which the material's `ka` scales.
+    fn ambient(&self) -> [f32; 3];
+}
+
+/// One light under a white ambient.
+impl Lit for Light {
+    fn lights(&self) -> &[Light] {
+        core::slice::from_ref(self)
+    }
+
+    fn ambient(&self) -> [f32; 3] {
+        [1.0; 3]
+    }
+}
+
+/// The lights of a scene: up to `N` directional lights (`N` at most
+/// [`MAX_LIGHTS`]) and an ambient colour.
+///
+/// ```
+/// use quadshade::light::{Light, Lights, Lit};
+/// let lights = Lights::<2>::new()
+///     .ambient([0.08; 3])
+///     .with(Light::directional([-0.5, 0.8, 1.0]))?
+///     .with(Light::directional([1.0, 0.3, 0.6]).with_colour([0.35; 3]))?;
+/// assert_eq!(lights.lights().len(), 2);
+/// // A third is more than the storage holds.
+/// assert!(lights.with(Light::directional([0.0, 1.0, 0.0])).is_err());
+/// # Ok::<(), quadshade::error::LightError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lights<const N: usize> {
+    lights: heapless::Vec<Light, N>,
+    ambient: [f32; 3],
+}
+
+impl<const N: usize> Lights<N> {
+    /// No lights, under a white ambient.
+    #[must_use]
+    pub const fn new() -> Self {
+        const { assert!(N >= 1 && N <= MAX_LIGHTS, "1 to MAX_LIGHTS lights") };
+        Lights {
+            lights: heapless::Vec::new(),
+            ambient: [1.0; 3],
+        }
+    }
+
+    /// The same lights under an ambient light of `colour`.
+    #[must_use]
+    pub fn ambient(mut self, colour: [f32; 3]) -> Self {
+        self.ambient = colour;
+        self
+    }
+
+    /// The same lights and `light`.
+    ///
+    /// # Errors
+    /// [`LightError::TooMany`] when `N` lights are there already.
+    pub fn with(mut self, light: Light) -> Result<Self, LightError> {
+        self.lights.push(light).map_err(|_| LightError::TooMany {
+            lights: N + 1,
+            max: N,
+        })?;
+        Ok(self)
+    }
+}
+
+impl<const N: usize> Default for Lights<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Lit for Lights<N> {
+    fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    fn ambient(&self) -> [f32; 3] {
+        self.ambient
+    }
+}
+
+/// A level in [0, 1] as Q4.28.
+fn level_q28(level: f32) -> i32 {
+    libm::roundf(level * VEC_ONE as f32) as i32
+}
+
+impl Lighting {
+    /// The lighting of `lit` on `material`, its light directions already
+    /// in the screen frame (`screen` turns a world direction into one):
+    /// grey lights and a grey ambient, at most [`MAX_LIGHTS`], the first
+    /// light's reflection model.
+    ///
+    /// # Errors
+    /// [`LightError`]: no light, more than [`MAX_LIGHTS`], a zero or
+    /// non-finite direction, a coloured light or ambient (three channel
+    /// intensities, drawn by layers of their own).
+    pub fn of_lit(
+        lit: &(impl Lit + ?Sized),
+        screen: impl Fn([f32; 3]) -> Option<Vec3q>,
+        material: Material,
+    ) -> Result<Lighting, LightError> {
+        let lights = lit.lights();
+        if lights.len() > MAX_LIGHTS {
+            return Err(LightError::TooMany {
+                lights: lights.len(),
+                max: MAX_LIGHTS,
+            });
+        }
+        let ambient = grey(lit.ambient()).ok_or(LightError::Ambient)?;
+        let mut lighting: Option<Lighting> = None;
+        for (k, light) in lights.iter().enumerate() {
+            let level = level_q28(light.level().ok_or(LightError::Colour { light: k })?);
+            let direction = LightError::Direction { light: k };
+            let unit = screen(light.direction).ok_or(direction)?;
+            lighting = Some(match lighting {
+                None => Lighting::new(unit, light.model, material)
+                    .ok_or(direction)?
+                    .with_level(level),
+                Some(l) => l.with_light(unit, level).ok_or(direction)?,
+            });
+        }
+        Ok(lighting
+            .ok_or(LightError::NoLight)?
+            .with_ambient(level_q28(ambient)))
+    }
+}
