@@ -11,7 +11,6 @@ use quadshade::error::{
 };
 use quadshade::parts::*;
 use quadshade_harness::render::RenderBuffers;
-use quadshade_harness::{obj, trifile};
 
 /// Positions and normals packed as a firmware stores them.
 struct Packed {
