@@ -236,7 +236,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// its triangles need and counts, in [`RenderStats::dark`], those it
     /// would draw as 0 at every pixel (they get no surface). Adaptive
     /// shading then decides once for both layers, on the lighting of
-    /// their materials together ([`AdaptiveOver`]).
+    /// their materials together ([`crate::adaptive::AdaptiveOver`]).
     ///
     /// # Errors
     /// [`RenderError::MixedSizes`] when the layer's mesh or target differs

@@ -22,7 +22,7 @@ pub struct RenderStats {
     /// Pixels shaded (before the depth test).
     pub pixels: u64,
     /// Triangles of an additive layer not drawn because their light is 0
-    /// at every pixel ([`ColourMap::keeps_below_at_zero`]), once per frame.
+    /// at every pixel ([`super::ColourMap::keeps_below_at_zero`]), once per frame.
     pub dark: u32,
     /// Adaptive mode: what it chose.
     pub adaptive: AdaptiveCounts,

@@ -90,10 +90,10 @@ impl OverSlot {
 /// triangle is set up once, raster, fit frame and depth shared, with a
 /// surface for each layer; a pixel that passes the depth test takes the
 /// first layer's colour with this layer's drawn over it
-/// ([`ColourMap::combine`]). In a fixed surface the picture is the one
+/// ([`super::ColourMap::combine`]). In a fixed surface the picture is the one
 /// two frames drawn one after the other give, at about the cost of one
 /// frame and a second surface; adaptive shading decides once for both
-/// layers ([`AdaptiveOver`]).
+/// layers ([`crate::adaptive::AdaptiveOver`]).
 #[derive(Debug)]
 pub struct OverLayer<'f, 'm, 's, 'p, 'r, M> {
     /// The layer's frame: the same mesh seen the same way

@@ -152,7 +152,7 @@ pub fn render_mapped<M: ColourMap>(
 
 /// Renders `scene` on `background`: each material's colour times its
 /// diffuse light, and white highlights over it, rounded once
-/// ([`crate::fine_maps`]).
+/// ([`super::fine_maps`]).
 ///
 /// # Errors
 /// What the core refuses.

@@ -191,7 +191,7 @@ pub fn drawn_over(plans: &[FramePlan]) -> Vec<bool> {
         .collect()
 }
 
-/// The plan each of [`with_renderers`]'s renderers draws first: one
+/// The plan each of [`super::with_renderers`]'s renderers draws first: one
 /// renderer per plan, but one for a plan and the one drawn over it.
 #[must_use]
 pub fn renderer_plans(plans: &[FramePlan]) -> Vec<usize> {
