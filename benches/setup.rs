@@ -5,9 +5,9 @@
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use quadshade::frame::TriangleNodes;
 use quadshade::mode::Surface;
 use quadshade::raster::Cull;
-use quadshade::scene::TriangleNodes;
 use quadshade::shade::{ShadedTriangle, Window};
 use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
 use std::hint::black_box;

@@ -7,10 +7,10 @@
 mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use quadshade::frame::TriangleNodes;
 use quadshade::light::Lighting;
 use quadshade::mode::Surface;
 use quadshade::raster::{Cull, Setup};
-use quadshade::scene::TriangleNodes;
 use quadshade::shade::{ShadedTriangle, Window};
 use quadshade::span::{fill_linear, MAX_K};
 use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};

@@ -5,7 +5,7 @@
 
 use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
-use quadshade_harness::{methods, tri_render, trifile};
+use quadshade_harness::{modes, tri_render, trifile};
 use std::path::{Path, PathBuf};
 
 fn vectors_dir() -> PathBuf {
@@ -74,7 +74,7 @@ fn every_case_matches_its_references() {
                 failures.push(format!(
                     "{} {}: {alpha} alpha mismatches, worst gray {worst} LSB",
                     case.file_name().unwrap().to_string_lossy(),
-                    methods::name(mode)
+                    modes::name(mode)
                 ));
             }
         };

@@ -5,7 +5,7 @@ use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::display::highlight::LayerMap;
 use quadshade::mode::ShadingMode;
 use quadshade::parts::{ColourMap, Intensity};
-use quadshade_harness::methods;
+use quadshade_harness::modes;
 use quadshade_harness::scene_file::{self, FramePlan};
 
 mod two_lights;
@@ -45,7 +45,7 @@ fn same_bits_fewer_triangles(path: &str, size: (u32, u32)) {
         "phong",
     ];
     for name in names {
-        let mode: ShadingMode = methods::parse(name).unwrap();
+        let mode: ShadingMode = modes::parse(name).unwrap();
         let skip = |f: &FramePlan| f.colouring.map(bg);
         let all = |f: &FramePlan| DrawsAll(f.colouring.map(bg));
         let (fast, fast_stats) =
@@ -88,11 +88,11 @@ fn coloured_lights_skip_their_dark_triangles() {
 
 mod faint_nodes {
     use proptest::prelude::*;
+    use quadshade::frame::TriangleNodes;
     use quadshade::light::{Lighting, Material, ReflectionModel};
     use quadshade::mode::{ShadingMode, Surface, SurfaceRule};
     use quadshade::parts::{Cull, Intensity};
     use quadshade::render::DARK_EXTENT_PX;
-    use quadshade::scene::TriangleNodes;
     use quadshade::shade::{ShadedTriangle, Window};
     use quadshade::vector::{Vec3q, VEC_ONE};
     use quadshade::SubpixelPoint;

@@ -24,7 +24,7 @@ const CORE_ORDER: &[&str] = &[
     "camera",
     "projection",
     "light",
-    "scene",
+    "frame",
     "shade",
     "adaptive",
     "render",

@@ -13,7 +13,7 @@ use std::cell::Cell;
 
 use proptest::prelude::*;
 use proptest::test_runner::{RngAlgorithm, TestRng, TestRunner};
-use quadshade_harness::methods::report_modes;
+use quadshade_harness::modes::report_modes;
 use quadshade_harness::ownership::{check_modes, Agreed, ArbitraryScene};
 
 fn coordinate() -> impl Strategy<Value = f32> {

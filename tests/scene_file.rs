@@ -265,7 +265,7 @@ fn a_red_material_shows_white_highlights() {
     .unwrap();
     let camera = file.camera(160, 120).unwrap();
     for name in ["gouraud", "forward-diff", "adaptive", "phong"] {
-        let mode = quadshade_harness::methods::parse(name).unwrap();
+        let mode = quadshade_harness::modes::parse(name).unwrap();
         let (px, _) = scene_file::render(&file, &camera, mode, Rgb888::BLACK, 16).unwrap();
         let brightest = px
             .iter()

@@ -4,7 +4,7 @@
 //! displays. The method (Romanyuk, Dudnyk, Ozerchuk 2021; `docs/method.md`):
 //!
 //! 1. light each triangle at six nodes, its vertices and edge midpoints
-//!    ([`light`], [`scene::Frame`]);
+//!    ([`light`], [`frame::Frame`]);
 //! 2. fit the second-order surface `I = Ax^2 + By^2 + Cxy + Dx + Ey + F`
 //!    through them ([`Quadric::fit`]), in integers;
 //! 3. fill each scanline by the paper's multiplication-free recurrences
@@ -15,10 +15,10 @@
 //!
 //! [`object::Object::new`] (once per mesh: [`mesh::pack_positions`],
 //! [`mesh::pack_normals`], [`mesh::build_edge_map`]) ->
-//! [`scene::screen_lighting`] (once per frame: the lights turned into the
+//! [`frame::screen_lighting`] (once per frame: the lights turned into the
 //! screen frame) -> [`object::SceneObject::prepare_layers`] (every vertex
-//! projected in fixed point, [`scene::Frame::prepare_lit`]; a specular
-//! layer copies that projection, [`scene::Frame::layer_of`]) ->
+//! projected in fixed point, [`frame::Frame::prepare_lit`]; a specular
+//! layer copies that projection, [`frame::Frame::layer_of`]) ->
 //! [`render::FrameRenderer::new`] (culling and binning by first row; the
 //! nodes the survivors need lit once; [`render::FrameRenderer::with_over`]
 //! for the specular layer) -> `display::embedded_graphics::draw_frames_onto`
@@ -30,7 +30,7 @@
 //! test) -> one `fill_contiguous` per strip into the `DrawTarget`.
 //!
 //! [`parts`] has the same pieces for programs that bring their own
-//! storage: [`scene::Frame::prepare`] in place of the object, and
+//! storage: [`frame::Frame::prepare`] in place of the object, and
 //! `draw_frame` in place of the renderer.
 //!
 //! Lower modules never import higher ones (`tests/layering.rs` checks it),
@@ -38,7 +38,7 @@
 //! [`point`]), [`error`], the surface and the scanline ([`quadric`],
 //! [`span`], [`raster`]), [`mode`], the mesh and the world ([`mesh`],
 //! [`placement`], [`camera`], [`projection`], [`light`]), one frame's nodes
-//! ([`scene`]), one triangle ([`shade`]), [`adaptive`], the strip loop
+//! ([`frame`]), one triangle ([`shade`]), [`adaptive`], the strip loop
 //! ([`render`]), [`display`], [`object`], `renderer`.
 //!
 //! `#![no_std]`, no allocation, no float per vertex, in the fit, the
@@ -56,6 +56,7 @@ pub mod alu;
 pub mod camera;
 pub mod display;
 pub mod error;
+pub mod frame;
 pub mod intensity;
 pub mod light;
 pub mod mesh;
@@ -70,7 +71,6 @@ pub mod raster;
 pub mod render;
 #[cfg(feature = "embedded-graphics")]
 pub mod renderer;
-pub mod scene;
 pub mod shade;
 pub mod span;
 pub mod vector;
@@ -84,14 +84,17 @@ pub use point::{Grid, GridTriangle, SubpixelPoint};
 pub use quadric::{FitError, Nodes, Quadric, WideQuadric};
 pub use span::{fill_span, CheckedQuadric, SpanError, SpanMethod, SpanPath};
 
-/// What a program needs to draw an object:
-/// `Renderer::new(..).draw(&mut display, &camera, &light, &mut object)?`.
+/// What a program needs to draw an object,
+/// `Renderer::new(..).draw(&mut display, &camera, &light, &mut object)?`,
+/// or several placed objects through one depth test,
+/// `draw_scene(&mut display, &camera, &lights, &mut [&mut a, &mut b])?`.
 pub mod prelude {
     pub use crate::camera::Camera;
     pub use crate::error::Error;
     pub use crate::light::{Light, Lights, Material, ReflectionModel};
     pub use crate::mode::ShadingMode;
-    pub use crate::object::Object;
+    pub use crate::object::{Object, SceneObject};
+    pub use crate::placement::Placement;
     pub use crate::raster::Cull;
     pub use crate::render::RenderStats;
     #[cfg(feature = "embedded-graphics")]
@@ -109,6 +112,7 @@ pub mod parts {
     #[cfg(feature = "embedded-graphics")]
     pub use crate::display::embedded_graphics::{draw_frame, draw_frame_mapped, draw_frames_onto};
     pub use crate::display::Palette;
+    pub use crate::frame::{EdgeCache, Frame, FrameStorage, VertexNode};
     pub use crate::intensity::Intensity;
     pub use crate::light::{Lighting, Material, ReflectionModel};
     pub use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
@@ -119,6 +123,5 @@ pub mod parts {
         ActiveSlot, ColourMap, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats,
         RenderStorage, StripBuffers, Style,
     };
-    pub use crate::scene::{EdgeCache, Frame, FrameStorage, VertexNode};
     pub use crate::span::SpanMethod;
 }

@@ -22,11 +22,11 @@
 
 use crate::camera::Camera;
 use crate::error::{Error, FrameError, MeshError, Storage, StorageTooSmall};
+use crate::frame::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 use crate::intensity::Intensity;
 use crate::light::{Layer, Lighting, Lit, Material};
 use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh};
 use crate::placement::Placement;
-use crate::scene::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 use heapless::Vec;
 
 /// What an object of no layers of storage lacks.
@@ -199,7 +199,7 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         camera: &Camera,
         lit: &(impl Lit + ?Sized),
     ) -> Result<PreparedObject<'_>, FrameError> {
-        let lighting = crate::scene::screen_lighting(camera, lit, self.material)?;
+        let lighting = crate::frame::screen_lighting(camera, lit, self.material)?;
         let view = ObjectView {
             camera,
             placement: self.placement,

@@ -55,6 +55,7 @@ use crate::camera::Camera;
 use crate::display::embedded_graphics::draw_frames_onto;
 use crate::display::highlight::{Channels, LayerMap};
 use crate::error::{Error, Storage, StorageTooSmall};
+use crate::frame::{screen_lighting, ObjectView};
 use crate::intensity::Intensity;
 use crate::light::Lit;
 use crate::mode::ShadingMode;
@@ -66,7 +67,6 @@ use crate::render::{
     ActiveSlot, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats, RenderStorage,
     StripBuffers, Style, DEPTH_CLEAR,
 };
-use crate::scene::{screen_lighting, ObjectView};
 use heapless::Vec;
 
 /// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
@@ -176,8 +176,6 @@ where
     ///
     /// ```
     /// use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
-    /// use quadshade::object::SceneObject;
-    /// use quadshade::placement::Placement;
     /// use quadshade::prelude::*;
     ///
     /// let square = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]];

@@ -268,10 +268,10 @@ fn part<T>(name: &str, reps: u32, mut f: impl FnMut() -> T) {
 #[inline(never)]
 fn parts(s: &mut Storage) {
     use core::hint::black_box;
+    use quadshade::frame::TriangleNodes;
     use quadshade::light::Lighting;
     use quadshade::quadric::{FitFrame, Plane};
     use quadshade::raster::{self, Setup};
-    use quadshade::scene::TriangleNodes;
     use quadshade::shade::{ShadedTriangle, Window};
     use quadshade::vector::{Vec3q, VEC_ONE};
     use quadshade::{GridTriangle, Nodes, Quadric, SubpixelPoint};

@@ -4,7 +4,7 @@
 //! compares the hashes. It also turns SysTick ticks into instructions with
 //! the firmware's own calibration loop.
 
-use crate::methods;
+use crate::modes;
 use crate::render::{prepare, HostStorage, RenderBuffers};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
@@ -269,7 +269,7 @@ pub fn stack_room(log: &Log, ram: u64, machine: &str) -> Result<(String, usize),
 /// # Errors
 /// Unknown scene or mode.
 pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
-    let mode = methods::parse(&f.mode)?;
+    let mode = modes::parse(&f.mode)?;
     if crate::scene_file::BUILT_IN.contains(&f.scene.as_str()) {
         // A scene of several objects, drawn by the firmware's Renderer.
         let file = crate::scene_file::built_in(&f.scene)?;

@@ -8,7 +8,7 @@ use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
 use quadshade_harness::{
-    animate, firmware_check, images, methods, ops, picture, render, scene_file, scene_report,
+    animate, firmware_check, images, modes, ops, picture, render, scene_file, scene_report,
     tri_render, trifile,
 };
 use std::path::PathBuf;
@@ -51,9 +51,9 @@ enum Command {
         /// A tri file (screen-space test vectors): gray + alpha output.
         #[arg(long)]
         tris: Option<String>,
-        /// Shading method.
+        /// Shading mode.
         #[arg(long, default_value = "forward-diff")]
-        method: String,
+        mode: String,
         /// Target size, WxH (tri files default to 64x64).
         #[arg(long)]
         size: Option<String>,
@@ -92,7 +92,7 @@ enum Command {
         scene: String,
         /// Modes, one column each.
         #[arg(long, default_values_t = ["gouraud".to_string(), "forward-diff".to_string(), "adaptive".to_string(), "phong".to_string()])]
-        methods: Vec<String>,
+        modes: Vec<String>,
         /// Panel size, WxH.
         #[arg(long, default_value = "200x200")]
         size: String,
@@ -100,7 +100,7 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// A turning camera as a looping GIF: one panel per method, side by
+    /// A turning camera as a looping GIF: one panel per mode, side by
     /// side.
     Animate {
         /// A built-in scene (icosphere-N, torus, bunny).
@@ -113,9 +113,9 @@ enum Command {
         /// A JSON scene file, or builtin:two-objects.
         #[arg(long)]
         scene_file: Option<String>,
-        /// Shading method; give it again for panels side by side.
+        /// Shading mode; give it again for panels side by side.
         #[arg(long, default_values_t = ["adaptive".to_string()])]
-        method: Vec<String>,
+        mode: Vec<String>,
         /// Frames in one full turn.
         #[arg(long, default_value_t = 36)]
         frames: u32,
@@ -192,12 +192,12 @@ fn run(cli: Cli) -> Result<(), String> {
             scene_file,
             mesh,
             tris,
-            method,
+            mode,
             size,
             out,
             rows,
         } => {
-            let mode = methods::parse(&method)?;
+            let mode = modes::parse(&mode)?;
             let write_err = |e: image::ImageError| format!("{}: {e}", out.display());
             if let Some(path) = scene_file {
                 let (w, h) = parse_size(size.as_deref().unwrap_or("320x240"))?;
@@ -229,14 +229,14 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Picture {
             scene,
-            methods: names,
+            modes: names,
             size,
             out,
         } => {
             let size = parse_size(&size)?;
             let modes = names
                 .iter()
-                .map(|m| methods::parse(m))
+                .map(|m| modes::parse(m))
                 .collect::<Result<Vec<_>, _>>()?;
             let scene = scenes::built_in(&scene)?;
             picture::comparison(&scene, size, &modes)?
@@ -247,7 +247,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Animate {
             scene,
             scene_file: file,
-            method,
+            mode: names,
             frames,
             size,
             delay_ms,
@@ -257,9 +257,9 @@ fn run(cli: Cli) -> Result<(), String> {
             if !(1..=720).contains(&frames) {
                 return Err(format!("--frames {frames}: 1..=720"));
             }
-            let modes = method
+            let modes = names
                 .iter()
-                .map(|m| methods::parse(m))
+                .map(|m| modes::parse(m))
                 .collect::<Result<Vec<_>, _>>()?;
             let source = match (scene, file) {
                 (Some(name), None) => animate::Source::Scene(scenes::built_in(&name)?),
@@ -331,7 +331,7 @@ fn run(cli: Cli) -> Result<(), String> {
         } if mesh.is_empty() => {
             let size = parse_size(&size)?;
             let modes = ["flat", "gouraud", "forward-diff", "adaptive", "phong"]
-                .map(methods::parse)
+                .map(modes::parse)
                 .into_iter()
                 .collect::<Result<Vec<_>, _>>()?;
             let results = scene_report::run(&path, size, &modes, &out)?;
@@ -378,7 +378,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 ks: vec![0, 1, 2, 3, 4, 5, 6, 8],
                 reps,
             };
-            let modes = methods::report_modes(&opts.ks).len();
+            let modes = modes::report_modes(&opts.ks).len();
             let bar = ProgressBar::new((list.len() * modes) as u64);
             bar.set_style(
                 ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
@@ -402,7 +402,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 for name in scene_file::BUILT_IN {
                     let path = format!("builtin:{name}");
                     let modes = ["flat", "gouraud", "forward-diff", "adaptive", "phong"]
-                        .map(methods::parse)
+                        .map(modes::parse)
                         .into_iter()
                         .collect::<Result<Vec<_>, _>>()?;
                     let methods = scene_report::run(&path, size, &modes, &out.join(name))?;

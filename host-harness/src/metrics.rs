@@ -16,9 +16,9 @@ use crate::reference::{self, Lighting, Model, ScreenTri, Vec3};
 use crate::render::Probe;
 use crate::scenes::Scene;
 use quadshade::camera::Camera;
+use quadshade::frame::Frame;
 use quadshade::light::ReflectionModel;
 use quadshade::placement::Placement;
-use quadshade::scene::Frame;
 use serde::Serialize;
 
 /// The f64 view of one frame: per triangle its snapped screen triangle and

@@ -4,8 +4,8 @@
 
 use crate::charts::{self, SegmentPoint, SpeedPoint};
 use crate::images;
-use crate::methods;
 use crate::metrics::{accuracy, pixel_errors, Accuracy, FrameReference};
+use crate::modes;
 use crate::ops;
 use crate::peer_euc::EucFrame;
 use crate::reference;
@@ -206,8 +206,8 @@ pub fn run_scene(
     let covered = probe.iter().filter(|p| p.is_some()).count();
 
     let mut results = Vec::new();
-    for mode in methods::report_modes(&opts.ks) {
-        let name = methods::name(mode);
+    for mode in modes::report_modes(&opts.ks) {
+        let name = modes::name(mode);
         tick(&name);
         let (probe, stats) = render_frame(&mut frame, mode, &ProbeMap, 16);
         let acc = accuracy(&reference, &probe, matches!(mode, ShadingMode::Quadric(_)));

@@ -97,7 +97,7 @@ pub struct MethodAccuracy {
 fn references(
     file: &FileScene,
     camera: &Camera,
-    frames: &[&quadshade::scene::Frame<'_, '_>],
+    frames: &[&quadshade::frame::Frame<'_, '_>],
 ) -> Vec<ObjectReference> {
     let model = match file.model {
         ReflectionModel::Blinn => Model::Blinn,
@@ -156,7 +156,7 @@ pub fn run(
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut results = Vec::new();
     for &mode in modes {
-        let name = crate::methods::name(mode);
+        let name = crate::modes::name(mode);
         // The references from the frames the render uses (each object's
         // first frame: all its frames project alike).
         let plans = scene_file::frames_of(&file);

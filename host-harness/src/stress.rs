@@ -150,7 +150,7 @@ pub fn measure(name: &str, f: &TriFile, mode: ShadingMode) -> Result<Outcome, St
     }
     Ok(Outcome {
         case: name.to_string(),
-        method: crate::methods::name(mode),
+        method: crate::modes::name(mode),
         max_err: worst,
         coverage_mismatch: mismatch,
     })

@@ -6,11 +6,11 @@
 use crate::reference::{Model, ScreenTri};
 use crate::trifile::TriFile;
 use quadshade::adaptive::AdaptiveCounts;
+use quadshade::frame::TriangleNodes;
 use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
 use quadshade::raster::Cull;
 use quadshade::render::shade_triangle;
-use quadshade::scene::TriangleNodes;
 use quadshade::shade::ShadedTriangle;
 use quadshade::shade::Window;
 use quadshade::vector::{Vec3q, VEC_ONE};

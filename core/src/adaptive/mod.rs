@@ -24,10 +24,10 @@ pub mod split;
 
 pub use choice::Choice;
 
+use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::raster::{self, Reject};
-use crate::scene::TriangleNodes;
 use crate::shade::{Corners, DepthPlane, OverNodes, OverSurface, ShadedTriangle, Window};
 use crate::vector::Vec3q;
 use estimate::{choose, Basis, Decision, Estimate};

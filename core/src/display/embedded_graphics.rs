@@ -39,13 +39,13 @@ use embedded_graphics::primitives::Rectangle;
 
 use super::palette::palette;
 use crate::error::RenderError;
+use crate::frame::Frame;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
 use crate::render::{
     render_frames_onto, ColourMap, FrameRenderer, PhaseClock, RenderStats, RenderStorage,
     StripBuffers, Style,
 };
-use crate::scene::Frame;
 
 /// Draws `frame` into `target`, strip by strip, with the strip height the
 /// buffers allow, colours from the material colour scaled by intensity.

@@ -54,12 +54,20 @@ impl Light {
     /// `None` for a coloured one.
     #[must_use]
     pub fn level(&self) -> Option<f32> {
-        grey(self.colour)
+        grey_level(self.colour)
     }
 }
 
-/// The level of a grey colour, in [0, 1].
-fn grey(c: [f32; 3]) -> Option<f32> {
+/// The level of a grey colour (three equal channels in [0, 1]); `None`
+/// for a coloured one, or one outside [0, 1] or NaN.
+///
+/// ```
+/// use quadshade::light::grey_level;
+/// assert_eq!(grey_level([0.5; 3]), Some(0.5));
+/// assert_eq!(grey_level([1.0, 0.9, 0.8]), None);
+/// ```
+#[must_use]
+pub fn grey_level(c: [f32; 3]) -> Option<f32> {
     (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
 }
 
@@ -176,7 +184,7 @@ impl Lighting {
                 max: MAX_LIGHTS,
             });
         }
-        let ambient = grey(lit.ambient()).ok_or(LightError::Ambient)?;
+        let ambient = grey_level(lit.ambient()).ok_or(LightError::Ambient)?;
         let mut lighting: Option<Lighting> = None;
         for (k, light) in lights.iter().enumerate() {
             let level = level_q28(light.level().ok_or(LightError::Colour { light: k })?);

@@ -7,11 +7,11 @@ use super::rows::{draw_rows, Over};
 use super::storage::{Active, OverSlot, StripBuffers};
 use super::{ColourMap, FrameRenderer, Phase, PhaseClock, RenderStats};
 use crate::adaptive::{self, AdaptiveCounts, AdaptiveOver, Choice};
+use crate::frame::{Frame, MidpointLight, TriangleNodes};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::raster::Reject;
-use crate::scene::{Frame, MidpointLight, TriangleNodes};
 use crate::shade::{Fallback, OverNodes, OverSurface, ShadedTriangle, Window};
 
 impl<M, K, O> FrameRenderer<'_, '_, '_, '_, '_, M, K, O>

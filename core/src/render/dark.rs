@@ -1,9 +1,9 @@
 //! The proof that a triangle of an additive layer shows 0 at every pixel,
 //! so it is not drawn.
 
+use crate::frame::Frame;
 use crate::intensity::Intensity;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
-use crate::scene::Frame;
 
 /// Whether every triangle in `mode` needs its edge midpoints lit
 /// (adaptive shading lights them when a decision or a surface asks).

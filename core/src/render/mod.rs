@@ -9,7 +9,7 @@
 //!    caller storage ([`RenderStorage::bins`], [`RenderStorage::heads`]).
 //! 2. **Lighting** (once per frame): the vertices of the binned triangles,
 //!    and the edge midpoints of those whose surface is a quadric, each
-//!    shared node once ([`crate::scene::Frame`]).
+//!    shared node once ([`crate::frame::Frame`]).
 //! 3. **Strips**, top to bottom ([`FrameRenderer::next_strip`]): the
 //!    triangles whose first row falls in the strip are set up (raster,
 //!    depth plane, surface) and join the active list
@@ -50,9 +50,9 @@ pub use storage::{
 
 use crate::adaptive;
 use crate::error::{RenderError, Storage, StorageTooSmall};
+use crate::frame::Frame;
 use crate::point::GridTriangle;
 use crate::raster::{self, Reject};
-use crate::scene::Frame;
 use dark::{is_dark, needs_midpoints};
 use rows::{draw_rows, Over};
 use storage::NONE;

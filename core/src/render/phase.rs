@@ -3,7 +3,7 @@
 /// One phase of a frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Phase {
-    /// Vertices to screen positions and depths ([`crate::scene::Frame::prepare`]).
+    /// Vertices to screen positions and depths ([`crate::frame::Frame::prepare`]).
     Projection,
     /// Nodes lit: vertices and, for quadrics, edge midpoints.
     Lighting,

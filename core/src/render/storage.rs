@@ -2,10 +2,10 @@
 //! the active list's slots and the style.
 
 use crate::error::{Storage, StorageTooSmall};
+use crate::frame::Frame;
 use crate::intensity::Intensity;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
-use crate::scene::Frame;
 use crate::shade::{OverSurface, ShadedTriangle};
 
 /// The end of a bin list.

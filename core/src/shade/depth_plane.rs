@@ -1,8 +1,8 @@
 //! A triangle's depth plane, shared by every piece of it.
 
+use crate::frame::TriangleNodes;
 use crate::point::GridTriangle;
 use crate::quadric::{FitFrame, Plane};
-use crate::scene::TriangleNodes;
 
 /// A triangle's depth plane, local to its origin.
 ///

@@ -22,13 +22,13 @@ mod phong;
 pub use depth_plane::DepthPlane;
 use phong::{phong_row, phong_rows};
 
+use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::Surface;
 use crate::point::GridTriangle;
 use crate::quadric::{FitFrame, Nodes, Plane, Quadric, WideQuadric};
 use crate::raster::{cull, Cull, Reject, Setup, Walker};
-use crate::scene::TriangleNodes;
 use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
 use crate::vector::Vec3q;

@@ -7,11 +7,11 @@ use super::{FileScene, SceneObject};
 use crate::render::{RenderBuffers, HOST_ACTIVE};
 use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use quadshade::frame::{screen_lighting, ObjectView};
 use quadshade::mode::ShadingMode;
 use quadshade::parts::*;
 use quadshade::projection::DepthRange;
 use quadshade::render::RenderStats;
-use quadshade::scene::{screen_lighting, ObjectView};
 
 /// Projects every frame of `scene` ([`frames_of`]) for `camera` with one
 /// shared depth range, sets up a frame renderer per frame in `mode` with

@@ -200,10 +200,6 @@ pub struct FileScene {
     pub objects: Vec<SceneObject>,
 }
 
-pub(super) fn grey(c: [f32; 3]) -> Option<f32> {
-    (c[0] == c[1] && c[1] == c[2] && (0.0..=1.0).contains(&c[0])).then_some(c[0])
-}
-
 /// Largest scene file read, bytes: a scene names its meshes, it does not
 /// hold them.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;

@@ -1,12 +1,12 @@
 //! A scene file's frames: every object in its layers, each layer lit by
 //! one light and coloured its own way.
 
-use super::{grey, FileScene};
+use super::FileScene;
 use embedded_graphics::pixelcolor::Rgb888;
 use quadshade::display::highlight::{tinted, Channels, LayerMap};
 use quadshade::display::lit_palette;
 use quadshade::light::Layer;
-use quadshade::light::{Light, Lights, Material, ReflectionModel, MAX_LIGHTS};
+use quadshade::light::{grey_level, Light, Lights, Material, ReflectionModel, MAX_LIGHTS};
 
 /// One frame of a scene: an object drawn in one layer under one light.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,8 +74,8 @@ impl FileScene {
     /// coloured lights.
     #[must_use]
     pub fn grey_lights(&self) -> Option<Lights<MAX_LIGHTS>> {
-        grey(self.ambient)?;
-        if self.lights.len() > MAX_LIGHTS || self.lights.iter().any(|l| grey(l.1).is_none()) {
+        grey_level(self.ambient)?;
+        if self.lights.len() > MAX_LIGHTS || self.lights.iter().any(|l| grey_level(l.1).is_none()) {
             return None;
         }
         let mut lit = Lights::new().ambient(self.ambient);

@@ -1,4 +1,4 @@
-//! Method names on the command line: the core's one table
+//! Shading mode names on the command line: the core's one table
 //! ([`ShadingMode::parse`], its `Display`), and the list the report runs.
 
 use quadshade::mode::ShadingMode;
@@ -11,12 +11,12 @@ pub fn name(mode: ShadingMode) -> String {
     mode.to_string()
 }
 
-/// Parses a method name.
+/// Parses a mode name.
 ///
 /// # Errors
 /// An unknown name, with the list of known ones.
 pub fn parse(s: &str) -> Result<ShadingMode, String> {
-    ShadingMode::parse(s).map_err(|e| format!("unknown method '{s}' ({e})"))
+    ShadingMode::parse(s).map_err(|e| format!("unknown mode '{s}' ({e})"))
 }
 
 /// Every mode the report runs: every mode without a parameter, and the

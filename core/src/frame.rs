@@ -140,8 +140,7 @@ impl MidpointLight<'_> {
     /// not yet (without a cache, lit now).
     pub fn lit(&mut self, t: usize, nodes: &TriangleNodes) -> [Intensity; 3] {
         let lighting = self.lighting;
-        let light =
-            |k: usize| lighting.midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3]);
+        let light = |k: usize| nodes.midpoint_light(lighting, k);
         let Some((map, mid)) = &mut self.edges else {
             return [0, 1, 2].map(light);
         };
@@ -182,6 +181,15 @@ pub struct TriangleNodes {
     pub normal: [Vec3q; 3],
     /// Vertex intensities.
     pub vertex: [Intensity; 3],
+}
+
+impl TriangleNodes {
+    /// The light at the midpoint of edge `k` (from vertex `k` to `k + 1`)
+    /// under `lighting`, from the two vertex normals.
+    #[inline]
+    fn midpoint_light(&self, lighting: &Lighting, k: usize) -> Intensity {
+        lighting.midpoint_intensity(self.normal[k], self.normal[(k + 1) % 3])
+    }
 }
 
 impl<'m, 's> Frame<'m, 's> {
@@ -365,44 +373,47 @@ impl<'m, 's> Frame<'m, 's> {
 
     /// Lights the vertices of triangle `t` that this render has not lit.
     pub fn light_vertices(&mut self, t: usize) {
-        let Some(&tri) = self.mesh.triangles().get(t) else {
-            return;
-        };
-        for i in tri.map(usize::from) {
-            if self.vertices[i].intensity == UNLIT {
-                let n = self.projection.normal(self.mesh.normals()[i]);
-                let unit = n.normalised().unwrap_or(Vec3q::ZERO);
-                let node = &mut self.vertices[i];
-                node.normal = unit;
-                node.intensity = self.lighting.intensity(unit);
-            }
-        }
+        self.light_vertices_from(t, None);
     }
 
     /// Lights the vertices of triangle `t` that this render has not lit,
     /// as [`Frame::light_vertices`] does, taking the normals `first` (the
     /// frame this one is a layer of, [`Frame::layer_of`]) has lit.
     pub fn light_vertices_as(&mut self, t: usize, first: &Frame<'_, '_>) {
+        self.light_vertices_from(t, Some(first.vertices));
+    }
+
+    /// Lights the vertices of triangle `t` not lit yet, each with the unit
+    /// normal `lit` holds for it once lit there, else its own projected
+    /// normal.
+    #[inline(always)]
+    fn light_vertices_from(&mut self, t: usize, lit: Option<&[VertexNode]>) {
         let Some(&tri) = self.mesh.triangles().get(t) else {
             return;
         };
         for i in tri.map(usize::from) {
-            let Some(from) = first.vertices.get(i) else {
-                return;
+            let from = match lit {
+                // A first frame of fewer vertices: nothing more is lit.
+                Some(l) => match l.get(i) {
+                    Some(v) => Some(v),
+                    None => return,
+                },
+                None => None,
             };
-            if self.vertices[i].intensity == UNLIT {
-                let unit = match from.lit() {
-                    Some((n, _)) => n,
-                    None => self
-                        .projection
-                        .normal(self.mesh.normals()[i])
-                        .normalised()
-                        .unwrap_or(Vec3q::ZERO),
-                };
-                let node = &mut self.vertices[i];
-                node.normal = unit;
-                node.intensity = self.lighting.intensity(unit);
+            if self.vertices[i].intensity != UNLIT {
+                continue;
             }
+            let unit = match from.and_then(VertexNode::lit) {
+                Some((n, _)) => n,
+                None => self
+                    .projection
+                    .normal(self.mesh.normals()[i])
+                    .normalised()
+                    .unwrap_or(Vec3q::ZERO),
+            };
+            let node = &mut self.vertices[i];
+            node.normal = unit;
+            node.intensity = self.lighting.intensity(unit);
         }
     }
 
@@ -471,16 +482,12 @@ impl<'m, 's> Frame<'m, 's> {
                 let i = mid[map[t][k] as usize];
                 if i == UNLIT {
                     // Not asked for: light it now, with the same bits.
-                    self.lighting
-                        .midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3])
+                    nodes.midpoint_light(&self.lighting, k)
                 } else {
                     i
                 }
             }),
-            None => [0, 1, 2].map(|k| {
-                self.lighting
-                    .midpoint_intensity(nodes.normal[k], nodes.normal[(k + 1) % 3])
-            }),
+            None => [0, 1, 2].map(|k| nodes.midpoint_light(&self.lighting, k)),
         }
     }
 }
