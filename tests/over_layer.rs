@@ -45,10 +45,8 @@ fn frames<'s>(
 }
 
 /// A one-pass render as the renderer hands it over, or its refusal.
-type OnePass<'a> = Result<
-    FrameRenderer<'a, 'a, 'a, 'a, 'a, Palette<Rgb565>, (), Highlight<Rgb565>>,
-    RenderError<()>,
->;
+type OnePass<'a> =
+    Result<FrameRenderer<'a, 'a, 'a, Palette<Rgb565>, (), Highlight<Rgb565>>, RenderError<()>>;
 
 /// Sets a one-pass render of `scene` up in `mode` with `active` slots and
 /// `slots` surface slots, and hands it to `f` with strip buffers of `rows`
@@ -73,7 +71,7 @@ fn with_one_pass<R>(
         cull: Cull::Back,
         palette: &colours,
     };
-    let render = FrameRenderer::new::<()>(&mut diffuse, style, buffers.storage(), ()).unwrap();
+    let render = FrameRenderer::new(&mut diffuse, style, buffers.storage(), ()).unwrap();
     let over = OverLayer {
         frame: &mut specular,
         palette: &white,

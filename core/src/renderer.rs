@@ -293,8 +293,7 @@ where
         let mut rest: &mut [ActiveSlot] = &mut self.active;
         let mut over_rest: &mut [OverSlot] = &mut self.over;
         let mut heads = self.heads.iter_mut();
-        let mut renderers: Vec<FrameRenderer<'_, '_, '_, '_, '_, LayerMap<C>, K>, OBJECTS> =
-            Vec::new();
+        let mut renderers: Vec<FrameRenderer<'_, '_, '_, LayerMap<C>, K>, OBJECTS> = Vec::new();
         let mut layers = prepared.iter_mut().zip(&maps).peekable();
         while let Some(((p, _), map)) = layers.next() {
             let (active, more) = core::mem::take(&mut rest).split_at_mut(per);
@@ -305,8 +304,7 @@ where
                 active,
                 plans: Some(&mut *p.plans),
             };
-            let mut r =
-                FrameRenderer::new::<D::Error>(&mut p.frame, style(map), storage, clock.clone())?;
+            let mut r = FrameRenderer::new(&mut p.frame, style(map), storage, clock.clone())?;
             if let Some(((o, _), over_map)) = layers.next_if(|((_, over), _)| *over) {
                 let (surfaces, more) = core::mem::take(&mut over_rest).split_at_mut(per);
                 over_rest = more;

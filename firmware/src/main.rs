@@ -740,7 +740,8 @@ fn render_layered(
         surfaces: &mut layer.over[..scene.active],
     };
     let mut phases = PhaseTicks::default();
-    let mut render = FrameRenderer::new::<()>(&mut frame_d, style, storage, &mut phases)
+    let mut render = FrameRenderer::new(&mut frame_d, style, storage, &mut phases)
+        .map_err(quadshade::error::RenderError::from)
         .and_then(|r| r.with_over::<_, ()>(over))
         .expect("storage fits");
     let mut target = HashTarget::new(w, h);

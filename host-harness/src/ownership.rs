@@ -221,7 +221,7 @@ pub fn owners(
         plans: Some(&mut plans),
     };
     let mut renderer =
-        FrameRenderer::new::<()>(frame, style, storage, ()).expect("storage is sized to the mesh");
+        FrameRenderer::new(frame, style, storage, ()).expect("storage is sized to the mesh");
     let mut out = Vec::with_capacity((w * h) as usize);
     let mut buf = StripBuffers {
         colour: &mut colour,

@@ -133,7 +133,7 @@ pub fn render_strips_with<M: ColourMap>(
         cull: Cull::Back,
         palette: map,
     };
-    let mut renderer = FrameRenderer::new::<()>(frame, style, buffers.storage(), ())
+    let mut renderer = FrameRenderer::new(frame, style, buffers.storage(), ())
         .expect("storage sized for the frame");
     let mut buf = StripBuffers {
         colour: &mut colour,
@@ -258,7 +258,7 @@ pub fn layered_hash(
         RenderBuffers::for_frame(&diffuse),
         RenderBuffers::for_frame(&specular),
     );
-    let first = FrameRenderer::new::<()>(&mut diffuse, style(&colours), buffers_d.storage(), ())
+    let first = FrameRenderer::new(&mut diffuse, style(&colours), buffers_d.storage(), ())
         .expect("storage fits");
     let mut surfaces = vec![OverSlot::EMPTY; HOST_ACTIVE];
     let mut renderers = match layering {
@@ -271,9 +271,8 @@ pub fn layered_hash(
             vec![first.with_over::<_, ()>(over).expect("storage fits")]
         }
         Layering::TwoFrames => {
-            let second =
-                FrameRenderer::new::<()>(&mut specular, style(&white), buffers_s.storage(), ())
-                    .expect("storage fits");
+            let second = FrameRenderer::new(&mut specular, style(&white), buffers_s.storage(), ())
+                .expect("storage fits");
             vec![first, second]
         }
     };

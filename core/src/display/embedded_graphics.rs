@@ -115,7 +115,7 @@ where
 /// [`RenderError::Display`] passes the target's error through.
 pub fn draw_frames_onto<D, M, K, O>(
     target: &mut D,
-    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K, O>],
+    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, O>],
     buffers: StripBuffers<'_, D::Color>,
     background: D::Color,
 ) -> Result<RenderStats, RenderError<D::Error>>

@@ -14,7 +14,7 @@ use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::raster::Reject;
 use crate::shade::{Fallback, OverNodes, OverSurface, ShadedTriangle, Window};
 
-impl<M, K, O> FrameRenderer<'_, '_, '_, '_, '_, M, K, O>
+impl<M, K, O> FrameRenderer<'_, '_, '_, M, K, O>
 where
     M: ColourMap,
     K: PhaseClock,

@@ -67,20 +67,23 @@ pub struct Strip {
     pub rows: u32,
 }
 
-/// One frame's render, strip by strip from the top.
+/// One frame's render, strip by strip from the top. Everything it
+/// borrows (the frame, the colour map, the render storage, a layer) is
+/// borrowed for `'a`; `'m` and `'s` are the frame's own (its mesh and its
+/// node storage).
 #[derive(Debug)]
-pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
-    frame: &'f mut Frame<'m, 's>,
-    style: Style<'p, M>,
-    bins: &'r mut [u16],
-    heads: &'r mut [u16],
-    active: &'r mut [ActiveSlot],
+pub struct FrameRenderer<'a, 'm, 's, M, K, O = M> {
+    frame: &'a mut Frame<'m, 's>,
+    style: Style<'a, M>,
+    bins: &'a mut [u16],
+    heads: &'a mut [u16],
+    active: &'a mut [ActiveSlot],
     active_len: usize,
-    plans: Option<&'r mut [u16]>,
+    plans: Option<&'a mut [u16]>,
     next_row: u32,
     stats: RenderStats,
     clock: K,
-    over: Option<OverLayer<'f, 'm, 's, 'p, 'r, O>>,
+    over: Option<OverLayer<'a, 'm, 's, O>>,
 }
 
 /// Renders several frames (the objects of one scene, prepared with one
@@ -94,7 +97,7 @@ pub struct FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O = M> {
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the sink's error through.
 pub fn render_frames_onto<M, K, O, E>(
-    renderers: &mut [FrameRenderer<'_, '_, '_, '_, '_, M, K, O>],
+    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, O>],
     mut buffers: StripBuffers<'_, M::Colour>,
     background: M::Colour,
     mut sink: impl FnMut(Strip, &[M::Colour]) -> Result<(), E>,
@@ -140,21 +143,21 @@ where
     Ok(stats)
 }
 
-impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, M> {
+impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M> {
     /// A render of `frame` in `style`: culls and bins every triangle and
     /// lights what the survivors need. `clock` is told each phase as it
     /// starts (`()` when nobody is counting).
     ///
     /// # Errors
-    /// [`RenderError::Storage`] when the bins, the row heads or the
-    /// plans are shorter than the mesh and the target need.
+    /// [`StorageTooSmall`] when the bins, the row heads or the plans are
+    /// shorter than the mesh and the target need.
     #[cfg_attr(thumb_v6m, inline(never))]
-    pub fn new<E>(
-        frame: &'f mut Frame<'m, 's>,
-        style: Style<'p, M>,
-        storage: RenderStorage<'r>,
+    pub fn new(
+        frame: &'a mut Frame<'m, 's>,
+        style: Style<'a, M>,
+        storage: RenderStorage<'a>,
         mut clock: K,
-    ) -> Result<Self, RenderError<E>> {
+    ) -> Result<Self, StorageTooSmall> {
         let triangles = frame.mesh().triangles().len();
         let height = frame.height() as usize;
         StorageTooSmall::check(Storage::Triangles, triangles, storage.bins.len())?;
@@ -245,8 +248,8 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     /// [`StripBuffers::over_row`].
     pub fn with_over<O, E>(
         mut self,
-        over: OverLayer<'f, 'm, 's, 'p, 'r, O>,
-    ) -> Result<FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O>, RenderError<E>>
+        over: OverLayer<'a, 'm, 's, O>,
+    ) -> Result<FrameRenderer<'a, 'm, 's, M, K, O>, RenderError<E>>
     where
         O: ColourMap<Colour = M::Colour>,
     {
@@ -304,7 +307,7 @@ impl<'f, 'm, 's, 'p, 'r, M: ColourMap, K: PhaseClock> FrameRenderer<'f, 'm, 's, 
     }
 }
 
-impl<'f, 'm, 's, 'p, 'r, M, K, O> FrameRenderer<'f, 'm, 's, 'p, 'r, M, K, O>
+impl<'m, 's, M, K, O> FrameRenderer<'_, 'm, 's, M, K, O>
 where
     M: ColourMap,
     K: PhaseClock,

@@ -95,15 +95,15 @@ impl OverSlot {
 /// frame and a second surface; adaptive shading decides once for both
 /// layers ([`crate::adaptive::AdaptiveOver`]).
 #[derive(Debug)]
-pub struct OverLayer<'f, 'm, 's, 'p, 'r, M> {
+pub struct OverLayer<'a, 'm, 's, M> {
     /// The layer's frame: the same mesh seen the same way
     /// ([`Frame::layer_of`]), lit its own way. Its vertices take the
     /// normals the first frame lit.
-    pub frame: &'f mut Frame<'m, 's>,
+    pub frame: &'a mut Frame<'m, 's>,
     /// The layer's map, drawn over the first's.
-    pub palette: &'p M,
+    pub palette: &'a M,
     /// One per slot of the active list.
-    pub surfaces: &'r mut [OverSlot],
+    pub surfaces: &'a mut [OverSlot],
 }
 
 /// An active triangle: set up, at its current row.

@@ -24,7 +24,7 @@ pub fn with_renderers<M: ColourMap, R>(
     camera: &Camera,
     mode: ShadingMode,
     map_of: impl Fn(&FramePlan) -> M,
-    draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, '_, '_, M, ()>]) -> R,
+    draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, M, ()>]) -> R,
 ) -> Result<R, String> {
     let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
     let list = frames_of(scene);
@@ -88,8 +88,8 @@ pub fn with_renderers<M: ColourMap, R>(
             cull: Cull::Back,
             palette: map,
         };
-        let mut r = FrameRenderer::new::<Infallible>(frame, style, b.storage(), ())
-            .map_err(|e| format!("{e:?}"))?;
+        let mut r =
+            FrameRenderer::new(frame, style, b.storage(), ()).map_err(|e| format!("{e:?}"))?;
         if over {
             let Some((((next, next_map), _), _)) = layers.next() else {
                 break;
