@@ -172,7 +172,7 @@ mod faint_highlights {
             let material = Material::new(0.0, 0.0, ks, shininess, [255; 3]).unwrap();
             let lighting = Lighting::new(l, ReflectionModel::Blinn, material).unwrap();
             let limit = Intensity::from_bits(1 << 13);
-            if !lighting.is_faint_over(&n, limit) {
+            if !lighting.is_faint_across(&n, limit) {
                 return Ok(());
             }
             for w in weights.iter().chain([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter()) {

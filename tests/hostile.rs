@@ -105,8 +105,7 @@ fn render(
         let buffers = StripBuffers {
             colour: &mut colour,
             depth: &mut depth,
-            row: &mut row,
-            over_row: &mut [],
+            rows: &mut row,
         };
         let storage = render.storage();
         let stats = draw_frame(
@@ -312,8 +311,7 @@ fn buffers_too_small_are_an_error() {
     let buffers = StripBuffers {
         colour: &mut c,
         depth: &mut d,
-        row: &mut r,
-        over_row: &mut [],
+        rows: &mut r,
     };
     let mut target = HashTarget::new(32, 32);
     assert_eq!(
@@ -366,8 +364,7 @@ fn buffers_too_small_are_an_error() {
         let buffers = StripBuffers {
             colour: &mut c,
             depth: &mut d,
-            row: &mut r,
-            over_row: &mut [],
+            rows: &mut r,
         };
         let storage = RenderStorage {
             bins,

@@ -48,8 +48,7 @@ where
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
+        rows: &mut row,
     };
     let mut render = RenderBuffers::for_frame(&frame);
     let stats = draw_frame(

@@ -7,7 +7,7 @@ use embedded_graphics::prelude::*;
 use quadshade::error::{LightError, Storage, StorageTooSmall};
 use quadshade::light::Lit;
 use quadshade::prelude::*;
-use quadshade::render::{ActiveSlot, OverSlot, StripBuffers};
+use quadshade::render::{ActiveSlot, StripBuffers};
 use quadshade_harness::framebuffer::FrameBuffer;
 use quadshade_harness::render::{prepare, HostStorage, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
@@ -25,8 +25,7 @@ fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderSta
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
+        rows: &mut row,
     };
     let mut render = RenderBuffers::for_frame(&frame);
     let stats = quadshade::parts::draw_frame(
@@ -149,8 +148,8 @@ fn sizes_it_was_not_made_for_are_refused() {
 fn the_memory_tables_hold() {
     // The renderer: 6 bytes per strip pixel (Rgb565 and the depth key),
     // 8 per column (two rows of intensities), 2 per row, an active slot
-    // and a second layer's slot per active triangle.
-    let slot = core::mem::size_of::<ActiveSlot>() + core::mem::size_of::<OverSlot>();
+    // of two layers per active triangle.
+    let slot = core::mem::size_of::<ActiveSlot<2>>();
     assert_eq!(
         Renderer::<Rgb565, 240, 240, 16, 64>::BYTES,
         240 * 16 * 6 + 240 * 8 + 240 * 2 + 64 * slot + 4 * 4,

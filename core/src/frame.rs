@@ -295,6 +295,21 @@ impl<'m, 's> Frame<'m, 's> {
         material: Material,
         storage: FrameStorage<'m, 's>,
     ) -> Result<Frame<'m, 's>, StorageTooSmall> {
+        Frame::layer_lit(first, first.lighting.with_material(material), storage)
+    }
+
+    /// Another layer of `first`, as [`Frame::layer_of`], lit by
+    /// `lighting` (in `first`'s screen frame, [`screen_lighting`]): a
+    /// further light's diffuse term, say.
+    ///
+    /// # Errors
+    /// [`StorageTooSmall`] naming the vertices, the edge map or the
+    /// midpoints.
+    pub fn layer_lit(
+        first: &Frame<'m, '_>,
+        lighting: Lighting,
+        storage: FrameStorage<'m, 's>,
+    ) -> Result<Frame<'m, 's>, StorageTooSmall> {
         let (nv, nt) = (first.vertices.len(), first.mesh.triangles().len());
         let edges = match storage.edges {
             Some(EdgeCache { map, midpoints }) => {
@@ -315,7 +330,7 @@ impl<'m, 's> Frame<'m, 's> {
             projection: first.projection,
             edges,
             vertices,
-            lighting: first.lighting.with_material(material),
+            lighting,
             width: first.width,
             height: first.height,
         })

@@ -20,7 +20,7 @@
 //! projected in fixed point, [`frame::Frame::prepare_lit`]; a specular
 //! layer copies that projection, [`frame::Frame::layer_of`]) ->
 //! [`render::FrameRenderer::new`] (culling and binning by first row; the
-//! nodes the survivors need lit once; [`render::FrameRenderer::with_over`]
+//! nodes the survivors need lit once; [`render::FrameRenderer::with_layer`]
 //! for the specular layer) -> `display::embedded_graphics::draw_frames_onto`
 //! -> [`render::render_frames_onto`] (per strip, every frame through one
 //! depth test: [`render::FrameRenderer::next_strip_onto`] sets triangles
@@ -120,8 +120,8 @@ pub mod parts {
     pub use crate::raster::Cull;
     pub use crate::render::render_frames_onto;
     pub use crate::render::{
-        ActiveSlot, ColourMap, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats,
-        RenderStorage, StripBuffers, Style,
+        ActiveSlot, ColourMap, FrameRenderer, LayerColours, Phase, PhaseClock, RenderStats,
+        RenderStorage, StripBuffers, Style, TwoLayers,
     };
     pub use crate::span::SpanMethod;
 }

@@ -7,7 +7,7 @@
 //! | strip colour `C` and depth key (`u32`) | pixel of a strip (`W ROWS`) | `size_of::<C>() + 4` (6 for Rgb565) |
 //! | two rows of intensities (a layer and the one over it) | column (`W`) | 8 |
 //! | first triangle of each row's bin | row (`H`), per frame (`OBJECTS`) | 2 |
-//! | active triangle ([`ActiveSlot`], 192 bytes) and its second layer's surface ([`OverSlot`], 56) | `ACTIVE` | `size_of::<ActiveSlot>() + size_of::<OverSlot>()` |
+//! | active triangle of two layers ([`ActiveSlot`]) | `ACTIVE` | `size_of::<ActiveSlot<2>>()` |
 //!
 //! [`Renderer::BYTES`] is the exact total. The depth key holds 16 bits of
 //! depth, affine in `1 / w` over the object's own range of depths
@@ -19,10 +19,11 @@
 //! as 0 (each strip then sets its triangles up again, the same picture).
 //!
 //! An object drawn with white highlights is drawn in one pass: each
-//! triangle is set up once, with a surface for each layer
-//! ([`crate::render::OverLayer`]). In a fixed surface the bits are those
-//! of the two layers drawn one after the other; adaptive shading decides
-//! once for both layers ([`crate::adaptive::AdaptiveOver`]).
+//! triangle is set up once, with a surface for each layer (a renderer of
+//! two layers, [`crate::render::FrameRenderer::with_layer`]). In a fixed
+//! surface the bits are those of the two layers drawn one after the
+//! other; adaptive shading decides once for both layers
+//! ([`crate::adaptive::TriangleLayers`]).
 //!
 //! [`Renderer::new`] is a `const fn`, so firmware can keep the renderer
 //! in a `static` rather than on the stack.
@@ -64,8 +65,8 @@ use crate::placement::Placement;
 use crate::projection::DepthRange;
 use crate::raster::Cull;
 use crate::render::{
-    ActiveSlot, FrameRenderer, OverLayer, OverSlot, Phase, PhaseClock, RenderStats, RenderStorage,
-    StripBuffers, Style, DEPTH_CLEAR,
+    ActiveSlot, FrameRenderer, Phase, PhaseClock, RenderStats, RenderStorage, StripBuffers, Style,
+    TwoLayers, DEPTH_CLEAR,
 };
 use heapless::Vec;
 
@@ -84,11 +85,9 @@ pub struct Renderer<
 > {
     colour: [[C; W]; ROWS],
     depth: [[u32; W]; ROWS],
-    row: [Intensity; W],
-    over_row: [Intensity; W],
+    rows: [[Intensity; W]; 2],
     heads: [[u16; H]; OBJECTS],
-    active: [ActiveSlot; ACTIVE],
-    over: [OverSlot; ACTIVE],
+    active: [ActiveSlot<2>; ACTIVE],
     background: C,
     mode: ShadingMode,
     cull: Cull,
@@ -115,11 +114,9 @@ where
         Renderer {
             colour: [[background; W]; ROWS],
             depth: [[DEPTH_CLEAR; W]; ROWS],
-            row: [Intensity::ZERO; W],
-            over_row: [Intensity::ZERO; W],
+            rows: [[Intensity::ZERO; W]; 2],
             heads: [[0; H]; OBJECTS],
             active: [ActiveSlot::EMPTY; ACTIVE],
-            over: [OverSlot::EMPTY; ACTIVE],
             background,
             mode: ShadingMode::ADAPTIVE,
             cull: Cull::Back,
@@ -283,19 +280,27 @@ where
                 prepared.push((p, k > 0)).map_err(|_| frames)?;
             }
         }
-        let passes = prepared.iter().filter(|(_, over)| !over).count();
-        let per = ACTIVE / passes.max(1);
+        // One pass per object: its first layer's map, and its second's.
+        let mut pairs: Vec<TwoLayers<'_, LayerMap<C>>, OBJECTS> = Vec::new();
+        for (k, map) in maps.iter().enumerate() {
+            if !prepared[k].1 {
+                let second = prepared.get(k + 1).filter(|(_, over)| *over);
+                let second = second.map(|_| &maps[k + 1]);
+                let _ = pairs.push(TwoLayers { first: map, second });
+            }
+        }
+        let per = ACTIVE / pairs.len().max(1);
         let style = |palette| Style {
             mode: self.mode,
             cull: self.cull,
             palette,
         };
-        let mut rest: &mut [ActiveSlot] = &mut self.active;
-        let mut over_rest: &mut [OverSlot] = &mut self.over;
+        let mut rest: &mut [ActiveSlot<2>] = &mut self.active;
         let mut heads = self.heads.iter_mut();
-        let mut renderers: Vec<FrameRenderer<'_, '_, '_, LayerMap<C>, K>, OBJECTS> = Vec::new();
-        let mut layers = prepared.iter_mut().zip(&maps).peekable();
-        while let Some(((p, _), map)) = layers.next() {
+        let mut renderers: Vec<FrameRenderer<'_, '_, '_, _, K, 2>, OBJECTS> = Vec::new();
+        let mut layers = prepared.iter_mut().peekable();
+        let mut pair = pairs.iter();
+        while let (Some((p, _)), Some(map)) = (layers.next(), pair.next()) {
             let (active, more) = core::mem::take(&mut rest).split_at_mut(per);
             rest = more;
             let storage = RenderStorage {
@@ -305,22 +310,15 @@ where
                 plans: Some(&mut *p.plans),
             };
             let mut r = FrameRenderer::new(&mut p.frame, style(map), storage, clock.clone())?;
-            if let Some(((o, _), over_map)) = layers.next_if(|((_, over), _)| *over) {
-                let (surfaces, more) = core::mem::take(&mut over_rest).split_at_mut(per);
-                over_rest = more;
-                r = r.with_over(OverLayer {
-                    frame: &mut o.frame,
-                    palette: over_map,
-                    surfaces,
-                })?;
+            if let Some((o, _)) = layers.next_if(|(_, over)| *over) {
+                r = r.with_layer(&mut o.frame)?;
             }
             let _ = renderers.push(r);
         }
         let buffers = StripBuffers {
             colour: self.colour.as_flattened_mut(),
             depth: self.depth.as_flattened_mut(),
-            row: &mut self.row,
-            over_row: &mut self.over_row,
+            rows: self.rows.as_flattened_mut(),
         };
         Ok(draw_frames_onto(
             target,

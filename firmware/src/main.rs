@@ -463,12 +463,13 @@ struct Storage {
 }
 
 /// The specular layer's storage, drawn in the same pass as the diffuse
-/// layer: its nodes, its surfaces and row, and its highlight map.
+/// layer: its nodes, the active list of triangles of two layers, a row of
+/// each layer, and its highlight map.
 struct LayerStorage {
     vertices: [VertexNode; LAYER_VERTICES],
     midpoints: [Intensity; LAYER_EDGES],
-    over: [OverSlot; LAYER_ACTIVE],
-    over_row: [Intensity; LAYER_WIDTH],
+    active: [ActiveSlot<2>; LAYER_ACTIVE],
+    rows: [Intensity; 2 * LAYER_WIDTH],
     highlight: [Option<Highlight<Rgb565>>; LAYERED as usize],
 }
 
@@ -485,8 +486,8 @@ static mut STORAGE: Storage = Storage {
     layer: LayerStorage {
         vertices: [VertexNode::EMPTY; LAYER_VERTICES],
         midpoints: [Intensity::ZERO; LAYER_EDGES],
-        over: [OverSlot::EMPTY; LAYER_ACTIVE],
-        over_row: [Intensity::ZERO; LAYER_WIDTH],
+        active: [ActiveSlot::EMPTY; LAYER_ACTIVE],
+        rows: [Intensity::ZERO; 2 * LAYER_WIDTH],
         highlight: [const { None }; LAYERED as usize],
     },
 };
@@ -570,9 +571,7 @@ fn draw_scenes(s: &mut Storage) {
             ReflectionModel::Phong
         };
         for mode in MODES {
-            if PROFILE
-                .is_some_and(|(n, m)| n != scene.name || ShadingMode::parse(m).ok() != Some(mode))
-            {
+            if !profiled(scene.name, mode, 1) {
                 continue;
             }
             repaint_stack();
@@ -581,8 +580,11 @@ fn draw_scenes(s: &mut Storage) {
             print_frame(scene, mode, 1, &line);
         }
         // A white or dull material needs no second layer.
-        if LAYERED && PROFILE.is_none() && Layer::of(material).count() == 2 {
+        if LAYERED && Layer::of(material).count() == 2 {
             for mode in LAYERED_MODES {
+                if !profiled(scene.name, mode, 2) {
+                    continue;
+                }
                 repaint_stack();
                 let mut line = render_layered(scene, (mesh, &camera), (model, material), mode, s);
                 line.stack = repaint_stack();
@@ -590,6 +592,20 @@ fn draw_scenes(s: &mut Storage) {
             }
         }
     }
+}
+
+/// Whether the frame of `scene` in `mode` with `layers` layers is drawn:
+/// every frame, or the one frame profiled (`scene:mode`, the mode's name
+/// followed by `+white` for two layers).
+fn profiled(scene: &str, mode: ShadingMode, layers: u32) -> bool {
+    let Some((name, m)) = PROFILE else {
+        return true;
+    };
+    let (m, l) = match m.strip_suffix("+white") {
+        Some(m) => (m, 2),
+        None => (m, 1),
+    };
+    name == scene && ShadingMode::parse(m).ok() == Some(mode) && l == layers
 }
 
 /// The run's deepest stack, and the exit.
@@ -635,8 +651,7 @@ fn render_frame(
     let buffers = StripBuffers {
         colour: &mut s.colour[..strip],
         depth: &mut s.depth[..strip],
-        row: &mut s.row[..w as usize],
-        over_row: &mut [],
+        rows: &mut s.row[..w as usize],
     };
     let render = RenderStorage {
         bins: &mut s.bins[..nt],
@@ -692,11 +707,10 @@ fn render_layered(
         plans,
         bins,
         heads,
-        active,
         colour,
         depth,
-        row,
         layer,
+        ..
     } = s;
     let highlight = layer
         .highlight
@@ -723,34 +737,32 @@ fn render_layered(
         .expect("valid frame");
     let mut frame_s = Frame::layer_of(&frame_d, specular, specular_storage).expect("valid frame");
     let t1 = now();
+    let both = TwoLayers {
+        first: scene.palette,
+        second: Some(&*highlight),
+    };
     let style = Style {
         mode,
         cull: Cull::Back,
-        palette: scene.palette,
+        palette: &both,
     };
     let storage = RenderStorage {
         bins: &mut bins[..nt],
         heads: &mut heads[..h as usize],
-        active: &mut active[..scene.active],
+        active: &mut layer.active[..scene.active],
         plans: Some(&mut plans[..nt]),
-    };
-    let over = OverLayer {
-        frame: &mut frame_s,
-        palette: &*highlight,
-        surfaces: &mut layer.over[..scene.active],
     };
     let mut phases = PhaseTicks::default();
     let mut render = FrameRenderer::new(&mut frame_d, style, storage, &mut phases)
         .map_err(quadshade::error::RenderError::from)
-        .and_then(|r| r.with_over::<_, ()>(over))
+        .and_then(|r| r.with_layer::<()>(&mut frame_s))
         .expect("storage fits");
     let mut target = HashTarget::new(w, h);
     let strip = (w * scene.rows) as usize;
     let mut buffers = StripBuffers {
         colour: &mut colour[..strip],
         depth: &mut depth[..strip],
-        row: &mut row[..w as usize],
-        over_row: &mut layer.over_row[..w as usize],
+        rows: &mut layer.rows[..2 * w as usize],
     };
     while let Some(strip) = render.next_strip(&mut buffers) {
         render.clock().enter(Phase::Output);

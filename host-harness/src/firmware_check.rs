@@ -295,8 +295,7 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
+        rows: &mut row,
     };
     draw_frame(
         &mut target,

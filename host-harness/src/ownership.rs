@@ -226,8 +226,7 @@ pub fn owners(
     let mut buf = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
+        rows: &mut row,
     };
     while let Some(strip) = renderer.next_strip(&mut buf) {
         // The depth key: the pixel's depth above its owner's number.

@@ -47,21 +47,21 @@ impl HostStorage {
 /// set up twice on the built-in scenes (the list's use is measured).
 pub const HOST_ACTIVE: usize = 512;
 
-/// The render storage of a host render: bins, row heads, the active list
-/// and adaptive plans.
+/// The render storage of a host render of up to `L` layers: bins, row
+/// heads, the active list and adaptive plans.
 #[derive(Debug)]
-pub struct RenderBuffers {
+pub struct RenderBuffers<const L: usize = 1> {
     bins: Vec<u16>,
     heads: Vec<u16>,
-    active: Vec<ActiveSlot>,
+    active: Vec<ActiveSlot<L>>,
     plans: Vec<u16>,
 }
 
-impl RenderBuffers {
+impl<const L: usize> RenderBuffers<L> {
     /// Buffers for `triangles` on a target `height` rows high, with
     /// `active` slots.
     #[must_use]
-    pub fn new(triangles: usize, height: u32, active: usize) -> RenderBuffers {
+    pub fn new(triangles: usize, height: u32, active: usize) -> RenderBuffers<L> {
         RenderBuffers {
             bins: vec![0; triangles],
             heads: vec![0; height as usize],
@@ -72,12 +72,12 @@ impl RenderBuffers {
 
     /// Buffers for `frame`, with [`HOST_ACTIVE`] slots.
     #[must_use]
-    pub fn for_frame(frame: &Frame<'_, '_>) -> RenderBuffers {
+    pub fn for_frame(frame: &Frame<'_, '_>) -> RenderBuffers<L> {
         RenderBuffers::new(frame.mesh().triangles().len(), frame.height(), HOST_ACTIVE)
     }
 
     /// The core's view of them.
-    pub fn storage(&mut self) -> RenderStorage<'_> {
+    pub fn storage(&mut self) -> RenderStorage<'_, L> {
         RenderStorage {
             bins: &mut self.bins,
             heads: &mut self.heads,
@@ -127,7 +127,7 @@ pub fn render_strips_with<M: ColourMap>(
     let mut colour = vec![map.background(); (w * rows) as usize];
     let mut depth = vec![0u32; (w * rows) as usize];
     let mut row = vec![Intensity::ZERO; w as usize];
-    let mut buffers = RenderBuffers::new(frame.mesh().triangles().len(), h, active);
+    let mut buffers = RenderBuffers::<1>::new(frame.mesh().triangles().len(), h, active);
     let style = Style {
         mode,
         cull: Cull::Back,
@@ -138,8 +138,7 @@ pub fn render_strips_with<M: ColourMap>(
     let mut buf = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut [],
+        rows: &mut row,
     };
     while let Some(strip) = renderer.next_strip(&mut buf) {
         sink(&buf.colour[..(w * strip.rows) as usize]);
@@ -175,7 +174,8 @@ pub fn render_frame<M: ColourMap>(
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layering {
     /// In one pass, the specular layer over the diffuse one
-    /// ([`quadshade::render::OverLayer`]), as the firmware draws them.
+    /// ([`quadshade::render::FrameRenderer::with_layer`]), as the firmware
+    /// draws them.
     OnePass,
     /// As two frames, one after the other: the reference the one pass
     /// keeps the bits of in fixed surfaces.
@@ -234,48 +234,53 @@ pub fn layered_hash(
     let (w, h) = (camera.width(), camera.height());
     let n = (w * rows.max(1)) as usize;
     let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let (mut row, mut over_row) = (
-        vec![Intensity::ZERO; w as usize],
-        vec![Intensity::ZERO; w as usize],
-    );
+    let mut rows = vec![Intensity::ZERO; 2 * w as usize];
     let strip = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
-        row: &mut row,
-        over_row: &mut over_row,
+        rows: &mut rows,
     };
     let mut target = HashTarget::new(w, h);
     let mut sink = |s: quadshade::render::Strip, px: &[Rgb565]| {
         let area = Rectangle::new(Point::new(0, s.y0 as i32), Size::new(w, s.rows));
         target.fill_contiguous(&area, px.iter().copied())
     };
-    let style = |palette| Style {
-        mode,
-        cull: Cull::Back,
-        palette,
-    };
-    let (mut buffers_d, mut buffers_s) = (
-        RenderBuffers::for_frame(&diffuse),
-        RenderBuffers::for_frame(&specular),
-    );
-    let first = FrameRenderer::new(&mut diffuse, style(&colours), buffers_d.storage(), ())
-        .expect("storage fits");
-    let mut surfaces = vec![OverSlot::EMPTY; HOST_ACTIVE];
-    let mut renderers = match layering {
+    fn style<P>(mode: ShadingMode, palette: &P) -> Style<'_, P> {
+        Style {
+            mode,
+            cull: Cull::Back,
+            palette,
+        }
+    }
+    match layering {
         Layering::OnePass => {
-            let over = OverLayer {
-                frame: &mut specular,
-                palette: &white,
-                surfaces: &mut surfaces,
+            let both = TwoLayers {
+                first: &colours,
+                second: Some(&white),
             };
-            vec![first.with_over::<_, ()>(over).expect("storage fits")]
+            let mut buffers = RenderBuffers::<2>::for_frame(&diffuse);
+            let one = FrameRenderer::new(&mut diffuse, style(mode, &both), buffers.storage(), ())
+                .expect("storage fits")
+                .with_layer::<()>(&mut specular)
+                .expect("storage fits");
+            let mut renderers = [one];
+            render_frames_onto(&mut renderers, strip, Rgb565::BLACK, &mut sink)
         }
         Layering::TwoFrames => {
-            let second = FrameRenderer::new(&mut specular, style(&white), buffers_s.storage(), ())
-                .expect("storage fits");
-            vec![first, second]
+            let (mut buffers_d, mut buffers_s) = (
+                RenderBuffers::<1>::for_frame(&diffuse),
+                RenderBuffers::<1>::for_frame(&specular),
+            );
+            let first =
+                FrameRenderer::new(&mut diffuse, style(mode, &colours), buffers_d.storage(), ())
+                    .expect("storage fits");
+            let second =
+                FrameRenderer::new(&mut specular, style(mode, &white), buffers_s.storage(), ())
+                    .expect("storage fits");
+            let mut renderers = [first, second];
+            render_frames_onto(&mut renderers, strip, Rgb565::BLACK, &mut sink)
         }
-    };
-    render_frames_onto(&mut renderers, strip, Rgb565::BLACK, &mut sink).expect("infallible target");
+    }
+    .expect("infallible target");
     target.hash
 }

@@ -28,7 +28,7 @@ use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::raster::{self, Reject};
-use crate::shade::{Corners, DepthPlane, OverNodes, OverSurface, ShadedTriangle, Window};
+use crate::shade::{Corners, DepthPlane, LayerLight, ShadedTriangle, Window};
 use crate::vector::Vec3q;
 use estimate::{choose, Basis, Decision, Estimate};
 use plan::{Child, Plan};
@@ -98,58 +98,58 @@ impl AdaptiveCounts {
     }
 }
 
-/// The root's edge midpoints, lit the first time they are asked for.
-struct Midpoints<F> {
-    light: Option<F>,
-    value: Option<[Intensity; 3]>,
+/// The root's edge midpoints in each layer, each lit the first time it
+/// is asked for.
+struct Midpoints<F, const L: usize> {
+    light: F,
+    value: [Option<[Intensity; 3]>; L],
 }
 
-impl<F: FnOnce() -> [Intensity; 3]> Midpoints<F> {
-    fn get(&mut self) -> [Intensity; 3] {
-        if let Some(v) = self.value {
+impl<F: FnMut(usize) -> [Intensity; 3], const L: usize> Midpoints<F, L> {
+    fn get(&mut self, k: usize) -> [Intensity; 3] {
+        if let Some(v) = self.value[k] {
             return v;
         }
-        let v = self.light.take().map_or([Intensity::ZERO; 3], |f| f());
-        self.value = Some(v);
+        let v = (self.light)(k);
+        self.value[k] = Some(v);
         v
     }
 }
 
-/// A triangle's other layer, drawn in the same pass (the specular layer
-/// of white highlights): its vertex intensities, its edge midpoints (lit
-/// when asked), its lighting, and the lighting of both layers' material
-/// together. Every decision is made once, for both layers, on that
-/// whole lighting and the sum of the layers' nodes; each piece is then
-/// drawn with a surface per layer.
-#[derive(Debug)]
-pub struct AdaptiveOver<'a, G> {
-    /// The layer's vertex intensities.
-    pub vertex: [Intensity; 3],
-    /// The layer's edge midpoints, lit when asked.
-    pub midpoints: G,
-    /// The layer's lighting.
-    pub lighting: &'a Lighting,
-    /// Both layers' lighting together, for the decisions.
+/// The layers of a triangle drawn in one pass (the white highlights'
+/// diffuse and specular, say): each layer's vertex intensities and
+/// lighting. Every decision is made once, for all layers, on their
+/// lighting together (`whole`) and the sum of their nodes; each piece is
+/// then drawn with a surface per layer.
+#[derive(Clone, Copy, Debug)]
+pub struct TriangleLayers<'a, const L: usize> {
+    /// Each layer's vertex intensities and lighting; those from `count`
+    /// on are not read.
+    pub light: [LayerLight<'a>; L],
+    /// How many layers there are, 1 to `L`.
+    pub count: usize,
+    /// Bit `k`: layer `k` (from 1 on; the first is always drawn) gets
+    /// surfaces. A layer 0 at every pixel
+    /// ([`crate::render::LayerColours::skips_dark_layer`]) is decided
+    /// with, as if drawn, so that the others keep their bits.
+    pub drawn: u32,
+    /// All layers' lighting together, for the decisions (the first
+    /// layer's own, when it is alone).
     pub whole: &'a Lighting,
-    /// Whether the layer gets surfaces: `false` for a layer 0 at every
-    /// pixel ([`crate::render::ColourMap::keeps_below_at_zero`]), decided
-    /// as if it were drawn, so the other layer keeps its bits.
-    pub drawn: bool,
 }
 
 /// Where a piece's corners lie, for lighting them in each layer: a
 /// corner on a vertex or an edge midpoint of the whole triangle takes
 /// that node's intensity (as the decisions did); any other the layer's
 /// lighting at its interpolated normal.
-struct Layers<'a> {
-    /// Whether the second layer gets surfaces.
-    drawn: bool,
-    lighting: [&'a Lighting; 2],
-    vertex: [[Intensity; 3]; 2],
-    midpoint: [[Intensity; 3]; 2],
+struct Layers<'a, const L: usize> {
+    /// The triangle's layers.
+    of: &'a TriangleLayers<'a, L>,
+    /// Each layer's whole-triangle edge midpoints.
+    midpoint: [[Intensity; 3]; L],
 }
 
-impl Layers<'_> {
+impl<const L: usize> Layers<'_, L> {
     /// Piece `p`'s corner intensities in layer `k`, and its edge
     /// midpoints when `quadric` asks for them.
     fn relit(
@@ -161,21 +161,22 @@ impl Layers<'_> {
     ) -> ([Intensity; 3], [Intensity; 3]) {
         let own = split::OWN;
         let one = 1u8 << p.level();
+        let light = &self.of.light[k];
         let vertex = [0, 1, 2].map(|c| {
             let w = p.weight[c];
             if let Some(v) = (0..3).find(|&v| w[v] == one) {
-                return self.vertex[k][v];
+                return light.vertex[v];
             }
             let half = |a: usize, b: usize| one > 1 && w[a] == one / 2 && w[b] == one / 2;
             match (half(0, 1), half(1, 2), half(2, 0)) {
                 (true, _, _) => self.midpoint[k][0],
                 (_, true, _) => self.midpoint[k][1],
                 (_, _, true) => self.midpoint[k][2],
-                _ => p.truth(n, self.lighting[k], own[c]),
+                _ => p.truth(n, light.lighting, own[c]),
             }
         });
         let midpoint = match quadric {
-            true => [3, 4, 5].map(|j| p.truth(n, self.lighting[k], own[j])),
+            true => [3, 4, 5].map(|j| p.truth(n, light.lighting, own[j])),
             false => [Intensity::ZERO; 3],
         };
         (vertex, midpoint)
@@ -188,47 +189,47 @@ fn sum(a: [Intensity; 3], b: [Intensity; 3]) -> [Intensity; 3] {
 }
 
 /// Everything a triangle's pieces are decided and drawn with.
-struct Context<'a> {
+struct Context<'a, const L: usize> {
     normal: &'a [Vec3q; 3],
     lighting: &'a Lighting,
     budget: Intensity,
     depth: DepthPlane,
     window: Window,
-    /// Both layers, when a second is drawn in the same pass.
-    layers: Option<&'a Layers<'a>>,
+    /// Every layer, when more than one is drawn in the same pass.
+    layers: Option<&'a Layers<'a, L>>,
 }
 
-/// What a piece is handed to: its surface (and its second layer's), its
-/// choice, and how many surfaces the triangle has.
-pub type Draw<'d> = dyn FnMut(&mut ShadedTriangle, Option<OverSurface>, Choice, usize) + 'd;
+/// What a piece is handed to: its surfaces (one per layer), its choice,
+/// and how many surfaces the triangle has.
+pub type Draw<'d, const L: usize> = dyn FnMut(&mut ShadedTriangle<L>, Choice, usize) + 'd;
 
 /// Shades one triangle adaptively within `budget`, handing every surface,
 /// its choice and the number of surfaces the triangle is drawn with (at
 /// most 16) to `draw`: the whole triangle, or pieces that together cover
-/// exactly its pixels. Only pieces that reach the window's rows are set
-/// up and handed; which surface a piece gets does not depend on the rows,
-/// so strips of any height give the same bits. `midpoints` lights the
-/// triangle's edge midpoints, asked only when needed. `kept` holds the
-/// triangle's [`Plan`] across calls ([`plan::UNDECIDED`]: not made yet),
-/// so later setups skip the first levels' decisions.
+/// exactly its pixels, each with a surface per drawn layer of `layers`.
+/// Only pieces that reach the window's rows are set up and handed; which
+/// surface a piece gets does not depend on the rows, so strips of any
+/// height give the same bits. `midpoints(k)` lights layer `k`'s edge
+/// midpoints, asked only when needed. `kept` holds the triangle's
+/// [`Plan`] across calls ([`plan::UNDECIDED`]: not made yet), so later
+/// setups skip the first levels' decisions.
 ///
-/// Out of line, so that its frame is paid for only here (the micro:bit's stack budget,
-/// `docs/design.md`).
+/// Out of line, so that its frame is paid for only here (the micro:bit's
+/// stack budget, `docs/design.md`).
 ///
 /// # Errors
 /// [`Reject`] when the triangle has no pixels.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
+pub fn shade_triangle<const L: usize>(
     nodes: &TriangleNodes,
-    midpoints: impl FnOnce() -> [Intensity; 3],
-    lighting: &Lighting,
+    layers: &TriangleLayers<'_, L>,
+    midpoints: impl FnMut(usize) -> [Intensity; 3],
     budget: Intensity,
     window: Window,
     kept: Option<&mut u16>,
     counts: &mut AdaptiveCounts,
-    over: Option<AdaptiveOver<'_, G>>,
-    draw: &mut Draw<'_>,
+    draw: &mut Draw<'_, L>,
 ) -> Result<(), Reject> {
     // The whole triangle's culling decides rejection; its depth plane
     // serves every piece of a split.
@@ -236,35 +237,24 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
     let (w, h) = window.size;
     let origin =
         raster::cull(&corners.position, w, h, window.cull).map(|b| (b.x_first, b.y_first))?;
-    let (decide, over_vertex, over_lighting, drawn) = match &over {
-        Some(o) => (o.whole, Some(o.vertex), Some(o.lighting), o.drawn),
-        None => (lighting, None, None, false),
-    };
+    let count = layers.count.clamp(1, L);
     let mut cx = Context {
         normal: &nodes.normal,
-        lighting: decide,
+        lighting: layers.whole,
         budget,
         depth: DepthPlane::nearest(nodes, origin),
         window,
         layers: None,
     };
     let mut mids = Midpoints {
-        light: Some(midpoints),
-        value: None,
+        light: midpoints,
+        value: [None; L],
     };
-    let mut over_mids = over.map(|o| Midpoints {
-        light: Some(o.midpoints),
-        value: None,
-    });
     // The decisions see the layers' sum.
-    let mut decision_mids = || {
-        let first = mids.get();
-        match &mut over_mids {
-            Some(m) => sum(first, m.get()),
-            None => first,
-        }
-    };
-    let decision_vertex = over_vertex.map_or(corners.vertex, |v| sum(corners.vertex, v));
+    let mut decision_mids = || (1..count).fold(mids.get(0), |s, k| sum(s, mids.get(k)));
+    let decision_vertex = (1..count).fold(layers.light[0].vertex, |s, k| {
+        sum(s, layers.light[k].vertex)
+    });
     let mut root = Piece::whole(
         &Corners {
             vertex: decision_vertex,
@@ -289,16 +279,11 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
         Plan::Whole(c) => {
             // The whole triangle as the fixed modes set it up: the same
             // bits as a root piece, one setup instead of two.
-            let over_nodes = match (over_vertex, over_lighting, &mut over_mids) {
-                (Some(vertex), Some(lighting), Some(m)) if drawn => Some(OverNodes {
-                    vertex,
-                    midpoints: || m.get(),
-                    lighting,
-                }),
-                _ => None,
-            };
-            let whole = (nodes, lighting, window);
-            draw_whole(whole, || mids.get(), over_nodes, (c, total), draw);
+            let drawn = core::array::from_fn(|k| {
+                let drawn = k == 0 || layers.drawn & (1 << k) != 0;
+                (k < count && drawn).then_some(layers.light[k])
+            });
+            draw_whole((nodes, &drawn, window), |k| mids.get(k), (c, total), draw);
         }
         Plan::Split(children) => {
             cx.depth = DepthPlane::of_triangle(nodes, origin);
@@ -306,13 +291,18 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
             root.midpoint = decision_mids();
             counts.splits[0] += 1;
             let split = (&root, children, samples.as_ref());
-            match (over_vertex, over_lighting, &mut over_mids) {
-                (Some(vertex), Some(second), Some(m)) => {
-                    let first = (lighting, &nodes.vertex, &mut mids);
-                    let layers = (drawn, first, (second, &vertex, m));
-                    draw_children_layers(split, &cx, layers, counts, (total, draw));
-                }
-                _ => draw_children(split, &cx, counts, (total, draw)),
+            if count == 1 {
+                draw_children(split, &cx, counts, (total, draw));
+            } else {
+                let midpoint = core::array::from_fn(|k| match k < count {
+                    true => mids.get(k),
+                    false => [Intensity::ZERO; 3],
+                });
+                let every = Layers {
+                    of: layers,
+                    midpoint,
+                };
+                draw_children_layers(split, &cx, &every, counts, (total, draw));
             }
         }
     }
@@ -323,11 +313,11 @@ pub fn shade_triangle<G: FnOnce() -> [Intensity; 3]>(
 /// surface, or another split. Out of line, so that the decisions' frame
 /// does not hold the four children (the micro:bit's stack budget, `docs/design.md`).
 #[inline(never)]
-fn draw_children(
+fn draw_children<const L: usize>(
     (root, children, samples): (&Piece, [Child; 4], Option<&[Intensity; 13]>),
-    cx: &Context<'_>,
+    cx: &Context<'_, L>,
     counts: &mut AdaptiveCounts,
-    (total, draw): (usize, &mut Draw<'_>),
+    (total, draw): (usize, &mut Draw<'_, L>),
 ) {
     let Some(kids) = root.split_corners() else {
         return;
@@ -354,49 +344,37 @@ fn draw_children(
     }
 }
 
-/// [`draw_children`] with a surface for each of two layers: each layer's
-/// lighting, vertex intensities and whole-triangle midpoints. Out of
-/// line, so that a triangle of one layer does not hold the layers.
+/// [`draw_children`] with a surface for each of `layers`. Out of line,
+/// so that a triangle of one layer does not hold the layers.
 #[inline(never)]
-#[allow(clippy::type_complexity)]
-fn draw_children_layers<F: FnOnce() -> [Intensity; 3], G: FnOnce() -> [Intensity; 3]>(
+fn draw_children_layers<const L: usize>(
     split: (&Piece, [Child; 4], Option<&[Intensity; 13]>),
-    cx: &Context<'_>,
-    (drawn, first, second): (
-        bool,
-        (&Lighting, &[Intensity; 3], &mut Midpoints<F>),
-        (&Lighting, &[Intensity; 3], &mut Midpoints<G>),
-    ),
+    cx: &Context<'_, L>,
+    layers: &Layers<'_, L>,
     counts: &mut AdaptiveCounts,
-    draw: (usize, &mut Draw<'_>),
+    draw: (usize, &mut Draw<'_, L>),
 ) {
-    let layers = Layers {
-        drawn,
-        lighting: [first.0, second.0],
-        vertex: [*first.1, *second.1],
-        midpoint: [first.2.get(), second.2.get()],
-    };
     let cx = Context {
-        layers: Some(&layers),
+        layers: Some(layers),
         ..*cx
     };
     draw_children(split, &cx, counts, draw);
 }
 
-/// Sets up the whole triangle `nodes` with choice `c` (and its other
-/// layer, `over`) and draws it. Out of line, so that the decisions'
-/// frame does not hold a [`ShadedTriangle`] (the micro:bit's stack budget, `docs/design.md`).
+/// Sets up the whole triangle `nodes` with choice `c`, a surface for each
+/// of `layers`, and draws it. Out of line, so that the decisions' frame
+/// does not hold a [`ShadedTriangle`] (the micro:bit's stack budget,
+/// `docs/design.md`).
 #[inline(never)]
-fn draw_whole<F: FnOnce() -> [Intensity; 3]>(
-    (nodes, lighting, window): (&TriangleNodes, &Lighting, Window),
-    midpoints: impl FnOnce() -> [Intensity; 3],
-    over: Option<OverNodes<'_, F>>,
+fn draw_whole<const L: usize>(
+    (nodes, layers, window): (&TriangleNodes, &[Option<LayerLight<'_>>; L], Window),
+    midpoints: impl FnMut(usize) -> [Intensity; 3],
     (c, total): (Choice, usize),
-    draw: &mut Draw<'_>,
+    draw: &mut Draw<'_, L>,
 ) {
-    let shaded = ShadedTriangle::with_over(nodes, midpoints, lighting, c.surface(), window, over);
-    if let Ok((mut s, o)) = shaded {
-        draw(&mut s, o, c, total);
+    let shaded = ShadedTriangle::layered(nodes, layers, midpoints, c.surface(), window);
+    if let Ok(mut s) = shaded {
+        draw(&mut s, c, total);
     }
 }
 
@@ -405,10 +383,10 @@ fn draw_whole<F: FnOnce() -> [Intensity; 3]>(
 /// root's. Every child is decided now, so the plan is the same whichever
 /// strip asked first.
 #[inline(never)]
-fn make_plan(
+fn make_plan<const L: usize>(
     root: &mut Piece,
     mids: &mut dyn FnMut() -> [Intensity; 3],
-    cx: &Context<'_>,
+    cx: &Context<'_, L>,
     counts: &mut AdaptiveCounts,
     samples: &mut Option<[Intensity; 13]>,
 ) -> Plan {
@@ -447,12 +425,12 @@ fn make_plan(
 /// Splits `piece` (the deepest split), decides each child and draws it.
 /// Not kept across setups: a piece this deep is decided where it is drawn.
 #[inline(never)]
-fn split_and_emit(
+fn split_and_emit<const L: usize>(
     piece: &Piece,
-    cx: &Context<'_>,
+    cx: &Context<'_, L>,
     counts: &mut AdaptiveCounts,
     total: usize,
-    draw: &mut Draw<'_>,
+    draw: &mut Draw<'_, L>,
 ) {
     let (n, lighting) = (cx.normal, cx.lighting);
     counts.splits[(piece.level() as usize).min(MAX_LEVEL as usize - 1)] += 1;
@@ -492,67 +470,89 @@ fn split_and_emit(
 /// walk's frame does not hold a [`ShadedTriangle`] (the micro:bit's stack budget,
 /// `docs/design.md`).
 #[inline(always)]
-fn emit(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
+fn emit<const L: usize>(
+    piece: &Piece,
+    choice: Choice,
+    cx: &Context<'_, L>,
+    total: usize,
+    draw: &mut Draw<'_, L>,
+) {
     match cx.layers {
         Some(layers) => emit_layers(piece, choice, cx, layers, (total, draw)),
         None => emit_one(piece, choice, cx, total, draw),
     }
 }
 
-/// [`emit`] of one layer.
+/// [`emit`] of one layer: the piece's own corner intensities, those the
+/// decisions used.
 #[inline(never)]
-fn emit_one(piece: &Piece, choice: Choice, cx: &Context<'_>, total: usize, draw: &mut Draw<'_>) {
+fn emit_one<const L: usize>(
+    piece: &Piece,
+    choice: Choice,
+    cx: &Context<'_, L>,
+    total: usize,
+    draw: &mut Draw<'_, L>,
+) {
     let corners = piece.corners(cx.normal);
+    let first = LayerLight {
+        vertex: corners.vertex,
+        lighting: cx.lighting,
+    };
+    let layers = core::array::from_fn(|k| (k == 0).then_some(first));
     // Borrowed in place: a triangle is too big to move for free.
-    let shaded = &mut ShadedTriangle::piece_with_over(
+    let shaded = &mut ShadedTriangle::piece_layered(
         (&corners, cx.depth),
-        || piece.midpoint,
+        &layers,
+        |_| piece.midpoint,
         choice.surface(),
-        cx.lighting,
         cx.window,
-        (),
     );
-    if let Ok((s, ())) = shaded {
-        draw(s, None, choice, total);
+    if let Ok(s) = shaded {
+        draw(s, choice, total);
     }
 }
 
-/// [`emit`] with a surface for each of `layers`. Out of line, so that a
-/// leaf of one layer does not hold this frame.
+/// [`emit`] with a surface for each drawn layer of `layers`, its corners
+/// lit in each. Out of line, so that a leaf of one layer does not hold
+/// this frame.
 #[inline(never)]
-fn emit_layers(
+fn emit_layers<const L: usize>(
     piece: &Piece,
     choice: Choice,
-    cx: &Context<'_>,
-    layers: &Layers<'_>,
-    (total, draw): (usize, &mut Draw<'_>),
+    cx: &Context<'_, L>,
+    layers: &Layers<'_, L>,
+    (total, draw): (usize, &mut Draw<'_, L>),
 ) {
     let corners = piece.corners(cx.normal);
     let quadric = choice == Choice::Quadric;
-    let first = layers.relit(piece, cx.normal, 0, quadric);
-    let second = layers
-        .drawn
-        .then(|| layers.relit(piece, cx.normal, 1, quadric));
-    let over = second.map(|(vertex, midpoint)| OverNodes {
-        vertex,
-        midpoints: move || midpoint,
-        lighting: layers.lighting[1],
+    let (count, drawn) = (layers.of.count.clamp(1, L), layers.of.drawn);
+    // The first layer is always relit: it is the corners' intensities.
+    let lit: [Option<([Intensity; 3], [Intensity; 3])>; L] = core::array::from_fn(|k| {
+        (k < count && (k == 0 || drawn & (1 << k) != 0))
+            .then(|| layers.relit(piece, cx.normal, k, quadric))
     });
-    let shaded = ShadedTriangle::piece_with_over(
+    let light = core::array::from_fn(|k| {
+        let (vertex, _) = lit[k]?;
+        Some(LayerLight {
+            vertex,
+            lighting: layers.of.light[k].lighting,
+        })
+    });
+    let first = lit[0].map_or(corners.vertex, |(vertex, _)| vertex);
+    let shaded = ShadedTriangle::piece_layered(
         (
             &Corners {
-                vertex: first.0,
+                vertex: first,
                 ..corners
             },
             cx.depth,
         ),
-        || first.1,
+        &light,
+        |k| lit[k].map_or([Intensity::ZERO; 3], |(_, midpoint)| midpoint),
         choice.surface(),
-        layers.lighting[0],
         cx.window,
-        over,
     );
-    if let Ok((mut s, o)) = shaded {
-        draw(&mut s, o, choice, total);
+    if let Ok(mut s) = shaded {
+        draw(&mut s, choice, total);
     }
 }

@@ -21,7 +21,7 @@
 //! let storage = FrameStorage { vertices: &mut vertices, edges: None };
 //! let mut frame = Frame::prepare(mesh, &camera, [0.3, 0.5, 1.0], ReflectionModel::Blinn, material, storage).unwrap();
 //! let (mut colour, mut depth, mut row) = ([Rgb565::BLACK; 64], [0u32; 64], [Intensity::ZERO; 16]);
-//! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, row: &mut row, over_row: &mut [] };
+//! let buffers = StripBuffers { colour: &mut colour, depth: &mut depth, rows: &mut row };
 //! let (mut bins, mut heads, mut active) = ([0u16; 1], [0u16; 16], [ActiveSlot::EMPTY; 2]);
 //! let storage = RenderStorage { bins: &mut bins, heads: &mut heads, active: &mut active, plans: None };
 //!
@@ -43,8 +43,8 @@ use crate::frame::Frame;
 use crate::mode::ShadingMode;
 use crate::raster::Cull;
 use crate::render::{
-    render_frames_onto, ColourMap, FrameRenderer, PhaseClock, RenderStats, RenderStorage,
-    StripBuffers, Style,
+    render_frames_onto, ColourMap, FrameRenderer, LayerColours, PhaseClock, RenderStats,
+    RenderStorage, StripBuffers, Style,
 };
 
 /// Draws `frame` into `target`, strip by strip, with the strip height the
@@ -95,7 +95,7 @@ where
     K: PhaseClock,
 {
     if buffers.rows(frame.width()) == 0 {
-        return Err(buffers.too_small(frame.width(), false).into());
+        return Err(buffers.too_small(frame.width(), 1).into());
     }
     let background = style.palette.background();
     let renderer = FrameRenderer::new(frame, style, storage, clock)?;
@@ -113,17 +113,16 @@ where
 /// [`RenderError::Storage`] when the buffers hold no full row;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the target's error through.
-pub fn draw_frames_onto<D, M, K, O>(
+pub fn draw_frames_onto<D, M, K, const L: usize>(
     target: &mut D,
-    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, O>],
+    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, L>],
     buffers: StripBuffers<'_, D::Color>,
     background: D::Color,
 ) -> Result<RenderStats, RenderError<D::Error>>
 where
     D: DrawTarget,
-    M: ColourMap<Colour = D::Color>,
+    M: LayerColours<L, Colour = D::Color>,
     K: PhaseClock,
-    O: ColourMap<Colour = D::Color>,
 {
     let Some(width) = renderers.first().map(|r| r.frame().width()) else {
         // No frame: what is drawn is the background alone.

@@ -5,7 +5,7 @@
 //! [`super::highlight::highlight`] over it) round three times: `D` to an
 //! 8-bit index, `col_c D` to the channel, `S` to an 8-bit index. That is
 //! up to `col_c / 2 + 1/2 + 1/2` LSB before any error of the surfaces. A
-//! layer drawn over another in the same pass ([`crate::render::OverLayer`])
+//! layer drawn over another in the same pass ([`crate::render::TwoLayers`])
 //! has both intensities at each pixel, so [`FineHighlight`] indexes two
 //! tables of [`FINE_STEPS`] entries by each (a quarter of an LSB apart,
 //! `1/8` LSB of rounding each), adds them in 8.8 fixed point and rounds

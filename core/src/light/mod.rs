@@ -53,7 +53,7 @@ pub fn power(c: i32, n: u16) -> i32 {
 }
 
 /// How far, Q4.28, every normal of a dark triangle faces away
-/// ([`Lighting::is_dark_over`]): 2^-10, far above the 2^-20 steps of the
+/// ([`Lighting::is_dark_across`]): 2^-10, far above the 2^-20 steps of the
 /// interpolated normals.
 pub const DARK_MARGIN: i32 = VEC_ONE >> 10;
 
@@ -274,14 +274,14 @@ impl Lighting {
     /// let towards_z = Vec3q([0, 0, VEC_ONE]);
     /// let lit = Lighting::new(towards_z, ReflectionModel::Blinn, shiny.specular_part()).unwrap();
     /// let away = [Vec3q([0, 0, -VEC_ONE]), Vec3q([VEC_ONE, 0, -VEC_ONE]), Vec3q([0, VEC_ONE, -VEC_ONE])];
-    /// assert!(lit.is_dark_over(&away.map(|n| n.normalised().unwrap())));
-    /// assert!(!lit.is_dark_over(&[towards_z; 3]));
+    /// assert!(lit.is_dark_across(&away.map(|n| n.normalised().unwrap())));
+    /// assert!(!lit.is_dark_across(&[towards_z; 3]));
     /// // With an ambient term nothing is dark.
     /// let ambient = Lighting::new(towards_z, ReflectionModel::Blinn, shiny).unwrap();
-    /// assert!(!ambient.is_dark_over(&away.map(|n| n.normalised().unwrap())));
+    /// assert!(!ambient.is_dark_across(&away.map(|n| n.normalised().unwrap())));
     /// ```
     #[must_use]
-    pub fn is_dark_over(&self, normals: &[Vec3q; 3]) -> bool {
+    pub fn is_dark_across(&self, normals: &[Vec3q; 3]) -> bool {
         if self.ambient != 0 {
             return false;
         }
@@ -299,7 +299,7 @@ impl Lighting {
     /// max(n_i.H) / min(n_i.n_j)` (as `|m| <= 1`); true when `ks c^n` is at
     /// most `limit`. The corners must be within 60 degrees of each other.
     #[must_use]
-    pub fn is_faint_over(&self, normals: &[Vec3q; 3], limit: Intensity) -> bool {
+    pub fn is_faint_across(&self, normals: &[Vec3q; 3], limit: Intensity) -> bool {
         let m = &self.material;
         let diffuse = self.terms().iter().any(|t| t.kd != 0);
         if self.ambient != 0 || diffuse || m.shininess == 0 || self.model != ReflectionModel::Blinn

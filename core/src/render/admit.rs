@@ -1,30 +1,30 @@
 //! Admission: a triangle set up as its first row's strip starts (the
-//! whole, or adaptive shading's pieces), drawn at once or kept in the
-//! active list.
+//! whole, or adaptive shading's pieces), with a surface for each layer,
+//! drawn at once or kept in the active list.
 
 use super::dark::is_dark;
-use super::rows::{draw_rows, Over};
-use super::storage::{Active, OverSlot, StripBuffers};
-use super::{ColourMap, FrameRenderer, Phase, PhaseClock, RenderStats};
-use crate::adaptive::{self, AdaptiveCounts, AdaptiveOver, Choice};
-use crate::frame::{Frame, MidpointLight, TriangleNodes};
+use super::rows::{draw_rows, StripRows};
+use super::storage::{Active, StripBuffers};
+use super::{FrameRenderer, LayerColours, Phase, PhaseClock, RenderStats};
+use crate::adaptive::{self, AdaptiveCounts, Choice, TriangleLayers};
+use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::raster::Reject;
-use crate::shade::{Fallback, OverNodes, OverSurface, ShadedTriangle, Window};
+use crate::shade::{Fallback, LayerLight, ShadedTriangle, Window};
 
-impl<M, K, O> FrameRenderer<'_, '_, '_, M, K, O>
+impl<M, K, const L: usize> FrameRenderer<'_, '_, '_, M, K, L>
 where
-    M: ColourMap,
+    M: LayerColours<L>,
     K: PhaseClock,
-    O: ColourMap<Colour = M::Colour>,
 {
-    /// Sets up triangle `t` (or its pieces) at the strip `rows`. A piece
-    /// that ends in the strip is drawn at once; one that goes on joins the
-    /// active list if the list has room for every piece the mode can make,
-    /// else it is drawn for this strip alone and the triangle is binned
-    /// again at the next strip's first row.
+    /// Sets up triangle `t` (or its pieces) at the strip `rows`, with a
+    /// surface for each of its layers. A piece that ends in the strip is
+    /// drawn at once; one that goes on joins the active list if the list
+    /// has room for every piece the mode can make, else it is drawn for
+    /// this strip alone and the triangle is binned again at the next
+    /// strip's first row.
     ///
     /// Out of line on ARMv6-M, so its frame is not added to its caller's
     /// (the micro:bit's stack budget, `docs/design.md`).
@@ -36,7 +36,7 @@ where
         buf: &mut StripBuffers<'_, M::Colour>,
     ) {
         let FrameRenderer {
-            frame,
+            frames,
             style,
             bins,
             heads,
@@ -45,44 +45,55 @@ where
             plans,
             stats,
             clock,
-            over,
             ..
         } = self;
-        let Some(nodes) = frame.triangle(usize::from(t)) else {
+        let t_index = usize::from(t);
+        let Some(nodes) = frames[0].triangle(t_index) else {
             stats.rejected += 1;
             return;
         };
-        let height = frame.height();
+        let (width, height) = (frames[0].width(), frames[0].height());
         let window = Window {
-            size: (frame.width(), height),
+            size: (width, height),
             cull: style.cull,
             rows: (rows.0, i32::MAX),
         };
-        let (lighting, mut mids) = frame.split_lighting();
+        // Each later layer's nodes (the same corners, its own light), and
+        // whether it is drawn: a layer 0 at every pixel is decided with,
+        // not drawn, so the others keep their bits.
+        let count = frames.len();
+        let mut vertex = [nodes.vertex; L];
+        let mut drawn = 1u32;
+        for k in 1..count {
+            let Some(n) = frames[k].triangle(t_index) else {
+                continue;
+            };
+            vertex[k] = n.vertex;
+            if !(style.palette.skips_dark_layer(k) && is_dark(frames[k], t_index, style.mode)) {
+                drawn |= 1 << k;
+            }
+        }
+        let mut lit: heapless::Vec<_, L> = frames.iter_mut().map(|f| f.split_lighting()).collect();
+        let lightings: [&Lighting; L] = core::array::from_fn(|k| lit.get(k).unwrap_or(&lit[0]).0);
         let free = active.len() - *active_len;
         // Whether this triangle's surfaces go to the active list: all of
         // them or none, decided at the first (which knows how many).
         let mut to_list = None;
         let mut again = 0;
         let mut adaptive = stats.adaptive;
-        let mut drawn = RenderStats::default();
-        let (over_frame, mut over_rest) = match over {
-            Some(o) => (Some(&mut *o.frame), Some((&mut *o.surfaces, o.palette))),
-            None => (None, None),
+        let mut done = RenderStats::default();
+        let strip = StripRows {
+            top: rows.0,
+            bottom: rows.1,
+            width: width as usize,
         };
-        let skip_dark = over_rest
-            .as_ref()
-            .is_some_and(|(_, p)| p.keeps_below_at_zero());
-        let mut place = |shaded: &mut ShadedTriangle,
-                         over: Option<(&OverSurface, &Lighting)>,
-                         choice: Option<Choice>,
-                         total: usize| {
-            drawn.setups += 1;
+        let mut place = |shaded: &mut ShadedTriangle<L>, choice: Option<Choice>, total: usize| {
+            done.setups += 1;
             if shaded.fallback != Fallback::None {
-                drawn.fallbacks += 1;
+                done.fallbacks += 1;
             }
             if let Some(c) = choice {
-                drawn.adaptive.count(c);
+                done.adaptive.count(c);
             }
             let list = *to_list.get_or_insert(free >= total);
             if list && shaded.last_row() > rows.1 {
@@ -90,58 +101,58 @@ where
                     shaded: *shaded,
                     triangle: t,
                 });
-                if let Some((surfaces, _)) = &mut over_rest {
-                    surfaces[*active_len] = OverSlot(over.map(|(s, _)| *s));
-                }
                 *active_len += 1;
                 return;
             }
-            let layer = match (&over, &over_rest) {
-                (Some((surface, lighting)), Some((_, palette))) => Some(Over {
-                    surface,
-                    lighting,
-                    palette: *palette,
-                }),
-                _ => None,
-            };
             clock.enter(Phase::Spans);
             draw_rows(
-                shaded,
-                t,
-                (lighting, style.palette),
-                layer,
-                rows,
+                (shaded, t),
+                &lightings,
+                style.palette,
+                strip,
                 buf,
-                &mut drawn,
+                &mut done,
             );
             clock.enter(Phase::Setup);
             if !shaded.is_done() {
                 again += 1;
             }
         };
-        let t_index = usize::from(t);
         let plan = plans.as_deref_mut().and_then(|p| p.get_mut(t_index));
-        let shaded = match over_frame {
-            None => shade_triangle(
-                &nodes,
-                || mids.lit(t_index, &nodes),
-                lighting,
-                style.mode,
-                window,
-                (plan, &mut adaptive),
-                &mut |shaded, choice, total| place(shaded, None, choice, total),
-            ),
-            Some(layer) => shade_with_over(
-                (&nodes, &mut mids, lighting),
-                (layer, t_index, skip_dark),
-                style.mode,
-                window,
-                (plan, &mut adaptive),
-                &mut place,
-            ),
+        let light = core::array::from_fn(|k| LayerLight {
+            vertex: vertex[k],
+            lighting: lightings[k],
+        });
+        // Adaptive shading decides once for every layer, on their
+        // lighting together.
+        let adaptive_layers =
+            count > 1 && matches!(style.mode.rule(), SurfaceRule::Adaptive { .. });
+        let whole = adaptive_layers.then(|| {
+            (1..count).fold(*lightings[0], |w, k| {
+                let both = w.material().with_specular_of(lightings[k].material());
+                w.with_material(both)
+            })
+        });
+        let layers = TriangleLayers {
+            light,
+            count,
+            drawn,
+            whole: whole.as_ref().unwrap_or(lightings[0]),
         };
+        let midpoints = |k: usize| match lit.get_mut(k) {
+            Some((_, mids)) => mids.lit(t_index, &nodes),
+            None => [Intensity::ZERO; 3],
+        };
+        let shaded = shade_layers(
+            &nodes,
+            &layers,
+            midpoints,
+            (style.mode, window),
+            (plan, &mut adaptive),
+            &mut place,
+        );
         stats.adaptive = adaptive;
-        stats.absorb(&drawn);
+        stats.absorb(&done);
         if shaded.is_err() {
             stats.rejected += 1;
             return;
@@ -156,103 +167,59 @@ where
     }
 }
 
-/// Sets up and draws one triangle in a fixed `surface`. Out of line on
-/// ARMv6-M, so that adaptive shading's deeper frames do not sit on its
-/// triangle (the micro:bit's stack budget, `docs/design.md`).
-#[cfg_attr(thumb_v6m, inline(never))]
-fn shade_fixed(
-    (nodes, midpoints, lighting): (&TriangleNodes, impl FnOnce() -> [Intensity; 3], &Lighting),
-    surface: Surface,
-    window: Window,
-    draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>, usize),
+/// What a setup hands each surface to: the triangle's surfaces, adaptive
+/// shading's choice, and how many surfaces the triangle has.
+type Place<'p, const L: usize> = dyn FnMut(&mut ShadedTriangle<L>, Option<Choice>, usize) + 'p;
+
+/// Shades one triangle of `layers` in `mode`, handing every surface it is
+/// drawn with to `place`.
+fn shade_layers<const L: usize>(
+    nodes: &TriangleNodes,
+    layers: &TriangleLayers<'_, L>,
+    midpoints: impl FnMut(usize) -> [Intensity; 3],
+    (mode, window): (ShadingMode, Window),
+    (kept, counts): (Option<&mut u16>, &mut AdaptiveCounts),
+    place: &mut Place<'_, L>,
 ) -> Result<(), Reject> {
+    match mode.rule() {
+        SurfaceRule::Fixed(surface) => {
+            shade_fixed(nodes, layers, midpoints, (surface, window), place)
+        }
+        SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(
+            nodes,
+            layers,
+            midpoints,
+            budget,
+            window,
+            kept,
+            counts,
+            &mut |shaded, choice, total| place(shaded, Some(choice), total),
+        ),
+    }
+}
+
+/// Sets up and draws one triangle in a fixed `surface`, a surface for
+/// each drawn layer. Out of line on ARMv6-M, so that adaptive shading's
+/// deeper frames do not sit on its triangle (the micro:bit's stack
+/// budget, `docs/design.md`).
+#[cfg_attr(thumb_v6m, inline(never))]
+fn shade_fixed<const L: usize>(
+    nodes: &TriangleNodes,
+    layers: &TriangleLayers<'_, L>,
+    midpoints: impl FnMut(usize) -> [Intensity; 3],
+    (surface, window): (Surface, Window),
+    place: &mut Place<'_, L>,
+) -> Result<(), Reject> {
+    let drawn = core::array::from_fn(|k| {
+        let drawn = k == 0 || layers.drawn & (1 << k) != 0;
+        (k < layers.count && drawn).then_some(layers.light[k])
+    });
     // Borrowed in place: a triangle is too big to move for free.
-    match &mut ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, ()) {
-        Ok((shaded, ())) => draw(shaded, None, 1),
+    match &mut ShadedTriangle::layered(nodes, &drawn, midpoints, surface, window) {
+        Ok(shaded) => place(shaded, None, 1),
         Err(e) => return Err(*e),
     }
     Ok(())
-}
-
-/// What a setup hands each surface to: the surface, its over layer's
-/// surface and lighting, adaptive shading's choice, and how many surfaces
-/// the triangle has.
-type Place<'p> =
-    dyn FnMut(&mut ShadedTriangle, Option<(&OverSurface, &Lighting)>, Option<Choice>, usize) + 'p;
-
-/// Shades triangle `t` (its `nodes`, the frame's midpoints and lighting)
-/// with the over layer `layer` in the same pass, in `mode`: a dark layer
-/// (`skip_dark`) gets no surface. Out of line, so that a frame without
-/// an over layer does not hold its frame (the micro:bit's stack budget, `docs/design.md`).
-#[cfg_attr(thumb_v6m, inline(never))]
-fn shade_with_over(
-    (nodes, mids, lighting): (&TriangleNodes, &mut MidpointLight<'_>, &Lighting),
-    (layer, t, skip_dark): (&mut Frame<'_, '_>, usize, bool),
-    mode: ShadingMode,
-    window: Window,
-    (plan, counts): (Option<&mut u16>, &mut AdaptiveCounts),
-    place: &mut Place<'_>,
-) -> Result<(), Reject> {
-    let layer_nodes = layer.triangle(t);
-    // A dark layer is decided with, not drawn: the other keeps its bits.
-    let drawn = !(skip_dark && is_dark(layer, t, mode));
-    let (layer_lighting, mut layer_mids) = layer.split_lighting();
-    match mode.rule() {
-        SurfaceRule::Fixed(surface) => {
-            let over_nodes = layer_nodes.filter(|_| drawn).map(|n| OverNodes {
-                vertex: n.vertex,
-                midpoints: move || layer_mids.lit(t, &n),
-                lighting: layer_lighting,
-            });
-            let (mut shaded, over) = ShadedTriangle::with_over(
-                nodes,
-                || mids.lit(t, nodes),
-                lighting,
-                surface,
-                window,
-                over_nodes,
-            )?;
-            place(
-                &mut shaded,
-                over.as_ref().map(|o| (o, layer_lighting)),
-                None,
-                1,
-            );
-            Ok(())
-        }
-        SurfaceRule::Adaptive { budget } => {
-            // Both layers' lighting together, for the decisions.
-            let both = lighting
-                .material()
-                .with_specular_of(layer_lighting.material());
-            let whole = lighting.with_material(both);
-            let over = layer_nodes.map(|n| AdaptiveOver {
-                vertex: n.vertex,
-                midpoints: move || layer_mids.lit(t, &n),
-                lighting: layer_lighting,
-                whole: &whole,
-                drawn,
-            });
-            adaptive::shade_triangle(
-                nodes,
-                || mids.lit(t, nodes),
-                lighting,
-                budget,
-                window,
-                plan,
-                counts,
-                over,
-                &mut |shaded, over, choice, total| {
-                    place(
-                        shaded,
-                        over.as_ref().map(|o| (o, layer_lighting)),
-                        Some(choice),
-                        total,
-                    );
-                },
-            )
-        }
-    }
 }
 
 /// Shades one triangle in `mode`, handing every surface it is drawn with
@@ -273,20 +240,23 @@ pub fn shade_triangle(
     (kept, counts): (Option<&mut u16>, &mut AdaptiveCounts),
     draw: &mut dyn FnMut(&mut ShadedTriangle, Option<Choice>, usize),
 ) -> Result<(), Reject> {
-    match mode.rule() {
-        SurfaceRule::Fixed(surface) => {
-            shade_fixed((nodes, midpoints, lighting), surface, window, draw)
-        }
-        SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(
-            nodes,
-            midpoints,
+    let layers = TriangleLayers {
+        light: [LayerLight {
+            vertex: nodes.vertex,
             lighting,
-            budget,
-            window,
-            kept,
-            counts,
-            None::<AdaptiveOver<'_, fn() -> [Intensity; 3]>>,
-            &mut |shaded, _, choice, total| draw(shaded, Some(choice), total),
-        ),
-    }
+        }],
+        count: 1,
+        drawn: 1,
+        whole: lighting,
+    };
+    let mut once = Some(midpoints);
+    let midpoints = move |_| once.take().map_or([Intensity::ZERO; 3], |f| f());
+    shade_layers(
+        nodes,
+        &layers,
+        midpoints,
+        (mode, window),
+        (kept, counts),
+        draw,
+    )
 }

@@ -28,9 +28,9 @@ pub const DARK_EXTENT_PX: i32 = 64;
 /// needs them) shows 0 at every pixel in `mode`: every node at most
 /// [`DARK_NODE`] under a surface built from the nodes alone (Gouraud,
 /// the quadric) on a triangle under [`DARK_EXTENT_PX`]; in any mode, a
-/// light that is 0 over all its normals ([`Lighting::is_dark_over`]), or
+/// light that is 0 over all its normals ([`Lighting::is_dark_across`]), or
 /// on a triangle under [`DARK_EXTENT_PX`] a highlight at most
-/// [`DARK_NODE`] over all its normals ([`Lighting::is_faint_over`]): per
+/// [`DARK_NODE`] over all its normals ([`Lighting::is_faint_across`]): per
 /// pixel (Phong), at the nodes and so over any surface through them
 /// (adaptive shading's pieces).
 pub(super) fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> bool {
@@ -58,6 +58,6 @@ pub(super) fn is_dark(frame: &Frame<'_, '_>, t: usize, mode: ShadingMode) -> boo
         }
         _ => None,
     };
-    lighting.is_dark_over(&nodes.normal)
-        || by_nodes.unwrap_or_else(|| small && lighting.is_faint_over(&nodes.normal, DARK_NODE))
+    lighting.is_dark_across(&nodes.normal)
+        || by_nodes.unwrap_or_else(|| small && lighting.is_faint_across(&nodes.normal, DARK_NODE))
 }

@@ -6,16 +6,79 @@
 //! wins, whatever order they are drawn in, so the picture does not depend
 //! on the strip height or on the active list.
 
-use super::colour::ColourMap;
+use super::colour::LayerColours;
 use crate::intensity::Intensity;
 
+/// One span's layers: each drawn layer's intensities from column `x0` on
+/// (layer `k` in `rows[k]`), and which layers are drawn.
+pub(super) struct SpanLayers<'r, const L: usize> {
+    /// Layer `k`'s intensities, one per pixel of the span (a layer not
+    /// drawn may hold any values of that length: they are not read).
+    pub(super) rows: [&'r [Intensity]; L],
+    /// Bit `k`: layer `k` is drawn.
+    pub(super) drawn: u32,
+}
+
 /// Writes the pixels of one span that are nearer than what the strip
-/// holds: `intensity[j]` is column `x0 + j`, depth starts at `depth0` and
-/// steps by `depth_step` per column (Q15.15).
+/// holds (for a map that draws over, those at the strip's own key):
+/// column `x0 + j` gets the map's colour of the layers' `j`th
+/// intensities; depth starts at `depth0` and steps by `depth_step` per
+/// column (Q15.15).
 #[inline]
-pub(super) fn write_span<M: ColourMap>(
+pub(super) fn write_span<M: LayerColours<L>, const L: usize>(
+    key: (u16, u32, u32),
+    layers: &SpanLayers<'_, L>,
+    depths: (i32, i32),
+    palette: &M,
+    colour: &mut [M::Colour],
+    depth: &mut [u32],
+) {
+    // Every layer (or the only one) in line, with the layers a constant
+    // the map's colour folds; the first alone, or any other set, out of
+    // line, so that the loop of every layer stays small.
+    let all = (1u32 << L) - 1;
+    if L == 1 || layers.drawn == all {
+        write_layers(key, layers, all, depths, palette, colour, depth);
+    } else if layers.drawn == 1 {
+        write_first(key, layers, depths, palette, colour, depth);
+    } else {
+        write_some(key, layers, depths, palette, colour, depth);
+    }
+}
+
+/// [`write_span`] of the first layer alone.
+#[inline(never)]
+fn write_first<M: LayerColours<L>, const L: usize>(
+    key: (u16, u32, u32),
+    layers: &SpanLayers<'_, L>,
+    depths: (i32, i32),
+    palette: &M,
+    colour: &mut [M::Colour],
+    depth: &mut [u32],
+) {
+    write_layers(key, layers, 1, depths, palette, colour, depth);
+}
+
+/// [`write_span`] of the layers in `layers.drawn`, any set.
+#[inline(never)]
+fn write_some<M: LayerColours<L>, const L: usize>(
+    key: (u16, u32, u32),
+    layers: &SpanLayers<'_, L>,
+    depths: (i32, i32),
+    palette: &M,
+    colour: &mut [M::Colour],
+    depth: &mut [u32],
+) {
+    let drawn = layers.drawn;
+    write_layers(key, layers, drawn, depths, palette, colour, depth);
+}
+
+/// [`write_span`] of the layers in `drawn`.
+#[inline(always)]
+fn write_layers<M: LayerColours<L>, const L: usize>(
     (triangle, x0, y): (u16, u32, u32),
-    intensity: &[Intensity],
+    layers: &SpanLayers<'_, L>,
+    drawn: u32,
     (depth0, depth_step): (i32, i32),
     palette: &M,
     colour: &mut [M::Colour],
@@ -23,49 +86,49 @@ pub(super) fn write_span<M: ColourMap>(
 ) {
     let mut z = depth0;
     let id = u32::from(triangle);
-    let pixels = (x0..).zip(intensity.iter().zip(colour).zip(depth));
-    if palette.draws_over() {
-        for (x, ((i, c), d)) in pixels {
+    let n = colour.len().min(depth.len());
+    let mut k = 0;
+    while k < L {
+        if layers.rows[k].len() < n {
+            return;
+        }
+        k += 1;
+    }
+    // Every slice exactly `n` long and indexed below `n`: no bounds
+    // checks in the loops.
+    let (colour, depth) = (&mut colour[..n], &mut depth[..n]);
+    let rows = layers.rows.map(|r| &r[..n]);
+    // The first layer's row walked with the pixels, the others indexed.
+    let at = |j: usize, first: Intensity| {
+        core::array::from_fn(|k| match (k, drawn & (1 << k)) {
+            (_, 0) => Intensity::ZERO,
+            (0, _) => first,
+            _ => rows[k][j],
+        })
+    };
+    let pixels = colour
+        .iter_mut()
+        .zip(depth.iter_mut())
+        .zip(rows[0])
+        .enumerate();
+    if palette.is_overlay() {
+        for (j, ((c, d), &first)) in pixels {
             if key(z, id) == *d {
-                *c = palette.over(*c, *i, id, x, y);
+                let x = x0.wrapping_add(j as u32);
+                *c = palette.pixel_over(*c, &at(j, first), id, x, y);
             }
             z = z.wrapping_add(depth_step);
         }
     } else {
-        for (x, ((i, c), d)) in pixels {
+        for (j, ((c, d), &first)) in pixels {
             let key = key(z, id);
             if key < *d {
                 *d = key;
-                *c = palette.colour(*i, id, x, y);
+                let x = x0.wrapping_add(j as u32);
+                *c = palette.pixel(&at(j, first), drawn, id, x, y);
             }
             z = z.wrapping_add(depth_step);
         }
-    }
-}
-
-/// Writes the pixels of one span that are nearer than what the strip
-/// holds, as [`write_span`] does, with a second layer drawn over each:
-/// `over_palette`'s [`ColourMap::combine`] of `intensity.1[j]` over
-/// `palette`'s `intensity.0[j]`.
-#[inline]
-pub(super) fn write_span_over<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
-    (triangle, x0, y): (u16, u32, u32),
-    intensity: (&[Intensity], &[Intensity]),
-    (depth0, depth_step): (i32, i32),
-    (palette, over_palette): (&M, &O),
-    colour: &mut [M::Colour],
-    depth: &mut [u32],
-) {
-    let mut z = depth0;
-    let id = u32::from(triangle);
-    let layers = intensity.0.iter().zip(intensity.1);
-    for (x, ((i, c), d)) in (x0..).zip(layers.zip(colour).zip(depth)) {
-        let key = key(z, id);
-        if key < *d {
-            *d = key;
-            *c = over_palette.combine(palette, *i.0, *i.1, id, x, y);
-        }
-        z = z.wrapping_add(depth_step);
     }
 }
 

@@ -40,21 +40,20 @@ mod stats;
 mod storage;
 
 pub use admit::shade_triangle;
-pub use colour::ColourMap;
+pub use colour::{ColourMap, LayerColours, TwoLayers};
 pub use dark::{DARK_EXTENT_PX, DARK_NODE};
 pub use phase::{Phase, PhaseClock};
 pub use stats::RenderStats;
-pub use storage::{
-    ActiveSlot, OverLayer, OverSlot, RenderStorage, StripBuffers, Style, DEPTH_CLEAR,
-};
+pub use storage::{ActiveSlot, RenderStorage, StripBuffers, Style, DEPTH_CLEAR};
 
 use crate::adaptive;
 use crate::error::{RenderError, Storage, StorageTooSmall};
 use crate::frame::Frame;
+use crate::light::Lighting;
 use crate::point::GridTriangle;
 use crate::raster::{self, Reject};
 use dark::{is_dark, needs_midpoints};
-use rows::{draw_rows, Over};
+use rows::{draw_rows, StripRows};
 use storage::NONE;
 
 /// Rows `y0 .. y0 + rows` of a frame, as [`FrameRenderer::next_strip`]
@@ -67,23 +66,25 @@ pub struct Strip {
     pub rows: u32,
 }
 
-/// One frame's render, strip by strip from the top. Everything it
-/// borrows (the frame, the colour map, the render storage, a layer) is
-/// borrowed for `'a`; `'m` and `'s` are the frame's own (its mesh and its
-/// node storage).
+/// One frame's render, strip by strip from the top, of up to `L` layers
+/// (intensities per pixel) in one pass: the first layer's frame and the
+/// layers of it ([`FrameRenderer::with_layer`]), each triangle set up
+/// once with a surface per layer, its pixels coloured by a
+/// [`LayerColours`] of `L` intensities. Everything it borrows (the frames,
+/// the colour map, the render storage) is borrowed for `'a`; `'m` and
+/// `'s` are the frames' own (their mesh and node storage).
 #[derive(Debug)]
-pub struct FrameRenderer<'a, 'm, 's, M, K, O = M> {
-    frame: &'a mut Frame<'m, 's>,
+pub struct FrameRenderer<'a, 'm, 's, M, K, const L: usize = 1> {
+    frames: heapless::Vec<&'a mut Frame<'m, 's>, L>,
     style: Style<'a, M>,
     bins: &'a mut [u16],
     heads: &'a mut [u16],
-    active: &'a mut [ActiveSlot],
+    active: &'a mut [ActiveSlot<L>],
     active_len: usize,
     plans: Option<&'a mut [u16]>,
     next_row: u32,
     stats: RenderStats,
     clock: K,
-    over: Option<OverLayer<'a, 'm, 's, O>>,
 }
 
 /// Renders several frames (the objects of one scene, prepared with one
@@ -93,19 +94,19 @@ pub struct FrameRenderer<'a, 'm, 's, M, K, O = M> {
 /// counted as [`Phase::Output`] on the first frame's clock).
 ///
 /// # Errors
-/// [`RenderError::Storage`] when the buffers hold no full row;
+/// [`RenderError::Storage`] when the buffers hold no full row of every
+/// layer;
 /// [`RenderError::MixedSizes`] when the frames differ in size;
 /// [`RenderError::Display`] passes the sink's error through.
-pub fn render_frames_onto<M, K, O, E>(
-    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, O>],
+pub fn render_frames_onto<M, K, E, const L: usize>(
+    renderers: &mut [FrameRenderer<'_, '_, '_, M, K, L>],
     mut buffers: StripBuffers<'_, M::Colour>,
     background: M::Colour,
     mut sink: impl FnMut(Strip, &[M::Colour]) -> Result<(), E>,
 ) -> Result<RenderStats, RenderError<E>>
 where
-    M: ColourMap,
+    M: LayerColours<L>,
     K: PhaseClock,
-    O: ColourMap<Colour = M::Colour>,
 {
     let Some(first) = renderers.first() else {
         return Ok(RenderStats::default());
@@ -117,10 +118,10 @@ where
     {
         return Err(RenderError::MixedSizes);
     }
-    let over = renderers.iter().any(|r| r.over.is_some());
-    let strip_rows = buffers.rows_for(width, over);
+    let layers = renderers.iter().map(|r| r.frames.len()).max().unwrap_or(1);
+    let strip_rows = buffers.rows_for(width, layers);
     if strip_rows == 0 {
-        return Err(buffers.too_small(width, over).into());
+        return Err(buffers.too_small(width, layers).into());
     }
     let mut y0 = 0;
     while y0 < height {
@@ -143,7 +144,9 @@ where
     Ok(stats)
 }
 
-impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M> {
+impl<'a, 'm, 's, M: LayerColours<L>, K: PhaseClock, const L: usize>
+    FrameRenderer<'a, 'm, 's, M, K, L>
+{
     /// A render of `frame` in `style`: culls and bins every triangle and
     /// lights what the survivors need. `clock` is told each phase as it
     /// starts (`()` when nobody is counting).
@@ -155,7 +158,7 @@ impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M>
     pub fn new(
         frame: &'a mut Frame<'m, 's>,
         style: Style<'a, M>,
-        storage: RenderStorage<'a>,
+        storage: RenderStorage<'a, L>,
         mut clock: K,
     ) -> Result<Self, StorageTooSmall> {
         let triangles = frame.mesh().triangles().len();
@@ -197,7 +200,7 @@ impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M>
 
         clock.enter(Phase::Lighting);
         let midpoints = needs_midpoints(style.mode);
-        let skip_dark = style.palette.draws_over() && style.palette.keeps_below_at_zero();
+        let skip_dark = style.palette.skips_dark_triangles();
         for head in heads.iter_mut() {
             // The last triangle kept in this bin, to unlink a dark one.
             let mut kept = NONE;
@@ -220,8 +223,11 @@ impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M>
                 t = next;
             }
         }
+        let mut frames = heapless::Vec::new();
+        // `L` is at least 1: a frame of none cannot be named.
+        let _ = frames.push(frame);
         Ok(FrameRenderer {
-            frame,
+            frames,
             style,
             bins,
             heads,
@@ -231,88 +237,54 @@ impl<'a, 'm, 's, M: ColourMap, K: PhaseClock> FrameRenderer<'a, 'm, 's, M, K, M>
             next_row: 0,
             stats,
             clock,
-            over: None,
         })
     }
 
-    /// Draws `over` in the same pass, over this frame: lights the nodes
-    /// its triangles need and counts, in [`RenderStats::dark`], those it
-    /// would draw as 0 at every pixel (they get no surface). Adaptive
-    /// shading then decides once for both layers, on the lighting of
-    /// their materials together ([`crate::adaptive::AdaptiveOver`]).
+    /// Draws `layer` in the same pass as the layers so far: the same mesh
+    /// seen the same way ([`Frame::layer_of`]), lit its own way, its
+    /// intensities the next of each pixel's. Lights the nodes its
+    /// triangles need and counts, in [`RenderStats::dark`], those it would
+    /// draw as 0 at every pixel where the map skips them
+    /// ([`LayerColours::skips_dark_layer`]: they get no surface of it).
+    /// Adaptive shading then decides once for all layers, on the first
+    /// layer's lighting with every later layer's specular term.
     ///
     /// # Errors
     /// [`RenderError::MixedSizes`] when the layer's mesh or target differs
-    /// in size; [`RenderError::Storage`] when its surfaces are
-    /// fewer than the active list's slots. Its strips then need
-    /// [`StripBuffers::over_row`].
-    pub fn with_over<O, E>(
-        mut self,
-        over: OverLayer<'a, 'm, 's, O>,
-    ) -> Result<FrameRenderer<'a, 'm, 's, M, K, O>, RenderError<E>>
-    where
-        O: ColourMap<Colour = M::Colour>,
-    {
-        let (frame, layer) = (&*self.frame, &*over.frame);
+    /// in size; [`RenderError::Storage`] when the render already draws `L`
+    /// layers. Its strips then need a row of intensities per layer.
+    pub fn with_layer<E>(mut self, layer: &'a mut Frame<'m, 's>) -> Result<Self, RenderError<E>> {
+        let frame = &*self.frames[0];
         if layer.mesh().triangles().len() != frame.mesh().triangles().len()
             || (layer.width(), layer.height()) != (frame.width(), frame.height())
         {
             return Err(RenderError::MixedSizes);
         }
-        let surfaces = (self.active.len(), over.surfaces.len());
-        StorageTooSmall::check(Storage::LayerSurfaces, surfaces.0, surfaces.1)?;
+        let k = self.frames.len();
+        StorageTooSmall::check(Storage::Layers, k + 1, L)?;
         self.clock.enter(Phase::Lighting);
-        over.frame.begin_render();
-        let skip_dark = over.palette.keeps_below_at_zero();
+        layer.begin_render();
+        let skip_dark = self.style.palette.skips_dark_layer(k);
         let midpoints = needs_midpoints(self.style.mode);
         for &head in self.heads.iter() {
             let mut t = head;
             while t != NONE {
-                over.frame.light_vertices_as(usize::from(t), self.frame);
+                layer.light_vertices_as(usize::from(t), self.frames[0]);
                 if midpoints {
-                    over.frame.light_midpoints(usize::from(t));
+                    layer.light_midpoints(usize::from(t));
                 }
-                if skip_dark && is_dark(over.frame, usize::from(t), self.style.mode) {
+                if skip_dark && is_dark(layer, usize::from(t), self.style.mode) {
                     self.stats.dark += 1;
                 }
                 t = self.bins[usize::from(t)];
             }
         }
-        let FrameRenderer {
-            frame,
-            style,
-            bins,
-            heads,
-            active,
-            active_len,
-            plans,
-            next_row,
-            stats,
-            clock,
-            over: _,
-        } = self;
-        Ok(FrameRenderer {
-            frame,
-            style,
-            bins,
-            heads,
-            active,
-            active_len,
-            plans,
-            next_row,
-            stats,
-            clock,
-            over: Some(over),
-        })
+        let _ = self.frames.push(layer);
+        Ok(self)
     }
 }
 
-impl<'m, 's, M, K, O> FrameRenderer<'_, 'm, 's, M, K, O>
-where
-    M: ColourMap,
-    K: PhaseClock,
-    O: ColourMap<Colour = M::Colour>,
-{
+impl<'m, 's, M: LayerColours<L>, K: PhaseClock, const L: usize> FrameRenderer<'_, 'm, 's, M, K, L> {
     /// What the render did so far.
     #[must_use]
     pub const fn stats(&self) -> RenderStats {
@@ -324,10 +296,16 @@ where
         &mut self.clock
     }
 
-    /// The frame being drawn.
+    /// The first layer's frame.
     #[must_use]
     pub fn frame(&self) -> &Frame<'m, 's> {
-        self.frame
+        self.frames[0]
+    }
+
+    /// How many layers the render draws, 1 to `L`.
+    #[must_use]
+    pub fn layers(&self) -> usize {
+        self.frames.len()
     }
 
     /// Draws the next strip of as many rows as `buf` holds into `buf`
@@ -335,13 +313,13 @@ where
     /// row. The intensity-to-colour table keeps the per-pixel work of the
     /// quadric path free of multiplies for any colour type.
     pub fn next_strip(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
-        let (width, height) = (self.frame.width(), self.frame.height());
+        let (width, height) = (self.frame().width(), self.frame().height());
         let rows = buf
-            .rows_for(width, self.over.is_some())
+            .rows_for(width, self.frames.len())
             .min(height.saturating_sub(self.next_row));
         let pixels = width as usize * rows as usize;
         self.clock.enter(Phase::Output);
-        buf.colour[..pixels].fill(self.style.palette.background());
+        buf.colour[..pixels].fill(self.style.palette.uncovered());
         buf.depth[..pixels].fill(DEPTH_CLEAR);
         self.next_strip_onto(buf)
     }
@@ -351,10 +329,10 @@ where
     /// drawn onto one strip share its depth test.
     #[cfg_attr(thumb_v6m, inline(never))]
     pub fn next_strip_onto(&mut self, buf: &mut StripBuffers<'_, M::Colour>) -> Option<Strip> {
-        let (width, height) = (self.frame.width(), self.frame.height());
+        let (width, height) = (self.frame().width(), self.frame().height());
         let y0 = self.next_row;
         let rows = buf
-            .rows_for(width, self.over.is_some())
+            .rows_for(width, self.frames.len())
             .min(height.saturating_sub(y0));
         if rows == 0 {
             return None;
@@ -373,29 +351,23 @@ where
         }
 
         self.clock.enter(Phase::Spans);
+        let frames = &self.frames;
+        let lightings: [&Lighting; L] =
+            core::array::from_fn(|k| frames.get(k).unwrap_or(&frames[0]).lighting());
+        let strip = StripRows {
+            top,
+            bottom,
+            width: width as usize,
+        };
         let mut k = 0;
         while k < self.active_len {
             let Some(a) = &mut self.active[k].0 else {
                 k += 1;
                 continue;
             };
-            let over = self.over.as_mut().and_then(|o| {
-                let s = o.surfaces[k].0.as_ref()?;
-                Some(Over {
-                    surface: s,
-                    lighting: o.frame.lighting(),
-                    palette: o.palette,
-                })
-            });
-            let done = draw_rows(
-                &mut a.shaded,
-                a.triangle,
-                (self.frame.lighting(), self.style.palette),
-                over,
-                (top, bottom),
-                buf,
-                &mut self.stats,
-            );
+            let shaded = (&mut a.shaded, a.triangle);
+            let palette = self.style.palette;
+            let done = draw_rows(shaded, &lightings, palette, strip, buf, &mut self.stats);
             if done {
                 // Order does not matter: depth ties go by triangle. The
                 // last active triangle moves into the hole; slots from
@@ -403,9 +375,6 @@ where
                 self.active_len -= 1;
                 if k < self.active_len {
                     self.active[k] = self.active[self.active_len];
-                    if let Some(o) = &mut self.over {
-                        o.surfaces[k] = o.surfaces[self.active_len];
-                    }
                 }
             } else {
                 k += 1;

@@ -1,66 +1,82 @@
-//! A triangle's rows in one strip: shaded, depth-tested, coloured.
+//! A triangle's rows in one strip: shaded in each layer, depth-tested,
+//! coloured.
 
-use super::depth;
+use super::depth::{self, SpanLayers};
 use super::storage::StripBuffers;
-use super::{ColourMap, RenderStats};
+use super::{LayerColours, RenderStats};
 use crate::light::Lighting;
-use crate::shade::{OverSurface, ShadedTriangle};
+use crate::shade::{LayerRows, ShadedTriangle};
 use crate::span::SpanPath;
 
-/// The layer drawn over a triangle in the same pass: its surface, its
-/// lighting and its map.
-pub(super) struct Over<'a, O> {
-    pub(super) surface: &'a OverSurface,
-    pub(super) lighting: &'a Lighting,
-    pub(super) palette: &'a O,
+/// The rows of a strip a triangle is drawn in: the first and the last,
+/// and the target's width.
+#[derive(Clone, Copy)]
+pub(super) struct StripRows {
+    pub(super) top: i32,
+    pub(super) bottom: i32,
+    pub(super) width: usize,
 }
 
-/// Shades the rows of `shaded` (and of the layer `over` it, if any) from
+/// Shades the rows of `shaded`, each layer `k` lit by `lightings[k]`, from
 /// its current one to the strip's last, depth-tested into the strip; true
 /// when the triangle is finished.
-pub(super) fn draw_rows<M: ColourMap, O: ColourMap<Colour = M::Colour>>(
-    shaded: &mut ShadedTriangle,
-    triangle: u16,
-    (lighting, palette): (&Lighting, &M),
-    over: Option<Over<'_, O>>,
-    (top, bottom): (i32, i32),
+pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
+    (shaded, triangle): (&mut ShadedTriangle<L>, u16),
+    lightings: &[&Lighting; L],
+    palette: &M,
+    strip: StripRows,
     buf: &mut StripBuffers<'_, M::Colour>,
     stats: &mut RenderStats,
 ) -> bool {
-    let width = buf.row.len();
+    let StripRows { top, bottom, width } = strip;
     let last = shaded.last_row().min(bottom);
     let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
+    let (rows, colour, depth) = (&mut *buf.rows, &mut *buf.colour, &mut *buf.depth);
     while shaded.row() <= last {
         let py = shaded.row();
-        let shaded_row = match &over {
-            Some(o) => shaded.shade_rows(lighting, buf.row, (o.surface, o.lighting, buf.over_row)),
-            None => shaded.shade_row(lighting, buf.row).map(|row| (row, None)),
+        // One layer: its row alone, as the layers' loop would shade it.
+        let shaded_row = match L {
+            1 => shaded.shade_row(lightings[0], rows).map(|row| {
+                let guarded = u32::from(row.path == SpanPath::Guarded);
+                let count = 1;
+                (
+                    row,
+                    LayerRows {
+                        drawn: 1,
+                        count,
+                        guarded,
+                    },
+                )
+            }),
+            _ => shaded.shade_layers(lightings, rows, width),
         };
-        if let Some((row, over_path)) = shaded_row {
-            spans += 1;
-            pixels += row.len as u32;
-            guarded += u32::from(row.path == SpanPath::Guarded);
+        if let Some((row, layers)) = shaded_row {
+            let n = layers.count;
+            spans += n;
+            pixels += n * row.len as u32;
+            guarded += layers.guarded;
             let base = (py - top) as usize * width + row.x as usize;
             let key = (triangle, row.x as u32, py as u32);
             let depths = (row.depth, row.depth_step);
-            let colour = &mut buf.colour[base..base + row.len];
-            let depth = &mut buf.depth[base..base + row.len];
-            match (over_path, &over) {
-                (Some(path), Some(o)) => {
-                    spans += 1;
-                    pixels += row.len as u32;
-                    guarded += u32::from(path == SpanPath::Guarded);
-                    depth::write_span_over(
-                        key,
-                        (&buf.row[..row.len], &buf.over_row[..row.len]),
-                        depths,
-                        (palette, o.palette),
-                        colour,
-                        depth,
-                    );
-                }
-                _ => depth::write_span(key, &buf.row[..row.len], depths, palette, colour, depth),
-            }
+            // A layer not drawn reads as the first's row: its values are
+            // not used, and the buffers may hold no row of it. Layer `k`
+            // from `k * width` on, stepped by adds.
+            let drawn = layers.drawn;
+            let mut start = 0;
+            let span = SpanLayers {
+                rows: core::array::from_fn(|k| {
+                    let at = start;
+                    start += width;
+                    match drawn & (1 << k) {
+                        0 => &rows[..row.len],
+                        _ => &rows[at..at + row.len],
+                    }
+                }),
+                drawn,
+            };
+            let colour = &mut colour[base..base + row.len];
+            let depth = &mut depth[base..base + row.len];
+            depth::write_span(key, &span, depths, palette, colour, depth);
         }
         shaded.advance();
     }

@@ -61,6 +61,8 @@ enum Fill {
     /// The wide fit of [`SpanMethod::Wide`], every span guarded.
     Wide(WideQuadric),
     Phong([Plane; 3]),
+    /// No surface: a layer not drawn at this triangle.
+    Absent,
 }
 
 /// Where a triangle is drawn: the target size, culling, and the rows the
@@ -76,79 +78,44 @@ pub struct Window {
     pub rows: (i32, i32),
 }
 
-/// One triangle ready to shade rows, top to bottom.
+/// One triangle ready to shade rows, top to bottom, with a surface for
+/// each of its `L` layers (intensities per pixel): one raster, fit frame
+/// and depth plane, `L` surfaces.
 #[derive(Clone, Copy, Debug)]
-pub struct ShadedTriangle {
+pub struct ShadedTriangle<const L: usize = 1> {
     /// The edges at the current row.
     walker: Walker,
     /// The first candidate pixel: local coordinates count from it.
     origin: (i32, i32),
     depth: DepthPlane,
-    fill: Fill,
-    /// What the surface fell back to, if anything.
+    fill: [Fill; L],
+    /// What the first layer's surface fell back to, if anything.
     pub fallback: Fallback,
 }
 
-/// What another layer of the same triangle lights its surface from: its
-/// vertex intensities, its midpoints (asked only by quadrics) and its
-/// lighting. Positions, normals and depths are the triangle's own.
+/// What one layer of a triangle (or of a piece) lights its surface from:
+/// its intensities at the corners and its lighting (per-pixel Phong and
+/// flat surfaces light with it). Positions, normals and depths are the
+/// triangle's own.
 #[derive(Clone, Copy, Debug)]
-pub struct OverNodes<'l, F> {
-    /// The layer's vertex intensities.
+pub struct LayerLight<'l> {
+    /// The layer's corner intensities.
     pub vertex: [Intensity; 3],
-    /// The layer's midpoint intensities, asked only by quadrics.
-    pub midpoints: F,
-    /// The layer's lighting (Phong lights every pixel with it).
+    /// The layer's lighting.
     pub lighting: &'l Lighting,
 }
 
-/// The second layer of a setup: none (`()`, which sets nothing up and
-/// costs no stack), or the nodes of one ([`OverNodes`]), perhaps none.
-pub trait SecondLayer {
-    /// What its setup gives.
-    type Surface;
-    /// Its surface over the corners' raster and fit frame.
-    fn set_up(
-        self,
-        corners: &Corners,
-        surface: Surface,
-        raster: (&Setup, Result<FitFrame, crate::quadric::FitError>),
-    ) -> Self::Surface;
-}
-
-/// No second layer.
-impl SecondLayer for () {
-    type Surface = ();
-    #[inline(always)]
-    fn set_up(
-        self,
-        _: &Corners,
-        _: Surface,
-        _: (&Setup, Result<FitFrame, crate::quadric::FitError>),
-    ) {
-    }
-}
-
-/// A second layer, where a triangle has one.
-impl<F: FnOnce() -> [Intensity; 3]> SecondLayer for Option<OverNodes<'_, F>> {
-    type Surface = Option<OverSurface>;
-    #[inline(always)]
-    fn set_up(
-        self,
-        corners: &Corners,
-        surface: Surface,
-        raster: (&Setup, Result<FitFrame, crate::quadric::FitError>),
-    ) -> Option<OverSurface> {
-        self.map(|o| over_surface(corners, o, surface, raster))
-    }
-}
-
-/// A second surface over a [`ShadedTriangle`]'s pixels: the same raster,
-/// fit frame and depth, another layer's intensities (the specular layer
-/// of white highlights), set up without a second raster setup.
-#[derive(Clone, Copy, Debug)]
-pub struct OverSurface {
-    fill: Fill,
+/// The rows of one triangle's layers that [`ShadedTriangle::shade_layers`]
+/// shaded: bit `k` of `drawn` for layer `k`, and how many took the span
+/// guard's path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LayerRows {
+    /// Bit `k`: layer `k` has its row.
+    pub drawn: u32,
+    /// How many layers have their row.
+    pub count: u32,
+    /// Rows that took the guarded path.
+    pub guarded: u32,
 }
 
 /// One row of a triangle: the first column and the count of pixels.
@@ -206,7 +173,7 @@ fn flat_intensity(n: &[Vec3q; 3], lighting: &Lighting) -> Intensity {
 /// The fill of `surface` over `c` with edge midpoints `mids` (asked only
 /// by quadrics), in `frame` (local to `raster`'s clipped corner).
 fn build_fill(
-    c: &Corners,
+    (c, vertex): (&Corners, &[Intensity; 3]),
     mids: impl FnOnce() -> [Intensity; 3],
     surface: Surface,
     (raster, frame): (&Setup, Result<FitFrame, crate::quadric::FitError>),
@@ -219,7 +186,7 @@ fn build_fill(
     let flat = || Fill::Flat(flat_intensity(&c.normal, lighting));
     // A surface through the nodes falls back to their mean, so that it
     // stays within the nodes' range (an additive layer relies on it).
-    let mean = || Fill::Flat(mean_intensity(&c.vertex));
+    let mean = || Fill::Flat(mean_intensity(vertex));
     let Ok(frame) = frame else {
         return match surface {
             Surface::Flat => (flat(), Fallback::None),
@@ -228,7 +195,7 @@ fn build_fill(
         };
     };
     let gouraud = || {
-        Quadric::fit_linear_in(&frame, &c.vertex)
+        Quadric::fit_linear_in(&frame, vertex)
             .ok()
             .and_then(|q| CheckedQuadric::new(q, w + 1, h))
     };
@@ -257,7 +224,7 @@ fn build_fill(
         }
         Surface::Quadric(SpanMethod::Wide) => {
             let six = Nodes {
-                vertex: c.vertex,
+                vertex: *vertex,
                 midpoint: mids(),
             };
             match Quadric::fit_wide_in(&frame, &six) {
@@ -267,7 +234,7 @@ fn build_fill(
         }
         Surface::Quadric(method) => {
             let six = Nodes {
-                vertex: c.vertex,
+                vertex: *vertex,
                 midpoint: mids(),
             };
             match Quadric::fit_in(&frame, &six) {
@@ -282,25 +249,40 @@ fn build_fill(
     }
 }
 
-/// The surface of `over` on the corners' raster and fit frame. Out of
-/// line, so that a setup without a second layer does not hold its frame
-/// (the micro:bit's stack budget, `docs/design.md`).
-#[inline(never)]
-fn over_surface<F: FnOnce() -> [Intensity; 3]>(
+/// The fills of `layers` over `corners` (each layer's own corner
+/// intensities), in one raster and fit frame; the first layer's fallback.
+#[inline(always)]
+fn build_fills<const L: usize>(
     corners: &Corners,
-    over: OverNodes<'_, F>,
+    layers: &[Option<LayerLight<'_>>; L],
+    mut midpoints: impl FnMut(usize) -> [Intensity; 3],
     surface: Surface,
     (raster, frame): (&Setup, Result<FitFrame, crate::quadric::FitError>),
-) -> OverSurface {
-    let c = Corners {
-        vertex: over.vertex,
-        ..*corners
-    };
-    let (fill, _) = build_fill(&c, over.midpoints, surface, (raster, frame), over.lighting);
-    OverSurface { fill }
+) -> ([Fill; L], Fallback) {
+    let mut fallback = Fallback::None;
+    let mut fill = [Fill::Absent; L];
+    for (k, (slot, layer)) in fill.iter_mut().zip(layers).enumerate() {
+        let Some(layer) = layer else {
+            continue;
+        };
+        let mids = || midpoints(k);
+        let corners = (corners, &layer.vertex);
+        let (built, fell) = build_fill(corners, mids, surface, (raster, frame), layer.lighting);
+        *slot = built;
+        if k == 0 {
+            fallback = fell;
+        }
+    }
+    (fill, fallback)
 }
 
-impl ShadedTriangle {
+/// `midpoints` as asked per layer: lit once, by the first ask.
+fn once(midpoints: impl FnOnce() -> [Intensity; 3]) -> impl FnMut(usize) -> [Intensity; 3] {
+    let mut light = Some(midpoints);
+    move |_| light.take().map_or([Intensity::ZERO; 3], |f| f())
+}
+
+impl ShadedTriangle<1> {
     /// Sets up one whole triangle with `surface`, at its first row in
     /// `window`. `midpoints` is asked only by quadrics, so the others never
     /// light one.
@@ -315,51 +297,11 @@ impl ShadedTriangle {
         surface: Surface,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
-        ShadedTriangle::with_over(nodes, midpoints, lighting, surface, window, ())
-            .map(|(shaded, _)| shaded)
-    }
-
-    /// Sets up one whole triangle as [`ShadedTriangle::new`] does and, from
-    /// the same raster and fit frame, the surface of `over`: the same
-    /// triangle lit by another layer, drawn over it pixel for pixel.
-    ///
-    /// Out of line on ARMv6-M, so that its frame is paid for only here
-    /// (the micro:bit's stack budget, `docs/design.md`).
-    ///
-    /// # Errors
-    /// [`Reject`] when the triangle has no pixels.
-    #[cfg_attr(thumb_v6m, inline(never))]
-    pub fn with_over<S: SecondLayer>(
-        nodes: &TriangleNodes,
-        midpoints: impl FnOnce() -> [Intensity; 3],
-        lighting: &Lighting,
-        surface: Surface,
-        window: Window,
-        over: S,
-    ) -> Result<(ShadedTriangle, S::Surface), Reject> {
-        let corners = Corners::of(nodes);
-        let (w, h) = window.size;
-        let raster = Setup::of(
-            &corners.position,
-            cull(&corners.position, w, h, window.cull)?,
-        );
-        let origin = (raster.x_first, raster.y_first);
-        // One frame, one reciprocal: the depth plane and the surfaces share it.
-        let frame = FitFrame::new(&corners.position, origin);
-        let depth = match &frame {
-            Ok(f) => DepthPlane::of(nodes, f),
-            Err(_) => DepthPlane::nearest(nodes, origin),
+        let layer = LayerLight {
+            vertex: nodes.vertex,
+            lighting,
         };
-        let over = over.set_up(&corners, surface, (&raster, frame));
-        let (fill, fallback) = build_fill(&corners, midpoints, surface, (&raster, frame), lighting);
-        let shaded = ShadedTriangle {
-            walker: raster.walker_at(window.rows.0),
-            origin,
-            depth,
-            fill,
-            fallback,
-        };
-        Ok((shaded, over))
+        ShadedTriangle::layered(nodes, &[Some(layer)], once(midpoints), surface, window)
     }
 
     /// Sets up one piece of a triangle (corners on any grid) with
@@ -378,14 +320,60 @@ impl ShadedTriangle {
         lighting: &Lighting,
         window: Window,
     ) -> Result<ShadedTriangle, Reject> {
-        let piece = (corners, depth);
-        ShadedTriangle::piece_with_over(piece, midpoints, surface, lighting, window, ())
-            .map(|(shaded, _)| shaded)
+        let layer = LayerLight {
+            vertex: corners.vertex,
+            lighting,
+        };
+        let layers = [Some(layer)];
+        ShadedTriangle::piece_layered((corners, depth), &layers, once(midpoints), surface, window)
+    }
+}
+
+impl<const L: usize> ShadedTriangle<L> {
+    /// Sets up one whole triangle with `surface` for each of `layers` (a
+    /// layer `None` gets no surface), at its first row in `window`: one
+    /// raster setup and fit frame for all. `midpoints(k)` lights layer
+    /// `k`'s edge midpoints, asked only by quadrics.
+    ///
+    /// Out of line on ARMv6-M, so that its frame is paid for only here
+    /// (the micro:bit's stack budget, `docs/design.md`).
+    ///
+    /// # Errors
+    /// [`Reject`] when the triangle has no pixels.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    pub fn layered(
+        nodes: &TriangleNodes,
+        layers: &[Option<LayerLight<'_>>; L],
+        midpoints: impl FnMut(usize) -> [Intensity; 3],
+        surface: Surface,
+        window: Window,
+    ) -> Result<ShadedTriangle<L>, Reject> {
+        let corners = Corners::of(nodes);
+        let (w, h) = window.size;
+        let raster = Setup::of(
+            &corners.position,
+            cull(&corners.position, w, h, window.cull)?,
+        );
+        let origin = (raster.x_first, raster.y_first);
+        // One frame, one reciprocal: the depth plane and the surfaces share it.
+        let frame = FitFrame::new(&corners.position, origin);
+        let depth = match &frame {
+            Ok(f) => DepthPlane::of(nodes, f),
+            Err(_) => DepthPlane::nearest(nodes, origin),
+        };
+        let (fill, fallback) = build_fills(&corners, layers, midpoints, surface, (&raster, frame));
+        Ok(ShadedTriangle {
+            walker: raster.walker_at(window.rows.0),
+            origin,
+            depth,
+            fill,
+            fallback,
+        })
     }
 
-    /// Sets up one piece as [`ShadedTriangle::piece`] does and, from the
-    /// same raster and fit frame, the surface of `over` (the piece of the
-    /// triangle's other layer).
+    /// Sets up one piece as [`ShadedTriangle::piece`] does, with a surface
+    /// for each of `layers` (the piece's corner intensities in each), from
+    /// one raster setup and fit frame.
     ///
     /// Out of line on ARMv6-M, so that its frame is paid for only here
     /// (the micro:bit's stack budget, `docs/design.md`).
@@ -393,14 +381,13 @@ impl ShadedTriangle {
     /// # Errors
     /// [`Reject`] when the piece has no pixels in the target.
     #[cfg_attr(thumb_v6m, inline(never))]
-    pub fn piece_with_over<S: SecondLayer>(
+    pub fn piece_layered(
         (corners, depth): (&Corners, DepthPlane),
-        midpoints: impl FnOnce() -> [Intensity; 3],
+        layers: &[Option<LayerLight<'_>>; L],
+        midpoints: impl FnMut(usize) -> [Intensity; 3],
         surface: Surface,
-        lighting: &Lighting,
         window: Window,
-        over: S,
-    ) -> Result<(ShadedTriangle, S::Surface), Reject> {
+    ) -> Result<ShadedTriangle<L>, Reject> {
         let (w, h) = window.size;
         let raster = Setup::of(
             &corners.position,
@@ -408,16 +395,14 @@ impl ShadedTriangle {
         );
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
-        let over = over.set_up(corners, surface, (&raster, frame));
-        let (fill, fallback) = build_fill(corners, midpoints, surface, (&raster, frame), lighting);
-        let shaded = ShadedTriangle {
+        let (fill, fallback) = build_fills(corners, layers, midpoints, surface, (&raster, frame));
+        Ok(ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
             origin,
             depth,
             fill,
             fallback,
-        };
-        Ok((shaded, over))
+        })
     }
 
     /// The row the triangle is at.
@@ -444,78 +429,114 @@ impl ShadedTriangle {
         self.walker.advance();
     }
 
-    /// Shades the current row into `out[..len]`; `None` when it is empty.
-    /// `out` must hold the target's width.
+    /// Shades the current row of the first layer into `out[..len]`;
+    /// `None` when it is empty or its span guard refuses it. `out` must
+    /// hold the target's width.
     pub fn shade_row(&self, lighting: &Lighting, out: &mut [Intensity]) -> Option<Row> {
         let (x0, x1) = self.walker.span()?;
         let py = self.walker.row();
         let len = (x1 - x0 + 1) as usize;
         let out = out.get_mut(..len)?;
         // Local coordinates stay within the target, so the domain holds.
-        let path = self.fill_row(&self.fill, lighting, (x0, py), out).ok()?;
-        Some(Row {
+        let path = self.fill_row(&self.fill[0], lighting, (x0, py), out).ok()?;
+        Some(self.row_at(x0, len, path))
+    }
+
+    /// Shades the current row of every layer that has a surface, layer
+    /// `k` lit by `lightings[k]` into `rows[k * width..][..len]`; `None`
+    /// when the row is empty or the first layer's span guard refuses it
+    /// (a later layer refused is left out of [`LayerRows::drawn`] and
+    /// adds nothing). Two per-pixel Phong layers of the same normals share
+    /// each pixel's normal: one normalisation, two lightings.
+    pub fn shade_layers(
+        &self,
+        lightings: &[&Lighting; L],
+        rows: &mut [Intensity],
+        width: usize,
+    ) -> Option<(Row, LayerRows)> {
+        let (x0, x1) = self.walker.span()?;
+        let py = self.walker.row();
+        let len = (x1 - x0 + 1) as usize;
+        if len > width {
+            return None;
+        }
+        // A layer without a row in `rows` has no surface (the frame has
+        // fewer layers than `L`).
+        if let Some(planes) = self.shared_phong().filter(|_| rows.len() >= 2 * width) {
+            let (first, rest) = rows.split_at_mut(width);
+            let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
+            let outs = (&mut first[..len], &mut rest[..len]);
+            phong_rows(planes, (lightings[0], lightings[1]), u0, v, outs);
+            let shaded = LayerRows {
+                drawn: 0b11,
+                count: 2,
+                guarded: 0,
+            };
+            return Some((self.row_at(x0, len, SpanPath::Fast), shaded));
+        }
+        let mut shaded = LayerRows {
+            drawn: 0,
+            count: 0,
+            guarded: 0,
+        };
+        let mut first = SpanPath::Fast;
+        // Layer `k`'s row starts at `k * width`, stepped by adds (no
+        // multiply or divide per row on a core without them).
+        let mut start = 0;
+        // An index loop: an iterator's `next` is a call on ARMv6-M.
+        let mut k = 0;
+        while k < L {
+            let (fill, at) = (&self.fill[k], start);
+            start += width;
+            k += 1;
+            if matches!(fill, Fill::Absent) {
+                continue;
+            }
+            let Some(out) = rows.get_mut(at..at + len) else {
+                break;
+            };
+            match self.fill_row(fill, lightings[k - 1], (x0, py), out) {
+                Ok(path) => {
+                    shaded.drawn |= 1 << (k - 1);
+                    shaded.count += 1;
+                    shaded.guarded += u32::from(path == SpanPath::Guarded);
+                    if k == 1 {
+                        first = path;
+                    }
+                }
+                Err(_) if k == 1 => return None,
+                Err(_) => {}
+            }
+        }
+        Some((self.row_at(x0, len, first), shaded))
+    }
+
+    /// The planes of two per-pixel Phong layers of the same normals, the
+    /// only layers with surfaces.
+    fn shared_phong(&self) -> Option<&[Plane; 3]> {
+        let [Fill::Phong(planes), Fill::Phong(same), rest @ ..] = &self.fill[..] else {
+            return None;
+        };
+        let alone = rest.iter().all(|f| matches!(f, Fill::Absent));
+        (planes == same && alone).then_some(planes)
+    }
+
+    /// The current row from column `x0`, `len` pixels, its first layer's
+    /// span path `path`.
+    fn row_at(&self, x0: i32, len: usize, path: SpanPath) -> Row {
+        let py = self.walker.row();
+        Row {
             x: x0,
             len,
             depth: self.depth.at(x0, py),
             depth_step: self.depth.plane.d,
             path,
-        })
-    }
-
-    /// Shades the current row of `over`, this triangle's other layer,
-    /// into `out[..row.len]`, `row` being what [`ShadedTriangle::shade_row`]
-    /// gave; `None` when its span guard refuses the row (the layer then
-    /// adds nothing to it).
-    pub fn shade_over_row(
-        &self,
-        over: &OverSurface,
-        lighting: &Lighting,
-        row: &Row,
-        out: &mut [Intensity],
-    ) -> Option<SpanPath> {
-        let out = out.get_mut(..row.len)?;
-        self.fill_row(&over.fill, lighting, (row.x, self.walker.row()), out)
-            .ok()
-    }
-
-    /// Shades the current row into `out` as [`ShadedTriangle::shade_row`]
-    /// does, and the same row of `over` (this triangle's other layer, lit
-    /// by `over_lighting`) into `over_out`, its span path `None` when its
-    /// span guard refuses the row. Two per-pixel Phong surfaces of the
-    /// same normals share each pixel's normal: one normalisation, two
-    /// lightings.
-    pub fn shade_rows(
-        &self,
-        lighting: &Lighting,
-        out: &mut [Intensity],
-        (over, over_lighting, over_out): (&OverSurface, &Lighting, &mut [Intensity]),
-    ) -> Option<(Row, Option<SpanPath>)> {
-        match (&self.fill, &over.fill) {
-            (Fill::Phong(planes), Fill::Phong(same)) if planes == same => {
-                let (x0, x1) = self.walker.span()?;
-                let py = self.walker.row();
-                let len = (x1 - x0 + 1) as usize;
-                let (out, over_out) = (out.get_mut(..len)?, over_out.get_mut(..len)?);
-                let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
-                phong_rows(planes, (lighting, over_lighting), u0, v, (out, over_out));
-                let row = Row {
-                    x: x0,
-                    len,
-                    depth: self.depth.at(x0, py),
-                    depth_step: self.depth.plane.d,
-                    path: SpanPath::Fast,
-                };
-                Some((row, Some(SpanPath::Fast)))
-            }
-            _ => {
-                let row = self.shade_row(lighting, out)?;
-                let path = self.shade_over_row(over, over_lighting, &row, over_out);
-                Some((row, path))
-            }
         }
     }
 
-    /// Fills `out` from pixel `(x0, py)` on with `fill`.
+    /// Fills `out` from pixel `(x0, py)` on with `fill`. Out of line: one
+    /// copy of every span method, called once per layer's row.
+    #[inline(never)]
     fn fill_row(
         &self,
         fill: &Fill,
@@ -537,6 +558,7 @@ impl ShadedTriangle {
                 phong_row(planes, lighting, u0, v, out);
                 Ok(SpanPath::Fast)
             }
+            Fill::Absent => Ok(SpanPath::Fast),
         }
     }
 }

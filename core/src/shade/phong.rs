@@ -13,14 +13,14 @@ pub(super) fn phong_rows(
     (first, second): (&Lighting, &Lighting),
     u0: i32,
     v: i32,
-    (out, over_out): (&mut [Intensity], &mut [Intensity]),
+    (out, second_out): (&mut [Intensity], &mut [Intensity]),
 ) {
     let mut n = planes.map(|p| p.value_wrapping(u0, v));
     let step = planes.map(|p| p.d);
-    for (slot, over_slot) in out.iter_mut().zip(over_out.iter_mut()) {
+    for (slot, second_slot) in out.iter_mut().zip(second_out.iter_mut()) {
         let unit = Vec3q(n).normalised().unwrap_or(Vec3q::ZERO);
         *slot = first.intensity(unit);
-        *over_slot = second.intensity(unit);
+        *second_slot = second.intensity(unit);
         for c in 0..3 {
             n[c] = n[c].saturating_add(step[c]);
         }

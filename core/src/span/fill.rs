@@ -117,8 +117,10 @@ pub struct CheckedQuadric {
 impl CheckedQuadric {
     /// Checks `|A| w^2 + |B| h^2 + |C| w h + |D| w + |E| h + |F| < SAFE_LIMIT`,
     /// a bound on `|I|` over the rectangle. `None` if it fails or `w`, `h`
-    /// are outside `0..=COORD_LIMIT`.
+    /// are outside `0..=COORD_LIMIT`. Inlined, so that a plane's zero
+    /// curvature terms cost no 64-bit multiply.
     #[must_use]
+    #[inline(always)]
     pub fn new(quadric: Quadric, w: i32, h: i32) -> Option<Self> {
         if !(0..=COORD_LIMIT).contains(&w) || !(0..=COORD_LIMIT).contains(&h) {
             return None;

@@ -24,7 +24,7 @@ pub fn with_renderers<M: ColourMap, R>(
     camera: &Camera,
     mode: ShadingMode,
     map_of: impl Fn(&FramePlan) -> M,
-    draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, M, ()>]) -> R,
+    draw: impl FnOnce(&mut [FrameRenderer<'_, '_, '_, TwoLayers<'_, M>, (), 2>]) -> R,
 ) -> Result<R, String> {
     let depth = DepthRange::around(camera, scene.objects.iter().map(SceneObject::reach));
     let list = frames_of(scene);
@@ -64,43 +64,39 @@ pub fn with_renderers<M: ColourMap, R>(
         frames.push(frame);
     }
     let maps: Vec<M> = list.iter().map(&map_of).collect();
-    let mut buffers: Vec<RenderBuffers> = list
-        .iter()
-        .map(|f| {
-            let mesh = &scene.objects[f.of.object].mesh;
-            RenderBuffers::new(mesh.triangles.len(), camera.height(), HOST_ACTIVE)
+    // One pass per frame not drawn over another: its map, and the map of
+    // the frame drawn over it in the same pass.
+    let over_next = drawn_over(&list);
+    let pairs: Vec<TwoLayers<'_, M>> = (0..list.len())
+        .filter(|&k| k == 0 || !over_next[k - 1])
+        .map(|k| TwoLayers {
+            first: &maps[k],
+            second: over_next[k].then(|| &maps[k + 1]),
         })
         .collect();
-    let over_next = drawn_over(&list);
-    let mut surfaces: Vec<Vec<OverSlot>> = over_next
-        .iter()
-        .map(|&o| vec![OverSlot::EMPTY; if o { HOST_ACTIVE } else { 0 }])
-        .collect();
+    let mut buffers: Vec<RenderBuffers<2>> =
+        pairs.iter().map(|_| RenderBuffers::new(0, 0, 0)).collect();
     let mut renderers = Vec::new();
-    let mut layers = frames
-        .iter_mut()
-        .zip(&maps)
-        .zip(&mut buffers)
-        .zip(over_next.iter().zip(&mut surfaces));
-    while let Some((((frame, map), b), (&over, slots))) = layers.next() {
+    let mut layers = frames.iter_mut().zip(&list).zip(&over_next);
+    for (pair, b) in pairs.iter().zip(&mut buffers) {
+        let Some(((frame, plan), &over)) = layers.next() else {
+            break;
+        };
+        let mesh = &scene.objects[plan.of.object].mesh;
+        *b = RenderBuffers::new(mesh.triangles.len(), camera.height(), HOST_ACTIVE);
         let style = Style {
             mode,
             cull: Cull::Back,
-            palette: map,
+            palette: pair,
         };
         let mut r =
             FrameRenderer::new(frame, style, b.storage(), ()).map_err(|e| format!("{e:?}"))?;
         if over {
-            let Some((((next, next_map), _), _)) = layers.next() else {
+            let Some(((next, _), _)) = layers.next() else {
                 break;
             };
-            let layer = OverLayer {
-                frame: next,
-                palette: next_map,
-                surfaces: slots,
-            };
             r = r
-                .with_over::<_, Infallible>(layer)
+                .with_layer::<Infallible>(next)
                 .map_err(|e| format!("{e:?}"))?;
         }
         renderers.push(r);
@@ -125,17 +121,13 @@ pub fn render_mapped<M: ColourMap>(
     let w = camera.width();
     let n = (w * rows.max(1)) as usize;
     let (mut colour, mut depth_keys) = (vec![background; n], vec![0u32; n]);
-    let (mut row, mut over_row) = (
-        vec![Intensity::ZERO; w as usize],
-        vec![Intensity::ZERO; w as usize],
-    );
+    let mut rows = vec![Intensity::ZERO; 2 * w as usize];
     let mut out = Vec::with_capacity((w * camera.height()) as usize);
     let stats = with_renderers(scene, camera, mode, map_of, |renderers| {
         let strip = StripBuffers {
             colour: &mut colour,
             depth: &mut depth_keys,
-            row: &mut row,
-            over_row: &mut over_row,
+            rows: &mut rows,
         };
         render_frames_onto(renderers, strip, background, |_, px| {
             out.extend_from_slice(px);

@@ -174,7 +174,7 @@ pub fn frames_of(scene: &FileScene) -> Vec<FramePlan> {
 }
 
 /// For each of `plans`, whether the next is drawn over it in the same
-/// pass ([`quadshade::render::OverLayer`]): a replacing layer and the
+/// pass ([`quadshade::render::TwoLayers`]): a replacing layer and the
 /// specular layer after it, of the same object, lit alike.
 #[must_use]
 pub fn drawn_over(plans: &[FramePlan]) -> Vec<bool> {
