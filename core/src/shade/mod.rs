@@ -479,34 +479,36 @@ impl<const L: usize> ShadedTriangle<L> {
             count: 0,
             guarded: 0,
         };
+        // The first layer as a row of one layer is shaded (its refusal
+        // refuses the row), then each later layer.
         let mut first = SpanPath::Fast;
-        // Layer `k`'s row starts at `k * width`, stepped by adds (no
-        // multiply or divide per row on a core without them).
-        let mut start = 0;
-        // An index loop: an iterator's `next` is a call on ARMv6-M.
-        let mut k = 0;
+        if !matches!(self.fill[0], Fill::Absent) {
+            let out = rows.get_mut(..len)?;
+            first = self
+                .fill_row(&self.fill[0], lightings[0], (x0, py), out)
+                .ok()?;
+            shaded.drawn = 1;
+            shaded.count = 1;
+            shaded.guarded = u32::from(first == SpanPath::Guarded);
+        }
+        // Layer `k`'s row starts at `k * width`, stepped by adds; an index
+        // loop: an iterator's `next` is a call on ARMv6-M.
+        let mut at = 0;
+        let mut k = 1;
         while k < L {
-            let (fill, at) = (&self.fill[k], start);
-            start += width;
-            k += 1;
-            if matches!(fill, Fill::Absent) {
-                continue;
-            }
-            let Some(out) = rows.get_mut(at..at + len) else {
-                break;
-            };
-            match self.fill_row(fill, lightings[k - 1], (x0, py), out) {
-                Ok(path) => {
-                    shaded.drawn |= 1 << (k - 1);
+            at += width;
+            let fill = &self.fill[k];
+            if !matches!(fill, Fill::Absent) {
+                let Some(out) = rows.get_mut(at..at + len) else {
+                    break;
+                };
+                if let Ok(path) = self.fill_row(fill, lightings[k], (x0, py), out) {
+                    shaded.drawn |= 1 << k;
                     shaded.count += 1;
                     shaded.guarded += u32::from(path == SpanPath::Guarded);
-                    if k == 1 {
-                        first = path;
-                    }
                 }
-                Err(_) if k == 1 => return None,
-                Err(_) => {}
             }
+            k += 1;
         }
         Some((self.row_at(x0, len, first), shaded))
     }
