@@ -23,13 +23,6 @@ fn frames<'s>(
     camera: &Camera,
     (first, second): (&'s mut HostStorage, &'s mut HostStorage),
 ) -> (Frame<'s, 's>, Frame<'s, 's>) {
-    let storage = |s: &'s mut HostStorage| FrameStorage {
-        vertices: &mut s.vertices,
-        edges: Some(EdgeCache {
-            map: &scene.mesh.edge_map,
-            midpoints: &mut s.midpoints,
-        }),
-    };
     let material = scene.material();
     let mesh = scene.mesh.core().unwrap();
     let diffuse = Frame::prepare(
@@ -38,10 +31,15 @@ fn frames<'s>(
         scene.light,
         scene.model,
         material.diffuse_part(),
-        storage(first),
+        first.frame_storage(scene),
     )
     .unwrap();
-    let specular = Frame::layer_of(&diffuse, material.specular_part(), storage(second)).unwrap();
+    let specular = Frame::layer_of(
+        &diffuse,
+        material.specular_part(),
+        second.frame_storage(scene),
+    )
+    .unwrap();
     (diffuse, specular)
 }
 
@@ -165,13 +163,7 @@ fn a_layer_of_a_frame_has_the_nodes_of_a_frame_projected_again() {
         scene.light,
         scene.model,
         scene.material().specular_part(),
-        FrameStorage {
-            vertices: &mut c.vertices,
-            edges: Some(EdgeCache {
-                map: &scene.mesh.edge_map,
-                midpoints: &mut c.midpoints,
-            }),
-        },
+        c.frame_storage(&scene),
     )
     .unwrap();
     assert_eq!(layer.vertices(), again.vertices());
@@ -323,24 +315,15 @@ fn three_layers_in_one_pass_are_the_layers_drawn_one_after_the_other() {
         let mut storage = [(); 3].map(|_| HostStorage::for_scene(&scene));
         let [s0, s1, s2] = &mut storage;
         let mesh = scene.mesh.core().unwrap();
-        fn frame_storage<'a>(scene: &'a Scene, s: &'a mut HostStorage) -> FrameStorage<'a, 'a> {
-            FrameStorage {
-                vertices: &mut s.vertices,
-                edges: Some(EdgeCache {
-                    map: &scene.mesh.edge_map,
-                    midpoints: &mut s.midpoints,
-                }),
-            }
-        }
         let view = quadshade::frame::ObjectView {
             camera: &camera,
             placement: quadshade::placement::Placement::IDENTITY,
             depth: None,
         };
         let mut f0 =
-            Frame::prepare_lit(mesh, &view, lightings[0], frame_storage(&scene, s0)).unwrap();
-        let mut f1 = Frame::layer_lit(&f0, lightings[1], frame_storage(&scene, s1)).unwrap();
-        let mut f2 = Frame::layer_lit(&f0, lightings[2], frame_storage(&scene, s2)).unwrap();
+            Frame::prepare_lit(mesh, &view, lightings[0], s0.frame_storage(&scene)).unwrap();
+        let mut f1 = Frame::layer_lit(&f0, lightings[1], s1.frame_storage(&scene)).unwrap();
+        let mut f2 = Frame::layer_lit(&f0, lightings[2], s2.frame_storage(&scene)).unwrap();
         for mode in [
             ShadingMode::Flat,
             ShadingMode::Gouraud,

@@ -33,6 +33,17 @@ pub struct HostStorage {
 }
 
 impl HostStorage {
+    /// The core's view of it for a frame of `scene`, with its edge map.
+    pub fn frame_storage<'a>(&'a mut self, scene: &'a Scene) -> FrameStorage<'a, 'a> {
+        FrameStorage {
+            vertices: &mut self.vertices,
+            edges: Some(EdgeCache {
+                map: &scene.mesh.edge_map,
+                midpoints: &mut self.midpoints,
+            }),
+        }
+    }
+
     /// Storage for the scene's mesh.
     #[must_use]
     pub fn for_scene(scene: &Scene) -> HostStorage {
@@ -102,13 +113,7 @@ pub fn prepare<'s>(
         scene.light,
         scene.model,
         scene.material(),
-        FrameStorage {
-            vertices: &mut storage.vertices,
-            edges: Some(EdgeCache {
-                map: &scene.mesh.edge_map,
-                midpoints: &mut storage.midpoints,
-            }),
-        },
+        storage.frame_storage(scene),
     )?)
 }
 
@@ -207,26 +212,17 @@ pub fn layered_hash(
     let layers: Vec<(Layer, Material)> = Layer::of(material).collect();
     assert_eq!(layers.len(), 2, "a shiny coloured material");
     let (mut a, mut b) = (HostStorage::for_scene(scene), HostStorage::for_scene(scene));
-    fn storage<'a>(scene: &'a Scene, s: &'a mut HostStorage) -> FrameStorage<'a, 'a> {
-        FrameStorage {
-            vertices: &mut s.vertices,
-            edges: Some(EdgeCache {
-                map: &scene.mesh.edge_map,
-                midpoints: &mut s.midpoints,
-            }),
-        }
-    }
     let mut diffuse = Frame::prepare(
         mesh,
         camera,
         scene.light,
         scene.model,
         layers[0].1,
-        storage(scene, &mut a),
+        a.frame_storage(scene),
     )
     .expect("a built-in scene prepares");
     let mut specular =
-        Frame::layer_of(&diffuse, layers[1].1, storage(scene, &mut b)).expect("room for the layer");
+        Frame::layer_of(&diffuse, layers[1].1, b.frame_storage(scene)).expect("room for the layer");
     let (colours, white) = (
         LayerMap::of(Layer::Diffuse, scene.colour, Rgb565::BLACK),
         LayerMap::of(Layer::Specular, scene.colour, Rgb565::BLACK),
