@@ -40,15 +40,16 @@ pub(super) fn write_span<M: LayerColours<L>, const L: usize>(
     if L == 1 || layers.drawn == all {
         write_layers(key, layers, all, depths, palette, colour, depth);
     } else if layers.drawn == 1 {
-        write_first(key, layers, depths, palette, colour, depth);
+        write_part::<M, L, true>(key, layers, depths, palette, colour, depth);
     } else {
-        write_some(key, layers, depths, palette, colour, depth);
+        write_part::<M, L, false>(key, layers, depths, palette, colour, depth);
     }
 }
 
-/// [`write_span`] of the first layer alone.
+/// [`write_span`] of the first layer alone (`FIRST`, a constant the loop
+/// folds), or of the layers in `layers.drawn`, any set.
 #[inline(never)]
-fn write_first<M: LayerColours<L>, const L: usize>(
+fn write_part<M: LayerColours<L>, const L: usize, const FIRST: bool>(
     key: (u16, u32, u32),
     layers: &SpanLayers<'_, L>,
     depths: (i32, i32),
@@ -56,20 +57,7 @@ fn write_first<M: LayerColours<L>, const L: usize>(
     colour: &mut [M::Colour],
     depth: &mut [u32],
 ) {
-    write_layers(key, layers, 1, depths, palette, colour, depth);
-}
-
-/// [`write_span`] of the layers in `layers.drawn`, any set.
-#[inline(never)]
-fn write_some<M: LayerColours<L>, const L: usize>(
-    key: (u16, u32, u32),
-    layers: &SpanLayers<'_, L>,
-    depths: (i32, i32),
-    palette: &M,
-    colour: &mut [M::Colour],
-    depth: &mut [u32],
-) {
-    let drawn = layers.drawn;
+    let drawn = if FIRST { 1 } else { layers.drawn };
     write_layers(key, layers, drawn, depths, palette, colour, depth);
 }
 

@@ -361,14 +361,8 @@ impl<const L: usize> ShadedTriangle<L> {
             Ok(f) => DepthPlane::of(nodes, f),
             Err(_) => DepthPlane::nearest(nodes, origin),
         };
-        let (fill, fallback) = build_fills(&corners, layers, midpoints, surface, (&raster, frame));
-        Ok(ShadedTriangle {
-            walker: raster.walker_at(window.rows.0),
-            origin,
-            depth,
-            fill,
-            fallback,
-        })
+        let fills = build_fills(&corners, layers, midpoints, surface, (&raster, frame));
+        Ok(ShadedTriangle::assemble(&raster, window, depth, fills))
     }
 
     /// Sets up one piece as [`ShadedTriangle::piece`] does, with a surface
@@ -395,14 +389,26 @@ impl<const L: usize> ShadedTriangle<L> {
         );
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
-        let (fill, fallback) = build_fills(corners, layers, midpoints, surface, (&raster, frame));
-        Ok(ShadedTriangle {
+        let fills = build_fills(corners, layers, midpoints, surface, (&raster, frame));
+        Ok(ShadedTriangle::assemble(&raster, window, depth, fills))
+    }
+
+    /// A triangle of `raster` at its first row in `window`, its surfaces
+    /// `fills`.
+    #[inline(always)]
+    fn assemble(
+        raster: &Setup,
+        window: Window,
+        depth: DepthPlane,
+        (fill, fallback): ([Fill; L], Fallback),
+    ) -> ShadedTriangle<L> {
+        ShadedTriangle {
             walker: raster.walker_at(window.rows.0),
-            origin,
+            origin: (raster.x_first, raster.y_first),
             depth,
             fill,
             fallback,
-        })
+        }
     }
 
     /// The row the triangle is at.
