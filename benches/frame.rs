@@ -41,7 +41,7 @@ fn frames(c: &mut Criterion) {
     for name in ["bunny", "icosphere-3", "torus"] {
         let scene = built_in(name).unwrap();
         for (w, h) in [(240u32, 240u32), (640, 480)] {
-            let camera = scene.camera(w, h);
+            let camera = scene.camera(w, h).unwrap();
             let mut storage = HostStorage::for_scene(&scene);
             let covered = {
                 let mut frame = prepare(&scene, &camera, &mut storage).unwrap();

@@ -25,6 +25,18 @@ struct Shot {
     active: usize,
 }
 
+impl Shot {
+    /// `scene` at `size`, strips of `rows` rows, `active` slots.
+    const fn at(scene: &'static str, size: (u32, u32), rows: u32, active: usize) -> Shot {
+        Shot {
+            scene,
+            size,
+            rows,
+            active,
+        }
+    }
+}
+
 struct Board {
     memory: &'static str,
     shots: &'static [Shot],
@@ -36,56 +48,21 @@ struct Board {
 
 /// The micro:bit's frames: what its 16 KiB hold.
 const SMALL: [Shot; 2] = [
-    Shot {
-        scene: "icosphere-1",
-        size: (128, 128),
-        rows: 2,
-        active: 3,
-    },
-    Shot {
-        scene: "icosphere-2",
-        size: (128, 128),
-        rows: 2,
-        active: 3,
-    },
+    Shot::at("icosphere-1", (128, 128), 2, 3),
+    Shot::at("icosphere-2", (128, 128), 2, 3),
 ];
 
 /// The AN386's frames.
 const LARGE: [Shot; 4] = [
-    Shot {
-        scene: "icosphere-2",
-        size: (240, 240),
-        rows: 16,
-        active: 128,
-    },
-    Shot {
-        scene: "icosphere-3",
-        size: (240, 240),
-        rows: 16,
-        active: 128,
-    },
-    Shot {
-        scene: "torus",
-        size: (240, 240),
-        rows: 16,
-        active: 128,
-    },
-    Shot {
-        scene: "bunny",
-        size: (240, 240),
-        rows: 16,
-        active: 128,
-    },
+    Shot::at("icosphere-2", (240, 240), 16, 128),
+    Shot::at("icosphere-3", (240, 240), 16, 128),
+    Shot::at("torus", (240, 240), 16, 128),
+    Shot::at("bunny", (240, 240), 16, 128),
 ];
 
 /// What `examples/rp2040-st7789` draws, for its frame-rate prediction on
 /// the M0 instruction set.
-const RP2040_EXAMPLE: Shot = Shot {
-    scene: "torus-32x16",
-    size: (240, 240),
-    rows: 16,
-    active: 64,
-};
+const RP2040_EXAMPLE: Shot = Shot::at("torus-32x16", (240, 240), 16, 64);
 
 /// The colour of the span benches' palette.
 const SPAN_COLOUR: [u8; 3] = [255, 200, 80];
@@ -150,10 +127,11 @@ fn f(x: f32) -> String {
     format!("f32::from_bits(0x{:08x})", x.to_bits())
 }
 
-/// The firmware's `CameraData` of camera `c`.
-fn camera_data(c: &quadshade_harness::scenes::CameraParams) -> String {
+/// The firmware's `CameraBuilder` of camera `c`, its viewport set where
+/// it draws.
+fn camera_data(c: &quadshade::camera::CameraBuilder) -> String {
     format!(
-        "CameraData {{ eye: {}, target: {}, up: {}, fov_y: {}, near: {}, far: {} }}",
+        "Camera::builder().eye({}).target({}).up({}).fov_y({}).depth_range({}, {})",
         v3(c.eye),
         v3(c.target),
         v3(c.up),
@@ -221,7 +199,7 @@ fn main() {
             join(m.edge_map.iter().map(|t| format!("{t:?}")).collect())
         );
         let _ = writeln!(src, "{}", palette_static(&format!("PALETTE_{k}"), s.colour));
-        let c = s.camera_params();
+        let c = s.camera_builder();
         let [ka, kd, ks, n] = s.coefficients;
         let _ = writeln!(
             list,
@@ -288,7 +266,7 @@ fn main() {
 /// The built-in scene of several objects, at 240 x 240, on boards that
 /// draw layers: each object's world mesh in f32 (the firmware builds its
 /// `Object` from it), material coefficients, placement parts; the
-/// camera's `look_at` arguments and the light. Without layers, none
+/// camera and the light. Without layers, none
 /// (and no `file_scene` cfg).
 fn file_scene(src: &mut String, layered: bool) {
     const NAME: &str = "two-objects";

@@ -9,25 +9,7 @@ use quadshade::adaptive::bound::{bound, ErrorBound};
 use quadshade::light::{LightTerm, Lighting, Material, ReflectionModel};
 use quadshade::vector::{Vec3q, VEC_ONE};
 
-struct Stream(u64);
-
-impl Stream {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn direction(&mut self) -> [f64; 3] {
-        loop {
-            let v = [0; 3].map(|_| 2.0 * self.unit() - 1.0);
-            let n = dot(v, v).sqrt();
-            if n > 0.1 && n <= 1.0 {
-                return v.map(|c| c / n);
-            }
-        }
-    }
-}
+use quadshade_harness::xorshift::Xorshift as Stream;
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -97,10 +79,10 @@ fn sampled_errors(unit: &[Vec3q; 3], lighting: &Lighting) -> Option<(f64, f64, E
 /// Random corner normals around one axis, spread by up to `spread`; every
 /// other case a piece, its corners blended from the whole's.
 fn corners(s: &mut Stream, case: usize) -> [Vec3q; 3] {
-    let axis = s.direction();
-    let spread = [0.01, 0.05, 0.15, 0.4, 0.9][case % 5] * s.unit();
+    let axis = s.direction_f64();
+    let spread = [0.01, 0.05, 0.15, 0.4, 0.9][case % 5] * s.unit_f64();
     let corner = |s: &mut Stream| {
-        let d = s.direction();
+        let d = s.direction_f64();
         let v = [0, 1, 2].map(|k| axis[k] + spread * d[k]);
         let n = dot(v, v).sqrt();
         v.map(|c| c / n)
@@ -120,8 +102,8 @@ fn corners(s: &mut Stream, case: usize) -> [Vec3q; 3] {
 
 /// A random shininess and material.
 fn material(s: &mut Stream) -> Material {
-    let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit() * 10.0) as usize % 10];
-    let (ka, kd, ks) = (0.1 * s.unit(), s.unit() * 0.7, s.unit() * 0.5);
+    let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit_f64() * 10.0) as usize % 10];
+    let (ka, kd, ks) = (0.1 * s.unit_f64(), s.unit_f64() * 0.7, s.unit_f64() * 0.5);
     Material::new(ka as f32, kd as f32, ks as f32, n as f32, [255; 3]).unwrap()
 }
 
@@ -160,7 +142,7 @@ fn check_cases(
 #[test]
 fn the_bound_holds_against_dense_sampling() {
     check_cases(0x2545_f491_4f6c_dd1d, 4000, 1500, |s, _, m| {
-        Lighting::new(q(s.direction()), ReflectionModel::Blinn, m).unwrap()
+        Lighting::new(q(s.direction_f64()), ReflectionModel::Blinn, m).unwrap()
     });
 }
 
@@ -169,13 +151,13 @@ fn the_bound_holds_against_dense_sampling() {
 #[test]
 fn the_bound_of_several_lights_holds_against_dense_sampling() {
     check_cases(0x9e37_79b9_7f4a_7c15, 3000, 800, |s, case, m| {
-        let level = |s: &mut Stream| (s.unit() * f64::from(VEC_ONE)) as i32;
-        let mut lighting = Lighting::new(q(s.direction()), ReflectionModel::Blinn, m)
+        let level = |s: &mut Stream| (s.unit_f64() * f64::from(VEC_ONE)) as i32;
+        let mut lighting = Lighting::new(q(s.direction_f64()), ReflectionModel::Blinn, m)
             .unwrap()
             .with_level(level(s));
         let max = quadshade::light::MAX_LIGHTS;
         for _ in 0..1 + case % (max - 1) {
-            let (d, l) = (s.direction(), level(s));
+            let (d, l) = (s.direction_f64(), level(s));
             lighting = lighting.with_light(q(d), l).unwrap();
         }
         lighting

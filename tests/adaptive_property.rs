@@ -14,35 +14,23 @@ use quadshade_harness::metrics::{pixel_errors, FrameReference};
 use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap};
 use quadshade_harness::scenes::Scene;
 
-struct Stream(u64);
-
-impl Stream {
-    fn unit(&mut self) -> f32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.unit()
-    }
-}
+use quadshade_harness::xorshift::Xorshift as Stream;
 
 /// A smooth bumpy surface: a sphere or a torus displaced by a few low
 /// harmonics, its normals computed from the faces.
 fn random_mesh(s: &mut Stream, k: usize) -> HostMesh {
     let (rings, segments) = (
-        4 + (s.unit() * 20.0) as usize,
-        6 + (s.unit() * 30.0) as usize,
+        4 + (s.unit_f32() * 20.0) as usize,
+        6 + (s.unit_f32() * 30.0) as usize,
     );
     let torus = k % 3 == 2;
     let waves: Vec<(f32, f32, f32, f32)> = (0..3)
         .map(|_| {
             (
-                s.range(0.0, 0.12),
-                s.range(1.0, 4.0),
-                s.range(1.0, 4.0),
-                s.range(0.0, 6.3),
+                s.between_f32(0.0, 0.12),
+                s.between_f32(1.0, 4.0),
+                s.between_f32(1.0, 4.0),
+                s.between_f32(0.0, 6.3),
             )
         })
         .collect();
@@ -92,8 +80,12 @@ fn adaptive_stays_within_every_budget_on_random_meshes() {
     let mut worst = [0.0f64; 5];
     for k in 0..meshes {
         let mesh = random_mesh(&mut s, k);
-        let light = [s.range(-1.0, 1.0), s.range(-1.0, 1.0), s.range(-1.0, 1.0)];
-        let n = (1.0 + s.unit() * 255.0).round();
+        let light = [
+            s.between_f32(-1.0, 1.0),
+            s.between_f32(-1.0, 1.0),
+            s.between_f32(-1.0, 1.0),
+        ];
+        let n = (1.0 + s.unit_f32() * 255.0).round();
         let scene = Scene {
             light: if light.iter().all(|c| c.abs() < 0.05) {
                 [0.0, 0.0, 1.0]
@@ -105,10 +97,15 @@ fn adaptive_stays_within_every_budget_on_random_meshes() {
             } else {
                 ReflectionModel::Blinn
             },
-            coefficients: [s.range(0.0, 0.2), s.range(0.2, 0.8), s.range(0.0, 0.6), n],
+            coefficients: [
+                s.between_f32(0.0, 0.2),
+                s.between_f32(0.2, 0.8),
+                s.between_f32(0.0, 0.6),
+                n,
+            ],
             ..Scene::standard(mesh)
         };
-        let camera = scene.camera(96, 96);
+        let camera = scene.camera(96, 96).unwrap();
         let mut storage = HostStorage::for_scene(&scene);
         let mut frame = prepare(&scene, &camera, &mut storage).expect("a valid frame");
         let reference = FrameReference::new(&scene, &camera, &frame);

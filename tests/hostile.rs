@@ -31,21 +31,44 @@ fn pack(positions: &[[f32; 3]], normals: &[[f32; 3]]) -> Packed {
     }
 }
 
+impl Packed {
+    fn mesh<'m>(&'m self, tris: &'m [[u16; 3]]) -> Result<Mesh<'m>, MeshError> {
+        Mesh::new(&self.positions, &self.normals, tris, self.bounds)
+    }
+}
+
+/// `mesh` lit from `light`, its nodes in `vertices`, on a `w x h` target.
+fn prepare<'m, 's>(
+    mesh: Mesh<'m>,
+    light: [f32; 3],
+    vertices: &'s mut [VertexNode],
+    (w, h): (u32, u32),
+) -> Result<Frame<'m, 's>, FrameError> {
+    let storage = FrameStorage {
+        vertices,
+        edges: None,
+    };
+    Frame::prepare(
+        mesh,
+        &camera(w, h),
+        light,
+        ReflectionModel::Blinn,
+        material(),
+        storage,
+    )
+}
+
 fn material() -> Material {
     Material::new(0.1, 0.6, 0.3, 20.0, [255, 255, 255]).unwrap()
 }
 
 fn camera(w: u32, h: u32) -> Camera {
-    Camera::look_at(
-        [0.0, 0.0, 3.0],
-        [0.0; 3],
-        [0.0, 1.0, 0.0],
-        1.0,
-        0.1,
-        10.0,
-        w,
-        h,
-    )
+    Camera::builder()
+        .fov_y(1.0)
+        .depth_range(0.1, 10.0)
+        .viewport(w, h)
+        .build()
+        .unwrap()
 }
 
 /// The modes every hostile input goes through.
@@ -78,20 +101,9 @@ fn render(
     h: u32,
 ) -> Result<[Drawn; MODES.len()], Error> {
     let packed = pack(positions, normals);
-    let mesh = Mesh::new(&packed.positions, &packed.normals, tris, packed.bounds)?;
+    let mesh = packed.mesh(tris)?;
     let mut vertices = vec![VertexNode::default(); positions.len()];
-    let storage = FrameStorage {
-        vertices: &mut vertices,
-        edges: None,
-    };
-    let mut frame = Frame::prepare(
-        mesh,
-        &camera(w, h),
-        [0.3, 0.5, 1.0],
-        ReflectionModel::Blinn,
-        material(),
-        storage,
-    )?;
+    let mut frame = prepare(mesh, [0.3, 0.5, 1.0], &mut vertices, (w, h))?;
     let rows = 4;
     let (mut colour, mut depth) = (
         vec![Rgb565::BLACK; (w * rows) as usize],
@@ -210,44 +222,16 @@ fn bad_meshes_and_lights_are_errors() {
         }))
     );
     let packed = pack(&TRI, &UP);
-    let mesh = Mesh::new(
-        &packed.positions,
-        &packed.normals,
-        &[[0, 1, 2]],
-        packed.bounds,
-    )
-    .unwrap();
+    let mesh = packed.mesh(&[[0, 1, 2]]).unwrap();
     let mut v = [VertexNode::default(); 3];
     for light in [[0.0; 3], [f32::NAN, 0.0, 1.0]] {
-        let storage = FrameStorage {
-            vertices: &mut v,
-            edges: None,
-        };
-        let r = Frame::prepare(
-            mesh,
-            &camera(8, 8),
-            light,
-            ReflectionModel::Blinn,
-            material(),
-            storage,
-        );
+        let r = prepare(mesh, light, &mut v, (8, 8));
         assert_eq!(
             r.err(),
             Some(FrameError::Light(LightError::Direction { light: 0 }))
         );
     }
-    let storage = FrameStorage {
-        vertices: &mut v[..2],
-        edges: None,
-    };
-    let r = Frame::prepare(
-        mesh,
-        &camera(8, 8),
-        [0.0, 0.0, 1.0],
-        ReflectionModel::Blinn,
-        material(),
-        storage,
-    );
+    let r = prepare(mesh, [0.0, 0.0, 1.0], &mut v[..2], (8, 8));
     assert_eq!(
         r.err(),
         Some(FrameError::Storage(StorageTooSmall {
@@ -285,27 +269,9 @@ fn shininess_limits() {
 #[test]
 fn buffers_too_small_are_an_error() {
     let packed = pack(&TRI, &UP);
-    let mesh = Mesh::new(
-        &packed.positions,
-        &packed.normals,
-        &[[0, 1, 2]],
-        packed.bounds,
-    )
-    .unwrap();
+    let mesh = packed.mesh(&[[0, 1, 2]]).unwrap();
     let mut v = [VertexNode::default(); 3];
-    let storage = FrameStorage {
-        vertices: &mut v,
-        edges: None,
-    };
-    let mut frame = Frame::prepare(
-        mesh,
-        &camera(32, 32),
-        [0.0, 0.0, 1.0],
-        ReflectionModel::Blinn,
-        material(),
-        storage,
-    )
-    .unwrap();
+    let mut frame = prepare(mesh, [0.0, 0.0, 1.0], &mut v, (32, 32)).unwrap();
     let mut render = RenderBuffers::new(1, 32, 4);
     let (mut c, mut d, mut r) = ([Rgb565::BLACK; 16], [0u32; 16], [Intensity::ZERO; 16]);
     let buffers = StripBuffers {

@@ -59,7 +59,7 @@ fn with_one_pass<R>(
     (active, rows, layer_row): (usize, u32, bool),
     f: impl for<'a, 'f> FnOnce(OnePass<'a, 'f>, StripBuffers<'a, Rgb565>) -> R,
 ) -> R {
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let (mut a, mut b) = (HostStorage::for_scene(scene), HostStorage::for_scene(scene));
     let (mut diffuse, mut specular) = frames(scene, &camera, (&mut a, &mut b));
     let (colours, white) = (
@@ -113,7 +113,7 @@ fn one_pass(scene: &Scene, mode: ShadingMode, rows: u32, active: usize) -> (u32,
 fn one_pass_keeps_its_bits_at_every_strip_height_and_active_list() {
     for name in ["icosphere-2", "torus-32x16"] {
         let scene = built_in(name).unwrap();
-        let camera = scene.camera(SIZE, SIZE);
+        let camera = scene.camera(SIZE, SIZE).unwrap();
         for mode in [
             ShadingMode::Gouraud,
             ShadingMode::Phong,
@@ -150,7 +150,7 @@ fn one_pass_keeps_its_bits_at_every_strip_height_and_active_list() {
 #[test]
 fn a_layer_of_a_frame_has_the_nodes_of_a_frame_projected_again() {
     let scene = built_in("icosphere-2").unwrap();
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let (mut a, mut b) = (
         HostStorage::for_scene(&scene),
         HostStorage::for_scene(&scene),
@@ -181,7 +181,7 @@ fn a_layer_is_refused_where_it_cannot_be_drawn() {
         |r, _| r.is_ok()
     ));
     // A render of one layer at most takes no second.
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let (mut d, mut e) = (
         HostStorage::for_scene(&scene),
         HostStorage::for_scene(&scene),
@@ -292,7 +292,7 @@ fn three_layers_in_one_pass_are_the_layers_drawn_one_after_the_other() {
     use quadshade::light::{Light, Lights};
     for name in ["icosphere-2", "torus-32x16"] {
         let scene = built_in(name).unwrap();
-        let camera = scene.camera(SIZE, SIZE);
+        let camera = scene.camera(SIZE, SIZE).unwrap();
         let material = scene.material();
         let (a, b) = ([-0.5, 0.8, 1.0], [0.9, 0.2, 0.5]);
         let first = Light::directional(a).with_model(scene.model);

@@ -36,7 +36,7 @@ fn draw<C>(
 where
     C: PixelColor + From<Rgb888> + Default,
 {
-    let camera = scene.camera(size, size);
+    let camera = scene.camera(size, size).unwrap();
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).unwrap();
     let mut fb = FrameBuffer::new(size, size, C::default());
@@ -121,7 +121,7 @@ fn strips(
 fn every_strip_height_gives_the_same_bits() {
     for name in ["icosphere-2", "torus", "bunny"] {
         let scene = built_in(name).unwrap();
-        let camera = scene.camera(160, 120);
+        let camera = scene.camera(160, 120).unwrap();
         let mut storage = HostStorage::for_scene(&scene);
         let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
         for mode in all_modes() {
@@ -142,7 +142,7 @@ fn every_strip_height_gives_the_same_bits() {
 #[test]
 fn a_short_active_list_gives_the_same_picture_and_counts_its_setups() {
     let scene = built_in("bunny").unwrap();
-    let camera = scene.camera(160, 120);
+    let camera = scene.camera(160, 120).unwrap();
     let mut storage = HostStorage::for_scene(&scene);
     let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
     for mode in all_modes() {
@@ -165,7 +165,7 @@ fn a_short_active_list_gives_the_same_picture_and_counts_its_setups() {
 #[test]
 fn exact_quadric_methods_agree_pixel_for_pixel() {
     let scene = built_in("torus").unwrap();
-    let camera = scene.camera(200, 150);
+    let camera = scene.camera(200, 150).unwrap();
     let mut storage = HostStorage::for_scene(&scene);
     let mut frame = prepare(&scene, &camera, &mut storage).unwrap();
     let (reference, _) = render_frame(

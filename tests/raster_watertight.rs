@@ -18,39 +18,39 @@ fn core_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
             continue;
         };
         for y in s.y_first..=s.y_last {
-            if let Some((a, b)) = s.row_span(y) {
-                assert!(
-                    a >= 0 && b < w as i32 && y >= 0 && y < h as i32,
-                    "span outside the target"
-                );
-                for x in a..=b {
-                    counts[(y as u32 * w + x as u32) as usize] += 1;
-                }
+            if let Some(span) = s.row_span(y) {
+                count_span(&mut counts, (w, h), y, span);
             }
         }
     }
     counts
 }
 
-/// The same by the f64 reference, pixel by pixel.
-fn reference_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
-    let px = |p: SubpixelPoint| [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
-    let mut counts = vec![0u8; (w * h) as usize];
-    for t in tris {
-        let p = t.map(px);
-        for y in 0..h {
-            for x in 0..w {
-                if covers(&p, [f64::from(x) + 0.5, f64::from(y) + 0.5]) {
-                    counts[(y * w + x) as usize] += 1;
-                }
-            }
-        }
+/// Counts the pixels `a..=b` of row `y` once more; every one inside the
+/// `w x h` target.
+fn count_span(counts: &mut [u8], (w, h): (u32, u32), y: i32, (a, b): (i32, i32)) {
+    assert!(
+        a >= 0 && b < w as i32 && y >= 0 && y < h as i32,
+        "span outside the target"
+    );
+    for x in a..=b {
+        counts[(y as u32 * w + x as u32) as usize] += 1;
     }
-    counts
 }
 
 fn sub(v: i32) -> i32 {
     v * SUBPIXEL_ONE
+}
+
+/// The rectangle (sub-pixel units) that `cols x rows` cells of `cell` px
+/// tile from `(x0, y0)` px.
+fn tiled((x0, y0): (i32, i32), (cols, rows): (usize, usize), cell: i32) -> [i32; 4] {
+    [
+        sub(x0),
+        sub(y0),
+        sub(x0 + cols as i32 * cell),
+        sub(y0 + rows as i32 * cell),
+    ]
 }
 
 /// A grid of quads over the rectangle [x0, x0 + cols*cell] x ..., inner
@@ -94,13 +94,7 @@ fn grid() -> impl Strategy<Value = (Vec<[SubpixelPoint; 3]>, [i32; 4])> {
                         }
                     }
                 }
-                let rect = [
-                    sub(x0),
-                    sub(y0),
-                    sub(x0 + cols as i32 * cell),
-                    sub(y0 + rows as i32 * cell),
-                ];
-                (tris, rect)
+                (tris, tiled((x0, y0), (cols, rows), cell))
             })
     })
 }
@@ -128,18 +122,23 @@ fn fan() -> impl Strategy<Value = Vec<[SubpixelPoint; 3]>> {
                     )
                 })
                 .collect();
-            let c = SubpixelPoint::new(cx, cy);
-            (0..pts.len())
-                .map(|k| {
-                    let (a, b) = (pts[k], pts[(k + 1) % pts.len()]);
-                    if reverse {
-                        [c, b, a]
-                    } else {
-                        [c, a, b]
-                    }
-                })
-                .collect()
+            fan_of(SubpixelPoint::new(cx, cy), &pts, reverse)
         })
+}
+
+/// The triangles from `centre` to each pair of consecutive `rim` points,
+/// counter-clockwise or, `reverse`, clockwise.
+fn fan_of(centre: SubpixelPoint, rim: &[SubpixelPoint], reverse: bool) -> Vec<[SubpixelPoint; 3]> {
+    (0..rim.len())
+        .map(|k| {
+            let (a, b) = (rim[k], rim[(k + 1) % rim.len()]);
+            if reverse {
+                [centre, b, a]
+            } else {
+                [centre, a, b]
+            }
+        })
+        .collect()
 }
 
 proptest! {
@@ -204,20 +203,7 @@ fn ties_on_pixel_centres_follow_the_top_left_rule() {
 }
 
 /// A xorshift stream for the deterministic meshes below.
-struct Stream(u64);
-
-impl Stream {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    /// Uniform in `lo..hi`.
-    fn range(&mut self, lo: i32, hi: i32) -> i32 {
-        lo + (self.next() % (hi - lo) as u64) as i32
-    }
-}
+use quadshade_harness::xorshift::Xorshift as Stream;
 
 /// Hit counts by the renderer's own path: the walker at the first row,
 /// stepped row by row.
@@ -229,15 +215,8 @@ fn walked_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
         };
         let mut walker = s.walker_at(s.y_first);
         while !walker.is_done() {
-            if let Some((a, b)) = walker.span() {
-                let y = walker.row();
-                assert!(
-                    a >= 0 && b < w as i32 && y >= 0 && y < h as i32,
-                    "span outside"
-                );
-                for x in a..=b {
-                    counts[(y as u32 * w + x as u32) as usize] += 1;
-                }
+            if let Some(span) = walker.span() {
+                count_span(&mut counts, (w, h), walker.row(), span);
             }
             walker.advance();
         }
@@ -245,8 +224,9 @@ fn walked_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
     counts
 }
 
-/// The f64 counts, each triangle over its bounding box in the target only.
-fn boxed_reference_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
+/// The same by the f64 reference, each triangle over the pixels of its
+/// bounding box in the target.
+fn reference_counts(tris: &[[SubpixelPoint; 3]], w: u32, h: u32) -> Vec<u8> {
     let px = |p: SubpixelPoint| [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
     let mut counts = vec![0u8; (w * h) as usize];
     for t in tris {
@@ -300,20 +280,14 @@ fn random_grid(
     for j in 0..rows {
         for i in 0..cols {
             let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-            if s.next() & 1 == 0 {
+            if s.next_u64() & 1 == 0 {
                 tris.extend([[a, b, c], [a, c, d]]);
             } else {
                 tris.extend([[a, b, d], [b, c, d]]);
             }
         }
     }
-    let rect = [
-        sub(x0),
-        sub(y0),
-        sub(x0 + cols as i32 * cell),
-        sub(y0 + rows as i32 * cell),
-    ];
-    (tris, rect)
+    (tris, tiled((x0, y0), (cols, rows), cell))
 }
 
 /// A fan of 4 to 16 triangles of radius up to `radius` px around a
@@ -332,17 +306,8 @@ fn random_fan(s: &mut Stream, radius: i32, centre: (i32, i32)) -> Vec<[SubpixelP
             )
         })
         .collect();
-    let reverse = s.next() & 1 == 0;
-    (0..rim.len())
-        .map(|k| {
-            let (a, b) = (rim[k], rim[(k + 1) % rim.len()]);
-            if reverse {
-                [c, b, a]
-            } else {
-                [c, a, b]
-            }
-        })
-        .collect()
+    let reverse = s.next_u64() & 1 == 0;
+    fan_of(c, &rim, reverse)
 }
 
 /// A strip of triangles between two x-monotone chains, each sharing two
@@ -408,11 +373,7 @@ fn ten_thousand_meshes_are_watertight_against_f64() {
             }
         }
         let core = walked_counts(&tris, w, h);
-        assert_eq!(
-            core,
-            boxed_reference_counts(&tris, w, h),
-            "mesh {n}: {tris:?}"
-        );
+        assert_eq!(core, reference_counts(&tris, w, h), "mesh {n}: {tris:?}");
         if n / 5 % 3 == 1 {
             assert!(core.iter().all(|&c| c <= 1), "fan {n} overlaps");
         }

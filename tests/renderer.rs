@@ -15,7 +15,7 @@ use quadshade_harness::scenes::{built_in, Scene};
 const SIZE: u32 = 96;
 
 fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderStats) {
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).unwrap();
     let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::BLACK);
@@ -68,7 +68,7 @@ fn the_renderer_draws_the_parts_bits_in_every_mode() {
         (ball.vertices(), ball.triangles(), ball.edges()),
         (162, 320, 480)
     );
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let light = Light::directional(scene.light).with_model(scene.model);
     // Boxed: 96 x 16 strips of colour and depth are too much for a test
     // thread's stack in a debug build.
@@ -93,7 +93,7 @@ fn sizes_it_was_not_made_for_are_refused() {
     let mut ball = object::<42, 80, 120, 1>(&scene).unwrap();
     let light = Light::directional(scene.light);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 4, 8>::new(Rgb565::BLACK));
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
 
     let mut small = FrameBuffer::new(SIZE, SIZE - 1, Rgb565::BLACK);
     let refused = renderer.draw(&mut small, &camera, &light, &mut ball);
@@ -106,7 +106,7 @@ fn sizes_it_was_not_made_for_are_refused() {
     );
     assert_eq!(small.contiguous_fills, 0, "nothing written");
 
-    let wide = scene.camera(SIZE + 1, SIZE);
+    let wide = scene.camera(SIZE + 1, SIZE).unwrap();
     let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::BLACK);
     let refused = renderer.draw(&mut fb, &wide, &light, &mut ball);
     assert_eq!(
@@ -269,7 +269,7 @@ fn two_layers_of_storage_draw_white_highlights_in_one_pass() {
     use quadshade_harness::render::{layered_hash, Layering};
     let scene = built_in("icosphere-2").unwrap();
     let mut ball = object::<162, 320, 480, 2>(&scene).unwrap();
-    let camera = scene.camera(SIZE, SIZE);
+    let camera = scene.camera(SIZE, SIZE).unwrap();
     let light = Light::directional(scene.light).with_model(scene.model);
     let mut renderer = Box::new(Renderer::<Rgb565, 96, 96, 16, 64, 2>::new(Rgb565::BLACK));
     // Every mode draws both layers in one pass, as the harness's one-pass

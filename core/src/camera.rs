@@ -31,32 +31,6 @@ pub struct ScreenVertex {
 }
 
 impl Camera {
-    /// A camera at `eye` looking at `target`, `up` roughly up, vertical
-    /// field of view `fov_y` radians, depth range `near..far`.
-    #[must_use]
-    #[allow(clippy::too_many_arguments)]
-    pub fn look_at(
-        eye: [f32; 3],
-        target: [f32; 3],
-        up: [f32; 3],
-        fov_y: f32,
-        near: f32,
-        far: f32,
-        width: u32,
-        height: u32,
-    ) -> Camera {
-        let view = Mat4::look_at_rh(Vec3::from(eye), Vec3::from(target), Vec3::from(up));
-        let aspect = width.max(1) as f32 / height.max(1) as f32;
-        let proj = Mat4::perspective_rh(fov_y, aspect, near, far);
-        Camera {
-            view,
-            view_proj: proj * view,
-            near,
-            width,
-            height,
-        }
-    }
-
     /// The near plane's distance.
     #[must_use]
     pub const fn near(&self) -> f32 {
@@ -141,16 +115,27 @@ impl Camera {
 /// assert_eq!((camera.width(), camera.height()), (240, 240));
 /// assert_eq!(Camera::builder().fov_y_deg(180.0).build(), Err(CameraError::FieldOfView));
 /// ```
+///
+/// Its fields are what firmware generates as a constant and builds on its
+/// own target; [`CameraBuilder::build`] checks them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CameraBuilder {
-    eye: [f32; 3],
-    target: [f32; 3],
-    up: [f32; 3],
-    fov_y_deg: f32,
-    near: f32,
-    far: f32,
-    width: u32,
-    height: u32,
+    /// Where the camera is.
+    pub eye: [f32; 3],
+    /// The point it looks at.
+    pub target: [f32; 3],
+    /// Roughly up.
+    pub up: [f32; 3],
+    /// The vertical field of view, radians.
+    pub fov_y: f32,
+    /// The near plane's distance.
+    pub near: f32,
+    /// The far plane's distance.
+    pub far: f32,
+    /// The target's width in pixels.
+    pub width: u32,
+    /// The target's height in pixels.
+    pub height: u32,
 }
 
 impl Camera {
@@ -162,7 +147,7 @@ impl Camera {
             eye: [0.0, 0.0, 3.0],
             target: [0.0; 3],
             up: [0.0, 1.0, 0.0],
-            fov_y_deg: 45.0,
+            fov_y: 45.0 * (core::f32::consts::PI / 180.0),
             near: 0.1,
             far: 100.0,
             width: 240,
@@ -193,7 +178,13 @@ impl CameraBuilder {
     /// The vertical field of view in degrees.
     #[must_use]
     pub const fn fov_y_deg(self, fov_y_deg: f32) -> Self {
-        CameraBuilder { fov_y_deg, ..self }
+        self.fov_y(fov_y_deg * (core::f32::consts::PI / 180.0))
+    }
+
+    /// The vertical field of view in radians.
+    #[must_use]
+    pub const fn fov_y(self, fov_y: f32) -> Self {
+        CameraBuilder { fov_y, ..self }
     }
 
     /// The depth range: nearer and farther points are not drawn.
@@ -231,7 +222,7 @@ impl CameraBuilder {
         {
             return Err(CameraError::Orientation);
         }
-        if !(self.fov_y_deg > 0.0 && self.fov_y_deg < 180.0) {
+        if !(self.fov_y > 0.0 && self.fov_y < core::f32::consts::PI) {
             return Err(CameraError::FieldOfView);
         }
         if !(self.near > 0.0 && self.near < self.far && self.far.is_finite()) {
@@ -240,16 +231,15 @@ impl CameraBuilder {
         if !(1..=32767).contains(&self.width) || !(1..=32767).contains(&self.height) {
             return Err(CameraError::Viewport);
         }
-        let fov_y = self.fov_y_deg * (core::f32::consts::PI / 180.0);
-        Ok(Camera::look_at(
-            self.eye,
-            self.target,
-            self.up,
-            fov_y,
-            self.near,
-            self.far,
-            self.width,
-            self.height,
-        ))
+        let view = Mat4::look_at_rh(eye, target, up);
+        let aspect = self.width as f32 / self.height as f32;
+        let proj = Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far);
+        Ok(Camera {
+            view,
+            view_proj: proj * view,
+            near: self.near,
+            width: self.width,
+            height: self.height,
+        })
     }
 }

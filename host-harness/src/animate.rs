@@ -42,9 +42,12 @@ pub fn picture(
 ) -> Result<Vec<Rgb888>, String> {
     match source {
         Source::Scene(scene) => {
-            let mut params = scene.camera_params();
+            let mut params = scene.camera_builder();
             params.eye = orbit(params.eye, params.target, angle);
-            let camera = params.camera(w, h);
+            let camera = params
+                .viewport(w, h)
+                .build()
+                .map_err(|e| format!("camera: {e}"))?;
             let mut storage = render::HostStorage::for_scene(scene);
             let mut frame =
                 render::prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
@@ -54,7 +57,10 @@ pub fn picture(
         Source::File(file) => {
             let mut spec = file.camera.clone();
             spec.eye = orbit(spec.eye, spec.target, angle);
-            let camera = file.camera_seen_from(&spec, w, h)?.camera(w, h);
+            let camera = file
+                .camera_seen_from(&spec, w, h)?
+                .build()
+                .map_err(|e| format!("camera: {e}"))?;
             Ok(scene_file::render(file, &camera, mode, Rgb888::BLACK, 16)?.0)
         }
     }

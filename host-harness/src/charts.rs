@@ -64,11 +64,7 @@ fn err_axis(e: f64) -> f64 {
 /// each panel drawn as a line.
 #[must_use]
 pub fn speed_accuracy(title: &str, points: &[SpeedPoint]) -> String {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1100, 460)).into_drawing_area();
-        root.fill(&WHITE).ok();
-        let panels = root.split_evenly((1, 2));
+    two_panels((1100, 460), |panels| {
         let x_max = points.iter().map(|p| p.ns_per_px).fold(1.0, f64::max) * 1.1;
         let y_max = points.iter().map(|p| p.max_err).fold(1.0, f64::max) * 2.0;
         for (panel, (label, pick)) in panels.iter().zip([
@@ -119,9 +115,7 @@ pub fn speed_accuracy(title: &str, points: &[SpeedPoint]) -> String {
                     .ok();
             }
         }
-        root.present().ok();
-    }
-    svg
+    })
 }
 
 /// Arithmetic error against span length, log-log, per recurrence; solid
@@ -215,11 +209,7 @@ pub struct SegmentPoint {
 /// Error and ns/px against k for `segments-K` and `bisection-K`.
 #[must_use]
 pub fn segments(title: &str, points: &[SegmentPoint]) -> String {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1100, 420)).into_drawing_area();
-        root.fill(&WHITE).ok();
-        let panels = root.split_evenly((1, 2));
+    two_panels((1100, 420), |panels| {
         let k_max = f64::from(points.iter().map(|p| p.k).max().unwrap_or(1));
         type Pick = fn(&SegmentPoint) -> (f64, f64);
         let panels_spec: [(&str, Pick, bool); 2] = [
@@ -279,6 +269,20 @@ pub fn segments(title: &str, points: &[SegmentPoint]) -> String {
                 );
             }
         }
+    })
+}
+
+/// An SVG of `size` px on white in two panels side by side, drawn by
+/// `draw`.
+fn two_panels(
+    size: (u32, u32),
+    draw: impl FnOnce(&[DrawingArea<SVGBackend<'_>, plotters::coord::Shift>]),
+) -> String {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).ok();
+        draw(&root.split_evenly((1, 2)));
         root.present().ok();
     }
     svg

@@ -274,11 +274,13 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
         // A scene of several objects, drawn by the firmware's Renderer.
         let file = crate::scene_file::built_in(&f.scene)?;
         let (w, h) = f.size;
-        let camera = file.camera_seen_from(&file.camera, w, h)?.camera(w, h);
+        let camera = file.camera(w, h)?;
         return crate::scene_file::hash(&file, &camera, mode, f.rows);
     }
     let scene = scenes::built_in(&f.scene)?;
-    let camera = scene.camera(f.size.0, f.size.1);
+    let camera = scene
+        .camera(f.size.0, f.size.1)
+        .map_err(|e| format!("camera: {e}"))?;
     if f.layers == 2 {
         let layering = crate::render::Layering::OnePass;
         return Ok(crate::render::layered_hash(

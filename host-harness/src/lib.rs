@@ -30,3 +30,4 @@ pub mod stability;
 pub mod stress;
 pub mod tri_render;
 pub mod trifile;
+pub mod xorshift;

@@ -216,7 +216,7 @@ fn run(cli: Cli) -> Result<(), String> {
             } else {
                 let (w, h) = parse_size(size.as_deref().unwrap_or("320x240"))?;
                 let scene = load_scene(scene.as_deref(), mesh.as_deref())?;
-                let camera = scene.camera(w, h);
+                let camera = scene.camera(w, h).map_err(|e| format!("camera: {e}"))?;
                 let mut storage = render::HostStorage::for_scene(&scene);
                 let mut frame =
                     render::prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;

@@ -94,33 +94,26 @@ impl ArbitraryScene {
     /// The scene these bytes describe; every byte string gives one.
     pub fn from_bytes(data: &[u8]) -> Self {
         let mut b = Bytes(data);
-        let width = 1 + u32::from(b.u8() % 48);
-        let height = 1 + u32::from(b.u8() % 48);
+        let (width, height) = (1 + u32::from(b.u8() % 48), 1 + u32::from(b.u8() % 48));
         let strip_rows = 1 + u32::from(b.u8() % 8);
         let active = usize::from(b.u8() % 6);
         let nv = 3 + usize::from(b.u8() % 10);
-        let positions = (0..nv)
-            .map(|_| [b.small_f32(), b.small_f32(), b.small_f32() - 0.5])
-            .collect();
-        let normals = (0..nv)
-            .map(|_| [b.small_f32(), b.small_f32(), b.small_f32()])
-            .collect();
-        let nt = 1 + usize::from(b.u8() % 12);
-        let triangles = (0..nt)
-            .map(|_| [b.u8(), b.u8(), b.u8()].map(|i| u16::from(i) % nv as u16))
-            .collect();
-        let shininess = SHININESS[usize::from(b.u8() % 5)];
-        let light = [b.small_f32(), b.small_f32(), b.small_f32()];
         Self {
             width,
             height,
             strip_rows,
             active,
-            positions,
-            normals,
-            triangles,
-            shininess,
-            light,
+            positions: (0..nv)
+                .map(|_| [b.small_f32(), b.small_f32(), b.small_f32() - 0.5])
+                .collect(),
+            normals: (0..nv)
+                .map(|_| [b.small_f32(), b.small_f32(), b.small_f32()])
+                .collect(),
+            triangles: (0..1 + usize::from(b.u8() % 12))
+                .map(|_| [b.u8(), b.u8(), b.u8()].map(|i| u16::from(i) % nv as u16))
+                .collect(),
+            shininess: SHININESS[usize::from(b.u8() % 5)],
+            light: [b.small_f32(), b.small_f32(), b.small_f32()],
         }
     }
 }
@@ -271,16 +264,14 @@ pub fn check_modes(scene: &ArbitraryScene, modes: &[ShadingMode]) -> Result<Agre
     let Ok(material) = Material::new(0.1, 0.6, 0.3, scene.shininess, [255; 3]) else {
         return Ok(Agreed::Refused);
     };
-    let camera = Camera::look_at(
-        [0.0, 0.0, 3.0],
-        [0.0; 3],
-        [0.0, 1.0, 0.0],
-        1.0,
-        0.1,
-        10.0,
-        scene.width,
-        scene.height,
-    );
+    let Ok(camera) = Camera::builder()
+        .fov_y(1.0)
+        .depth_range(0.1, 10.0)
+        .viewport(scene.width, scene.height)
+        .build()
+    else {
+        return Ok(Agreed::Refused);
+    };
     let mut vertices = vec![VertexNode::default(); nv];
     let storage = FrameStorage {
         vertices: &mut vertices,

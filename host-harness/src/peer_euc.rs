@@ -71,7 +71,7 @@ impl<'a> EucFrame<'a> {
     /// The peer set up for `scene` at `width x height`.
     #[must_use]
     pub fn new(scene: &'a Scene, width: u32, height: u32) -> Self {
-        let c = scene.camera_params();
+        let c = scene.camera_builder();
         let view = Mat4::look_at_rh(Vec3::from(c.eye), Vec3::from(c.target), Vec3::from(c.up));
         let proj = Mat4::perspective_rh_gl(c.fov_y, width as f32 / height as f32, c.near, c.far);
         let to_screen = |d: [f32; 3]| {

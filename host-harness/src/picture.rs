@@ -35,7 +35,7 @@ pub fn comparison(
     modes: &[ShadingMode],
 ) -> Result<RgbImage, String> {
     let (w, h) = size;
-    let camera = scene.camera(w, h);
+    let camera = scene.camera(w, h).map_err(|e| format!("camera: {e}"))?;
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
     let reference = FrameReference::new(scene, &camera, &frame);

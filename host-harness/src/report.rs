@@ -135,7 +135,9 @@ fn time_frames(
     opts: &Options,
     covered: usize,
 ) -> Result<f64, String> {
-    let camera = scene.camera(opts.size.0, opts.size.1);
+    let camera = scene
+        .camera(opts.size.0, opts.size.1)
+        .map_err(|e| format!("camera: {e}"))?;
     let mut storage = HostStorage::for_scene(scene);
     let mut samples = Vec::with_capacity(opts.reps);
     for _ in 0..opts.reps.max(1) {
@@ -163,7 +165,7 @@ pub fn run_scene(
     mut tick: impl FnMut(&str),
 ) -> Result<(SceneResult, Pictures), String> {
     let (w, h) = opts.size;
-    let camera = scene.camera(w, h);
+    let camera = scene.camera(w, h).map_err(|e| format!("camera: {e}"))?;
     let mut storage = HostStorage::for_scene(scene);
     let mut frame =
         prepare(scene, &camera, &mut storage).map_err(|e| format!("{}: {e:?}", scene.mesh.name))?;

@@ -4,7 +4,8 @@
 use crate::fixed_hash::FixedHashMap;
 use crate::mesh::HostMesh;
 use crate::obj;
-use quadshade::camera::Camera;
+use quadshade::camera::{Camera, CameraBuilder};
+use quadshade::error::CameraError;
 use quadshade::light::{Material, ReflectionModel};
 
 /// The bunny, from the project's assets.
@@ -59,62 +60,27 @@ impl Scene {
         Material::new(ka, kd, ks, n, self.colour).expect("scene coefficients are validated")
     }
 
-    /// The camera's parameters: it frames the mesh looking from +z (and a
-    /// little above).
+    /// The camera, its viewport not yet set: it frames the mesh looking
+    /// from +z (and a little above).
     #[must_use]
-    pub fn camera_params(&self) -> CameraParams {
+    pub fn camera_builder(&self) -> CameraBuilder {
         let (c, r) = self.mesh.bounds();
         let fov: f32 = 0.8;
         let dist = r / (fov / 2.0).sin() * 0.9;
-        CameraParams {
-            eye: [c[0], c[1] + 0.25 * dist, c[2] + dist],
-            target: c,
-            up: [0.0, 1.0, 0.0],
-            fov_y: fov,
-            near: dist * 0.2,
-            far: dist * 3.0,
-        }
+        Camera::builder()
+            .eye([c[0], c[1] + 0.25 * dist, c[2] + dist])
+            .target(c)
+            .up([0.0, 1.0, 0.0])
+            .fov_y(fov)
+            .depth_range(dist * 0.2, dist * 3.0)
     }
 
     /// The camera for a `width x height` target.
-    #[must_use]
-    pub fn camera(&self, width: u32, height: u32) -> Camera {
-        self.camera_params().camera(width, height)
-    }
-}
-
-/// The arguments of [`Camera::look_at`], kept so that firmware can build
-/// the same camera on its own target.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CameraParams {
-    /// Eye position.
-    pub eye: [f32; 3],
-    /// Point looked at.
-    pub target: [f32; 3],
-    /// Up direction.
-    pub up: [f32; 3],
-    /// Vertical field of view, radians.
-    pub fov_y: f32,
-    /// Near plane distance.
-    pub near: f32,
-    /// Far plane distance.
-    pub far: f32,
-}
-
-impl CameraParams {
-    /// The camera for a `width x height` target.
-    #[must_use]
-    pub fn camera(&self, width: u32, height: u32) -> Camera {
-        Camera::look_at(
-            self.eye,
-            self.target,
-            self.up,
-            self.fov_y,
-            self.near,
-            self.far,
-            width,
-            height,
-        )
+    ///
+    /// # Errors
+    /// A camera the core refuses: a mesh of no extent, a viewport of 0.
+    pub fn camera(&self, width: u32, height: u32) -> Result<Camera, CameraError> {
+        self.camera_builder().viewport(width, height).build()
     }
 }
 

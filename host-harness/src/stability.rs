@@ -78,19 +78,19 @@ fn quantised(p: Parabola) -> Quadric {
     }
 }
 
-/// The methods of the chart.
+/// The methods of the chart: the recurrences (every fixed method but
+/// the direct ones and the segments), bisection, and the wide fit.
 #[must_use]
 pub fn methods() -> Vec<SpanMethod> {
-    vec![
-        SpanMethod::FirstDifference,
-        SpanMethod::SecondDifference,
-        SpanMethod::ThirdDifference,
-        SpanMethod::Cubic,
-        SpanMethod::CubicShift,
-        SpanMethod::ForwardDifference,
-        SpanMethod::Bisection { k: 12 },
-        SpanMethod::Wide,
-    ]
+    let recurrences = SpanMethod::FIXED.into_iter().filter(|m| {
+        !matches!(
+            m,
+            SpanMethod::Direct | SpanMethod::Horner | SpanMethod::SegmentsAuto | SpanMethod::Wide
+        )
+    });
+    recurrences
+        .chain([SpanMethod::Bisection { k: 12 }, SpanMethod::Wide])
+        .collect()
 }
 
 /// The parabola with 40 fraction bits per coefficient, as a wide fit

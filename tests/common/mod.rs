@@ -7,11 +7,8 @@ use quadshade::Quadric;
 /// of "exact" for the span methods (a test oracle computed a different way
 /// from the core's `value_i64`).
 pub fn exact(q: &Quadric, u: i32, v: i32) -> i128 {
+    // Horner's order, not the core's term by term.
     let (u, v) = (i128::from(u), i128::from(v));
-    i128::from(q.a) * u * u
-        + i128::from(q.b) * v * v
-        + i128::from(q.c) * u * v
-        + i128::from(q.d) * u
-        + i128::from(q.e) * v
-        + i128::from(q.f)
+    let [a, b, c, d, e, f] = [q.a, q.b, q.c, q.d, q.e, q.f].map(i128::from);
+    (a * u + c * v + d) * u + (b * v + e) * v + f
 }

@@ -322,12 +322,7 @@ mod tests {
         .unwrap();
         let n = [Vec3q([0, 0, 1 << 28]); 3];
         let mut seed = 0x9e37_79b9u32;
-        let mut next = |m: i32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % m as u32) as i32
-        };
+        let mut next = |m: i32| (crate::num::xorshift::xorshift32(&mut seed) % m as u32) as i32;
         let mut tested = 0;
         for _ in 0..300 {
             // Corners anywhere on the 1/256 grid, some exactly on pixel

@@ -12,7 +12,7 @@
 //! pack_normals(&[[0.0, 0.0, 1.0]; 3], &mut normals).unwrap();
 //! let triangles = [[0u16, 1, 2]];
 //! let mesh = Mesh::new(&positions, &normals, &triangles, bounds).unwrap();
-//! let camera = Camera::look_at([0.0, 0.0, 3.0], [0.0; 3], [0.0, 1.0, 0.0], 1.0, 0.1, 10.0, 16, 16);
+//! let camera = Camera::builder().fov_y(1.0).depth_range(0.1, 10.0).viewport(16, 16).build().unwrap();
 //! let material = Material::new(0.1, 0.7, 0.2, 20.0, [255, 200, 80]).unwrap();
 //!
 //! // Caller storage: one node per vertex, a strip of 16 x 4 pixels, the

@@ -11,6 +11,8 @@ mod clz;
 mod product;
 mod reciprocal;
 mod scaled;
+#[cfg(test)]
+pub(crate) mod xorshift;
 
 pub use clz::{leading_zeros, leading_zeros_u64};
 pub use product::{mul_32x16, mul_full, mul_full_u};

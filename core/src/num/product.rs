@@ -88,12 +88,7 @@ mod tests {
     #[test]
     fn the_halves_give_the_full_product() {
         let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed as u32
-        };
+        let mut next = || crate::num::xorshift::xorshift64(&mut seed) as u32;
         let edges = [0, 1, 0xffff, 0x1_0000, 0x7fff_ffff, 0x8000_0000, u32::MAX];
         for &a in &edges {
             for &b in &edges {

@@ -156,10 +156,8 @@ mod tests {
     fn operations_keep_30_bits() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed as i64 >> (seed % 40)
+            let s = crate::num::xorshift::xorshift64(&mut seed);
+            s as i64 >> (s % 40)
         };
         for _ in 0..20_000 {
             let (a, b) = (next(), next());

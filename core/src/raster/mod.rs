@@ -340,12 +340,8 @@ mod tests {
     #[test]
     fn walking_row_by_row_equals_dividing_at_every_row() {
         let mut seed = 0x51f1_5eedu32;
-        let mut next = |m: i32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % m as u32) as i32 - m / 2
-        };
+        let mut next =
+            |m: i32| (crate::num::xorshift::xorshift32(&mut seed) % m as u32) as i32 - m / 2;
         for _ in 0..2000 {
             let c = [0; 3]
                 .map(|_| SubpixelPoint::new(next(80 * 256) + 32 * 256, next(80 * 256) + 32 * 256));

@@ -16,7 +16,8 @@
 //! field's name.
 
 use crate::mesh::HostMesh;
-use crate::scenes::{self, CameraParams};
+use crate::scenes;
+use quadshade::camera::CameraBuilder;
 use quadshade::light::{Material, ReflectionModel};
 use quadshade::parts::*;
 use quadshade::placement::Placement;
@@ -488,14 +489,14 @@ impl FileScene {
     /// # Errors
     /// A camera the core refuses (the eye on the target, say).
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
-        self.camera_seen_from(&self.camera, width, height)
-            .map(|p| p.camera(width, height))
+        self.camera_seen_from(&self.camera, width, height)?
+            .build()
+            .map_err(|e| format!("camera: {e}"))
     }
 
-    /// The arguments of [`Camera::look_at`] for the camera `spec` (the
-    /// file's, or one turned about its target) on a `width x height`
-    /// target, its depth range around the objects: what firmware needs to
-    /// build the same camera.
+    /// The camera `spec` (the file's, or one turned about its target) on
+    /// a `width x height` target, its depth range around the objects: what
+    /// firmware needs to build the same camera.
     ///
     /// # Errors
     /// A camera the core refuses (the eye on the target, say).
@@ -504,9 +505,9 @@ impl FileScene {
         spec: &CameraSpec,
         width: u32,
         height: u32,
-    ) -> Result<CameraParams, String> {
+    ) -> Result<CameraBuilder, String> {
         let c = spec;
-        let build = |near: f32, far: f32| {
+        let builder = |near: f32, far: f32| {
             Camera::builder()
                 .eye(c.eye)
                 .target(c.target)
@@ -514,23 +515,15 @@ impl FileScene {
                 .fov_y_deg(c.fov_y_deg)
                 .viewport(width, height)
                 .depth_range(near, far)
-                .build()
-                .map_err(|e| format!("camera: {e:?}"))
         };
-        let probe = build(1e-3, 1e6)?;
+        let build = |b: CameraBuilder| b.build().map_err(|e| format!("camera: {e:?}"));
+        let probe = build(builder(1e-3, 1e6))?;
         let (near, far) = DepthRange::around(&probe, self.objects.iter().map(SceneObject::reach))
             .map_or((0.1, 100.0), |d| {
                 ((d.near * 0.9).max(1e-3), d.far * 1.1 + 1e-3)
             });
-        build(near, far)?;
-        Ok(CameraParams {
-            eye: c.eye,
-            target: c.target,
-            up: c.up,
-            // As the builder turns degrees into radians.
-            fov_y: c.fov_y_deg * (core::f32::consts::PI / 180.0),
-            near,
-            far,
-        })
+        let chosen = builder(near, far);
+        build(chosen)?;
+        Ok(chosen)
     }
 }
