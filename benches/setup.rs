@@ -6,10 +6,13 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use quadshade::frame::TriangleNodes;
+use quadshade::intensity::Intensity;
 use quadshade::mode::Surface;
+use quadshade::point::SubpixelPoint;
+use quadshade::quadric::{Nodes, Quadric};
 use quadshade::raster::Cull;
 use quadshade::shade::{ShadedTriangle, Window};
-use quadshade::{Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
+use quadshade::span::SpanMethod;
 use std::hint::black_box;
 
 fn setup(c: &mut Criterion) {

@@ -8,12 +8,15 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use quadshade::frame::TriangleNodes;
+use quadshade::intensity::Intensity;
 use quadshade::light::Lighting;
 use quadshade::mode::Surface;
+use quadshade::point::SubpixelPoint;
+use quadshade::quadric::{Nodes, Quadric};
 use quadshade::raster::{Cull, Setup};
 use quadshade::shade::{ShadedTriangle, Window};
 use quadshade::span::{fill_linear, MAX_K};
-use quadshade::{fill_span, Intensity, Nodes, Quadric, SpanMethod, SubpixelPoint};
+use quadshade::span::{fill_span, SpanMethod};
 use quadshade_harness::baseline::phong_f32_span;
 use std::hint::black_box;
 

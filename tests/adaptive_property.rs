@@ -6,9 +6,9 @@
 //! per-pixel Phong's own error where B is below what an 8-bit output can
 //! meet (Phong itself rounds by up to 1/2 LSB).
 
+use quadshade::intensity::Intensity;
 use quadshade::light::ReflectionModel;
 use quadshade::mode::ShadingMode;
-use quadshade::Intensity;
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::metrics::{pixel_errors, FrameReference};
 use quadshade_harness::render::{prepare, render_frame, HostStorage, ProbeMap};

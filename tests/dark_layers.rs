@@ -3,8 +3,9 @@
 
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use quadshade::display::highlight::LayerMap;
+use quadshade::intensity::Intensity;
 use quadshade::mode::ShadingMode;
-use quadshade::parts::{ColourMap, Intensity};
+use quadshade::render::ColourMap;
 use quadshade_harness::modes;
 use quadshade_harness::scene_file::{self, FramePlan};
 
@@ -89,13 +90,14 @@ fn coloured_lights_skip_their_dark_triangles() {
 mod faint_nodes {
     use proptest::prelude::*;
     use quadshade::frame::TriangleNodes;
+    use quadshade::intensity::Intensity;
     use quadshade::light::{Lighting, Material, ReflectionModel};
     use quadshade::mode::{ShadingMode, Surface, SurfaceRule};
-    use quadshade::parts::{Cull, Intensity};
+    use quadshade::point::SubpixelPoint;
+    use quadshade::raster::Cull;
     use quadshade::render::DARK_EXTENT_PX;
     use quadshade::shade::{ShadedTriangle, Window};
     use quadshade::vector::{Vec3q, VEC_ONE};
-    use quadshade::SubpixelPoint;
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(2000))]
@@ -143,8 +145,8 @@ mod faint_nodes {
 
 mod faint_highlights {
     use proptest::prelude::*;
+    use quadshade::intensity::Intensity;
     use quadshade::light::{Lighting, Material, ReflectionModel};
-    use quadshade::parts::Intensity;
     use quadshade::vector::Vec3q;
 
     fn unit(v: [f32; 3]) -> Option<Vec3q> {

@@ -1,7 +1,9 @@
 //! The integer six-node fit against the f64 quadric.
 
 use proptest::prelude::*;
-use quadshade::{FitError, GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
+use quadshade::intensity::Intensity;
+use quadshade::point::{GridTriangle, SubpixelPoint};
+use quadshade::quadric::{FitError, Nodes, Quadric};
 use quadshade_harness::reference::quadric_value;
 
 fn to_px(p: SubpixelPoint) -> [f64; 2] {

@@ -5,11 +5,20 @@ use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
 use proptest::prelude::*;
+use quadshade::camera::Camera;
+use quadshade::display::embedded_graphics::draw_frame;
 use quadshade::display::hash::HashTarget;
 use quadshade::error::{
     Error, FrameError, LightError, MaterialError, MeshError, RenderError, Storage, StorageTooSmall,
 };
-use quadshade::parts::*;
+use quadshade::frame::{Frame, FrameStorage, VertexNode};
+use quadshade::intensity::Intensity;
+use quadshade::light::{Material, ReflectionModel};
+use quadshade::mesh::{pack_normals, pack_positions, Bounds, Mesh};
+use quadshade::mode::ShadingMode;
+use quadshade::raster::Cull;
+use quadshade::render::{RenderStats, RenderStorage, StripBuffers};
+use quadshade::span::SpanMethod;
 use quadshade_harness::render::RenderBuffers;
 
 /// Positions and normals packed as a firmware stores them.

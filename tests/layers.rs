@@ -7,11 +7,20 @@
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
+use quadshade::camera::Camera;
 use quadshade::display::hash::HashTarget;
 use quadshade::display::highlight::{highlight, Highlight};
 use quadshade::display::{palette, Palette};
 use quadshade::error::{RenderError, Storage, StorageTooSmall};
-use quadshade::parts::*;
+use quadshade::frame::Frame;
+use quadshade::intensity::Intensity;
+use quadshade::mode::ShadingMode;
+use quadshade::raster::Cull;
+use quadshade::render::{
+    render_frames_onto, ColourMap, FrameRenderer, LayerColours, RenderStats, StripBuffers, Style,
+    TwoLayers,
+};
+use quadshade::span::SpanMethod;
 use quadshade_harness::render::{layered_hash, HostStorage, Layering, RenderBuffers};
 use quadshade_harness::scenes::{built_in, Scene};
 

@@ -7,10 +7,16 @@ use embedded_graphics::mock_display::MockDisplay;
 use embedded_graphics::pixelcolor::{BinaryColor, Gray8, Rgb565, Rgb888};
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
-use quadshade::parts::*;
+use quadshade::display::embedded_graphics::draw_frame;
+use quadshade::frame::Frame;
+use quadshade::intensity::Intensity;
+use quadshade::mode::ShadingMode;
+use quadshade::point::{GridTriangle, SubpixelPoint};
+use quadshade::raster::Cull;
 use quadshade::raster::Setup;
+use quadshade::render::{RenderStats, StripBuffers};
+use quadshade::span::SpanMethod;
 use quadshade::span::MAX_K;
-use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::framebuffer::FrameBuffer;
 use quadshade_harness::render::{
     prepare, render_frame, render_strips_with, HostStorage, ProbeMap, RenderBuffers, HOST_ACTIVE,

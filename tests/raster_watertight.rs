@@ -3,8 +3,8 @@
 
 use proptest::prelude::*;
 use quadshade::point::SUBPIXEL_ONE;
+use quadshade::point::{GridTriangle, SubpixelPoint};
 use quadshade::raster::{Cull, Setup};
-use quadshade::{GridTriangle, SubpixelPoint};
 use quadshade_harness::reference::covers;
 
 const W: u32 = 48;

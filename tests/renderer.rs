@@ -21,14 +21,14 @@ fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderSta
     let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::BLACK);
     let n = (SIZE * 16) as usize;
     let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let mut row = vec![quadshade::Intensity::ZERO; SIZE as usize];
+    let mut row = vec![quadshade::intensity::Intensity::ZERO; SIZE as usize];
     let buffers = StripBuffers {
         colour: &mut colour,
         depth: &mut depth,
         rows: &mut row,
     };
     let mut render = RenderBuffers::for_frame(&frame);
-    let stats = quadshade::parts::draw_frame(
+    let stats = quadshade::display::embedded_graphics::draw_frame(
         &mut fb,
         &mut frame,
         mode,

@@ -5,9 +5,11 @@
 //! budget keeps within it.
 
 use proptest::prelude::*;
+use quadshade::intensity::Intensity;
+use quadshade::quadric::Quadric;
 use quadshade::span::bounds::{method_bound, segment_exponent_for};
 use quadshade::span::MAX_K;
-use quadshade::{fill_span, Intensity, Quadric, SpanMethod, SpanPath};
+use quadshade::span::{fill_span, SpanMethod, SpanPath};
 
 mod common;
 use common::exact;

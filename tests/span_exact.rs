@@ -3,8 +3,10 @@
 
 use proptest::prelude::*;
 use quadshade::alu::Wrapping;
+use quadshade::intensity::Intensity;
+use quadshade::quadric::Quadric;
+use quadshade::span::{fill_span, SpanMethod, SpanPath};
 use quadshade::span::{Jump, MAX_K};
-use quadshade::{fill_span, Intensity, Quadric, SpanMethod, SpanPath};
 
 mod common;
 use common::exact as model;

@@ -5,12 +5,13 @@
 //! control, does not.
 
 use proptest::prelude::*;
+use quadshade::intensity::Intensity;
+use quadshade::point::{GridTriangle, SubpixelPoint};
+use quadshade::quadric::{Nodes, Quadric};
 use quadshade::raster::{Cull, Setup};
 use quadshade::span::wide::{fill_wide, WIDE_BOUND};
 use quadshade::span::AUTO_SEGMENT_BUDGET;
-use quadshade::{
-    fill_span, GridTriangle, Intensity, Nodes, Quadric, SpanMethod, SpanPath, SubpixelPoint,
-};
+use quadshade::span::{fill_span, SpanMethod, SpanPath};
 
 /// The P2 surface through `nodes` at pixel centre `(px, py)`, raw
 /// Q16.16, in f64.

@@ -38,7 +38,7 @@ pub const ONE_LSB: i32 = 1 << FRAC_BITS;
 /// A light intensity in units of one 8-bit output LSB, Q16.16.
 ///
 /// ```
-/// use quadshade::Intensity;
+/// use quadshade::intensity::Intensity;
 /// let i = Intensity::from_lsb(200);
 /// assert_eq!(i.to_u8(), 200);
 /// assert_eq!(Intensity::from_bits(-5).to_u8(), 0);

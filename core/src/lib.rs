@@ -6,9 +6,10 @@
 //! 1. light each triangle at six nodes, its vertices and edge midpoints
 //!    ([`light`], [`frame::Frame`]);
 //! 2. fit the second-order surface `I = Ax^2 + By^2 + Cxy + Dx + Ey + F`
-//!    through them ([`Quadric::fit`]), in integers;
+//!    through them ([`quadric::Quadric::fit`]), in integers;
 //! 3. fill each scanline by the paper's multiplication-free recurrences
-//!    ([`fill_span`], [`SpanMethod`]) in Q16.16 ([`Intensity`]), bit-exact.
+//!    ([`span::fill_span`], [`span::SpanMethod`]) in Q16.16
+//!    ([`intensity::Intensity`]), bit-exact.
 //!
 //! Data flows one way, each arrow one function. What
 //! `renderer::Renderer::draw` runs for an [`object::Object`]:
@@ -75,15 +76,6 @@ pub mod shade;
 pub mod span;
 pub mod vector;
 
-#[cfg(feature = "op-count")]
-pub use alu::Counting;
-pub use alu::{Alu, OpCounts, Wrapping};
-pub use intensity::Intensity;
-pub use mode::{ShadingMode, Surface};
-pub use point::{Grid, GridTriangle, SubpixelPoint};
-pub use quadric::{FitError, Nodes, Quadric, WideQuadric};
-pub use span::{fill_span, CheckedQuadric, SpanError, SpanMethod, SpanPath};
-
 /// What a program needs to draw an object,
 /// `Renderer::new(..).draw(&mut display, &camera, &light, &mut object)?`,
 /// or several placed objects through one depth test,
@@ -104,24 +96,25 @@ pub mod prelude {
 
 /// The parts the [`prelude`]'s renderer is made of, with the caller's
 /// storage: for firmware that keeps meshes and edge maps in flash, times
-/// phases, maps colours its own way or draws strip by strip itself.
-pub mod parts {
-    pub use crate::camera::Camera;
-    #[cfg(feature = "embedded-graphics")]
-    pub use crate::display::dither::DitheredRgb565;
-    #[cfg(feature = "embedded-graphics")]
-    pub use crate::display::embedded_graphics::{draw_frame, draw_frame_mapped, draw_frames_onto};
-    pub use crate::display::Palette;
-    pub use crate::frame::{EdgeCache, Frame, FrameStorage, VertexNode};
-    pub use crate::intensity::Intensity;
-    pub use crate::light::{Lighting, Material, ReflectionModel};
-    pub use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
-    pub use crate::mode::ShadingMode;
-    pub use crate::raster::Cull;
-    pub use crate::render::render_frames_onto;
-    pub use crate::render::{
-        ActiveSlot, ColourMap, FrameRenderer, LayerColours, Phase, PhaseClock, RenderStats,
-        RenderStorage, StripBuffers, Style, TwoLayers,
-    };
-    pub use crate::span::SpanMethod;
-}
+/// phases, maps colours its own way or draws strip by strip itself. Each
+/// part has one path, in the module that holds it:
+///
+/// - the mesh, packed once: [`mesh::pack_positions`],
+///   [`mesh::pack_normals`], [`mesh::build_edge_map`], [`mesh::Mesh`]
+///   (with its [`mesh::Bounds`]);
+/// - the view and the light: [`camera::Camera`], [`light::Material`],
+///   [`light::ReflectionModel`], [`light::Lighting`];
+/// - one frame's nodes in caller storage: [`frame::Frame`],
+///   [`frame::FrameStorage`], [`frame::EdgeCache`], [`frame::VertexNode`];
+/// - the strip loop: [`render::FrameRenderer`], [`render::StripBuffers`],
+///   [`render::RenderStorage`], [`render::ActiveSlot`], [`render::Style`]
+///   ([`mode::ShadingMode`], [`raster::Cull`], a colour map), its
+///   [`render::RenderStats`], and [`render::Phase`] and
+///   [`render::PhaseClock`] for timing;
+/// - colours: [`render::ColourMap`] of one intensity ([`intensity::Intensity`]),
+///   [`render::LayerColours`] of several, [`render::TwoLayers`] for white
+///   highlights, [`display::Palette`] in flash;
+/// - the display: `display::embedded_graphics::draw_frame`,
+///   `draw_frame_mapped` and `draw_frames_onto` (feature
+///   `embedded-graphics`), or [`render::render_frames_onto`] into any sink.
+pub mod parts {}

@@ -108,7 +108,8 @@ impl ShadingMode {
     ///
     /// ```
     /// use quadshade::mode::ShadingMode;
-    /// use quadshade::{Intensity, SpanMethod};
+    /// use quadshade::intensity::Intensity;
+    /// use quadshade::span::SpanMethod;
     /// assert_eq!(ShadingMode::parse("gouraud"), Ok(ShadingMode::Gouraud));
     /// assert_eq!(ShadingMode::parse("segments-4"), Ok(ShadingMode::Quadric(SpanMethod::Segments { k: 4 })));
     /// let half = ShadingMode::Adaptive { budget: Intensity::from_bits(1 << 15) };

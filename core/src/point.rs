@@ -37,7 +37,7 @@ impl SubpixelPoint {
     /// [`GUARD_BAND_PX`], so that nothing downstream can overflow.
     ///
     /// ```
-    /// use quadshade::SubpixelPoint;
+    /// use quadshade::point::SubpixelPoint;
     /// assert_eq!(SubpixelPoint::snap(1.5, -2.0), Some(SubpixelPoint::new(384, -512)));
     /// assert_eq!(SubpixelPoint::snap(f32::NAN, 0.0), None);
     /// assert_eq!(SubpixelPoint::snap(1e9, 0.0), None);

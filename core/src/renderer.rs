@@ -14,7 +14,7 @@
 //! ([`Renderer::draw`]) or the range around every object
 //! ([`Renderer::draw_scene`]), and the triangle's index. The colour is
 //! Rgb565, Bgr565, Rgb888 or Bgr888 (what white highlights can add to);
-//! [`crate::parts::draw_frame`] draws into any other. A 240 x 240 Rgb565 renderer in 16-row strips
+//! [`crate::display::embedded_graphics::draw_frame`] draws into any other. A 240 x 240 Rgb565 renderer in 16-row strips
 //! with 64 active triangles takes 40 KiB; `ACTIVE` can be as small
 //! as 0 (each strip then sets its triangles up again, the same picture).
 //!

@@ -8,8 +8,11 @@ use crate::modes;
 use crate::render::{prepare, HostStorage, RenderBuffers};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+use quadshade::display::embedded_graphics::draw_frame;
 use quadshade::display::hash::HashTarget;
-use quadshade::parts::*;
+use quadshade::intensity::Intensity;
+use quadshade::raster::Cull;
+use quadshade::render::StripBuffers;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 

@@ -4,8 +4,8 @@
 //! input a fuzzer ever failed on.
 
 use crate::{obj, scene_file, tri_render, trifile};
+use quadshade::camera::Camera;
 use quadshade::mode::ShadingMode;
-use quadshade::parts::Camera;
 use quadshade::span::SpanMethod;
 use std::path::Path;
 

@@ -1,9 +1,9 @@
 //! Shading mode names on the command line: the core's one table
 //! ([`ShadingMode::parse`], its `Display`), and the list the report runs.
 
+use quadshade::intensity::Intensity;
 use quadshade::mode::ShadingMode;
 use quadshade::span::SpanMethod;
-use quadshade::Intensity;
 
 /// The name of a mode.
 #[must_use]

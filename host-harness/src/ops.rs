@@ -1,12 +1,16 @@
 //! Operation counts of every span filler, beside the paper's cost table.
 //!
 //! The counts come from running the core's own span fillers with the
-//! counting arithmetic ([`quadshade::Counting`]) on one span of `n` pixels;
+//! counting arithmetic ([`quadshade::alu::Counting`]) on one span of `n` pixels;
 //! the paper's figures come from its per-n formulas (docs/method.md section 4),
 //! which give Table 1 at n = 16.
 
+use quadshade::alu::{Counting, OpCounts};
+use quadshade::intensity::Intensity;
+use quadshade::point::SubpixelPoint;
+use quadshade::quadric::{Nodes, Quadric};
 use quadshade::span::run_method;
-use quadshade::{Counting, Intensity, Nodes, OpCounts, Quadric, SpanMethod, SubpixelPoint};
+use quadshade::span::SpanMethod;
 use serde::Serialize;
 
 /// The paper's counts for its formulas at `n` points: (mul, add, shift).

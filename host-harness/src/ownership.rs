@@ -9,8 +9,16 @@
 //! tests run [`check`]; the property test builds [`ArbitraryScene`]s of
 //! its own.
 
-use quadshade::parts::*;
-use quadshade::render::{ColourMap, DEPTH_CLEAR};
+use quadshade::camera::Camera;
+use quadshade::frame::{Frame, FrameStorage, VertexNode};
+use quadshade::intensity::Intensity;
+use quadshade::light::{Material, ReflectionModel};
+use quadshade::mesh::{pack_normals, pack_positions, Mesh};
+use quadshade::mode::ShadingMode;
+use quadshade::raster::Cull;
+use quadshade::render::DEPTH_CLEAR;
+use quadshade::render::{ActiveSlot, ColourMap, FrameRenderer, RenderStorage, StripBuffers, Style};
+use quadshade::span::SpanMethod;
 
 /// A [`ColourMap`] that stores the triangle that wrote each pixel.
 pub struct OwnerMap;

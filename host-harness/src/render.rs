@@ -3,8 +3,17 @@
 //! map that keeps the raw Q16.16 intensity and the triangle of each pixel.
 
 use crate::scenes::Scene;
+use quadshade::camera::Camera;
 use quadshade::error::Error;
-use quadshade::parts::*;
+use quadshade::frame::{EdgeCache, Frame, FrameStorage, VertexNode};
+use quadshade::intensity::Intensity;
+use quadshade::light::Material;
+use quadshade::mode::ShadingMode;
+use quadshade::raster::Cull;
+use quadshade::render::{
+    render_frames_onto, ActiveSlot, ColourMap, FrameRenderer, RenderStats, RenderStorage,
+    StripBuffers, Style, TwoLayers,
+};
 
 /// One probed pixel: the raw intensity and the triangle, or nothing.
 pub type Probe = Option<(Intensity, u32)>;

@@ -9,10 +9,12 @@
 //! first `n` pixels, in LSB, maximised over the surfaces.
 
 use quadshade::alu::Wrapping;
+use quadshade::intensity::Intensity;
 use quadshade::quadric::WIDE_FRAC;
+use quadshade::quadric::{Quadric, WideQuadric};
 use quadshade::span::wide::run_wide;
+use quadshade::span::SpanMethod;
 use quadshade::span::{run_method, step_cubic, step_cubic_shift, step_second, step_third};
-use quadshade::{Intensity, Quadric, SpanMethod, WideQuadric};
 use serde::Serialize;
 
 /// Longest span measured.

@@ -7,14 +7,15 @@ use crate::reference::{Model, ScreenTri};
 use crate::trifile::TriFile;
 use quadshade::adaptive::AdaptiveCounts;
 use quadshade::frame::TriangleNodes;
+use quadshade::intensity::Intensity;
 use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::mode::ShadingMode;
+use quadshade::point::SubpixelPoint;
 use quadshade::raster::Cull;
 use quadshade::render::shade_triangle;
 use quadshade::shade::ShadedTriangle;
 use quadshade::shade::Window;
 use quadshade::vector::{Vec3q, VEC_ONE};
-use quadshade::{Intensity, SubpixelPoint};
 
 /// One rendered pixel of a tri file: the raw intensity, or uncovered.
 pub type TriPixel = Option<Intensity>;

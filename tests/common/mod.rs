@@ -1,7 +1,7 @@
 //! Shared by the integration tests: the exact model the span methods are
 //! checked against.
 
-use quadshade::Quadric;
+use quadshade::quadric::Quadric;
 
 /// Formula (2) on the quantised coefficients, in `i128`: the definition
 /// of "exact" for the span methods (a test oracle computed a different way

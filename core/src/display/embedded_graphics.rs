@@ -4,7 +4,17 @@
 //!
 //! ```
 //! use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
-//! use quadshade::parts::*;
+//! use quadshade::camera::Camera;
+//! use quadshade::display::dither::DitheredRgb565;
+//! use quadshade::display::embedded_graphics::{draw_frame, draw_frame_mapped, draw_frames_onto};
+//! use quadshade::frame::{Frame, FrameStorage, VertexNode};
+//! use quadshade::intensity::Intensity;
+//! use quadshade::light::{Material, ReflectionModel};
+//! use quadshade::mesh::{Mesh, pack_normals, pack_positions};
+//! use quadshade::mode::ShadingMode;
+//! use quadshade::raster::Cull;
+//! use quadshade::render::{ActiveSlot, ColourMap, FrameRenderer, LayerColours, PhaseClock, RenderStats, RenderStorage, StripBuffers, Style, render_frames_onto};
+//! use quadshade::span::SpanMethod;
 //!
 //! // One triangle facing the camera, packed once.
 //! let (mut positions, mut normals) = ([[0i16; 3]; 3], [[0i16; 3]; 3]);

@@ -40,7 +40,8 @@ impl<C: Channels> FineTables<C> {
     /// ```
     /// use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
     /// use quadshade::display::fine::{FineDiffuse, FineHighlight, FineTables};
-    /// use quadshade::parts::{ColourMap, Intensity};
+    /// use quadshade::intensity::Intensity;
+    /// use quadshade::render::ColourMap;
     /// let tables = FineTables::new([200, 40, 20], Rgb888::BLACK);
     /// let (diffuse, white) = (FineDiffuse(&tables), FineHighlight(&tables));
     /// // D = 100.4 and S = 30.4 LSB: 200/255 * 100.4 + 30.4 = 109.1 in red,

@@ -46,7 +46,8 @@ pub struct Highlight<C> {
 /// ```
 /// use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
 /// use quadshade::display::highlight::highlight;
-/// use quadshade::parts::{ColourMap, Intensity};
+/// use quadshade::intensity::Intensity;
+/// use quadshade::render::ColourMap;
 /// let h = highlight(Rgb565::BLACK);
 /// let below = Rgb565::new(20, 10, 2);
 /// // Half white on top: 16 of 31, 32 of 63; red saturates.

@@ -234,7 +234,9 @@ impl Quadric {
     /// coefficient leaves Q16.16.
     ///
     /// ```
-    /// use quadshade::{GridTriangle, Intensity, Nodes, Quadric, SubpixelPoint};
+    /// use quadshade::intensity::Intensity;
+    /// use quadshade::point::{GridTriangle, SubpixelPoint};
+    /// use quadshade::quadric::{Nodes, Quadric};
     /// let tri = GridTriangle::new([SubpixelPoint::new(0, 0), SubpixelPoint::new(4096, 0), SubpixelPoint::new(0, 4096)]);
     /// let flat = Intensity::from_lsb(100);
     /// let q = Quadric::fit(&tri, (0, 0), &Nodes { vertex: [flat; 3], midpoint: [flat; 3] }).unwrap();

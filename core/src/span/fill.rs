@@ -49,7 +49,9 @@ pub fn run_method<A: Alu>(
 /// is outside `±COORD_LIMIT`; nothing is written then.
 ///
 /// ```
-/// use quadshade::{fill_span, Intensity, Quadric, SpanMethod, SpanPath};
+/// use quadshade::intensity::Intensity;
+/// use quadshade::quadric::Quadric;
+/// use quadshade::span::{SpanMethod, SpanPath, fill_span};
 /// // I = u^2 / 4 LSB along row 0.
 /// let q = Quadric { a: 1 << 14, ..Quadric::default() };
 /// let mut out = [Intensity::ZERO; 5];

@@ -40,7 +40,7 @@ pub enum SpanMethod {
     /// bits, segment starts stepped exactly in `i64`, the forward
     /// difference in Q16.16 inside; within 1/16 LSB of the exact surface
     /// on spans of any length. A renderer fits its surface wide; given a
-    /// Q16.16 [`Quadric`](crate::Quadric) it gives formula (2)'s bits.
+    /// Q16.16 [`Quadric`](crate::quadric::Quadric) it gives formula (2)'s bits.
     Wide,
 }
 
@@ -122,7 +122,7 @@ impl SpanMethod {
     /// Writes the name used on the command line (`segments-4` and so on).
     ///
     /// ```
-    /// use quadshade::SpanMethod;
+    /// use quadshade::span::SpanMethod;
     /// let mut name = heapless::String::<16>::new();
     /// SpanMethod::Bisection { k: 3 }.write_name(&mut name).unwrap();
     /// assert_eq!(name, "bisection-3");

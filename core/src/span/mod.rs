@@ -1,9 +1,9 @@
 //! Span filling: one scanline run of a triangle, by any method of the paper.
 //!
 //! [`fill_span`] writes `out.len()` intensities of row `v` from column `u0`
-//! (local coordinates of the [`Quadric`](crate::Quadric)) with a [`SpanMethod`]. Every
+//! (local coordinates of the [`Quadric`](crate::quadric::Quadric)) with a [`SpanMethod`]. Every
 //! method works on raw Q16.16 bits with wrapping adds and shifts through an
-//! [`Alu`](crate::Alu); the exact methods ((3), (5), (7), (8), optimised (8), forward
+//! [`Alu`](crate::alu::Alu); the exact methods ((3), (5), (7), (8), optimised (8), forward
 //! difference, bisection) give exactly the bits of formula (2) evaluated
 //! on the quantised coefficients, `Segments` differs by its linear
 //! interpolation only.

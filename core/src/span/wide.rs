@@ -5,7 +5,7 @@
 //! every Q16.16 method grows to tens of LSB at 4096 px (docs/method.md section
 //! 5; the report's "Stability"). [`SpanMethod::Wide`] keeps the surface
 //! in a [`WideQuadric`] (40 fraction bits, fitted by
-//! [`Quadric::fit_wide`](crate::Quadric::fit_wide)) and walks the
+//! [`Quadric::fit_wide`](crate::quadric::Quadric::fit_wide)) and walks the
 //! span in segments of `h = 2^k` pixels:
 //!
 //! - at the span start the value `I` and the first difference
@@ -144,7 +144,7 @@ fn in_range(q: &WideQuadric, first: i32, last: i32, v: i32) -> bool {
 /// ```
 /// use quadshade::quadric::WideQuadric;
 /// use quadshade::span::wide::fill_wide;
-/// use quadshade::Intensity;
+/// use quadshade::intensity::Intensity;
 /// // I = u^2 / 2^20 LSB: a Q16.16 coefficient would round it to 0; here it
 /// // is 16 LSB at u = 4096.
 /// let q = WideQuadric { a: 1 << 20, ..WideQuadric::default() };

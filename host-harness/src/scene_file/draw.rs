@@ -7,11 +7,16 @@ use super::{FileScene, SceneObject};
 use crate::render::{RenderBuffers, HOST_ACTIVE};
 use core::convert::Infallible;
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+use quadshade::camera::Camera;
 use quadshade::frame::{screen_lighting, ObjectView};
+use quadshade::frame::{EdgeCache, Frame, FrameStorage, VertexNode};
+use quadshade::intensity::Intensity;
 use quadshade::mode::ShadingMode;
-use quadshade::parts::*;
 use quadshade::projection::DepthRange;
-use quadshade::render::RenderStats;
+use quadshade::raster::Cull;
+use quadshade::render::{
+    render_frames_onto, ColourMap, FrameRenderer, RenderStats, StripBuffers, Style, TwoLayers,
+};
 
 /// Projects every frame of `scene` ([`frames_of`]) for `camera` with one
 /// shared depth range, sets up a frame renderer per frame in `mode` with

@@ -8,7 +8,8 @@ use super::FileScene;
 use embedded_graphics::pixelcolor::Rgb888;
 use quadshade::display::fine::{FineDiffuse, FineHighlight, FineTables};
 use quadshade::display::highlight::{Channels, LayerMap};
-use quadshade::parts::{ColourMap, Intensity};
+use quadshade::intensity::Intensity;
+use quadshade::render::ColourMap;
 
 /// One frame's map (a layer map is a table; the fine maps borrow theirs).
 #[allow(clippy::large_enum_variant)]

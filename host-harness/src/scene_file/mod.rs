@@ -17,9 +17,10 @@
 
 use crate::mesh::HostMesh;
 use crate::scenes;
+use quadshade::camera::Camera;
 use quadshade::camera::CameraBuilder;
 use quadshade::light::{Material, ReflectionModel};
-use quadshade::parts::*;
+use quadshade::mesh::Bounds;
 use quadshade::placement::Placement;
 use quadshade::projection::DepthRange;
 use serde::Deserialize;
