@@ -372,9 +372,9 @@ fn draw_whole<const L: usize>(
     (c, total): (Choice, usize),
     draw: &mut Draw<'_, L>,
 ) {
-    let shaded = ShadedTriangle::layered(nodes, layers, midpoints, c.surface(), window);
-    if let Ok(mut s) = shaded {
-        draw(&mut s, c, total);
+    // Borrowed in place: a triangle is too big to move for free.
+    if let Ok(s) = &mut ShadedTriangle::layered(nodes, layers, midpoints, c.surface(), window) {
+        draw(s, c, total);
     }
 }
 
@@ -539,7 +539,7 @@ fn emit_layers<const L: usize>(
         })
     });
     let first = lit[0].map_or(corners.vertex, |(vertex, _)| vertex);
-    let shaded = ShadedTriangle::piece_layered(
+    let shaded = &mut ShadedTriangle::piece_layered(
         (
             &Corners {
                 vertex: first,
@@ -552,7 +552,7 @@ fn emit_layers<const L: usize>(
         choice.surface(),
         cx.window,
     );
-    if let Ok(mut s) = shaded {
-        draw(&mut s, choice, total);
+    if let Ok(s) = shaded {
+        draw(s, choice, total);
     }
 }

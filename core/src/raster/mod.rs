@@ -229,13 +229,16 @@ impl Setup {
         height: u32,
         cull_mode: Cull,
     ) -> Result<Setup, Reject> {
-        Ok(Setup::of(tri, cull(tri, width, height, cull_mode)?))
+        match &cull(tri, width, height, cull_mode) {
+            Ok(bounds) => Ok(Setup::of(tri, bounds)),
+            Err(e) => Err(*e),
+        }
     }
 
     /// Sets up `tri`, already culled to `bounds`.
     #[must_use]
     #[inline]
-    pub fn of(tri: &GridTriangle, bounds: Bounds) -> Setup {
+    pub fn of(tri: &GridTriangle, bounds: &Bounds) -> Setup {
         let c = &tri.corners;
         let extent = |a: [i32; 3]| max3(a).wrapping_sub(min3(a));
         let narrow =

@@ -350,10 +350,12 @@ impl<const L: usize> ShadedTriangle<L> {
     ) -> Result<ShadedTriangle<L>, Reject> {
         let corners = Corners::of(nodes);
         let (w, h) = window.size;
-        let raster = Setup::of(
-            &corners.position,
-            cull(&corners.position, w, h, window.cull)?,
-        );
+        // A match, not `?`: the bounds are read in place, not copied
+        // through the operator's control flow (two copies on ARMv6-M).
+        let raster = match &cull(&corners.position, w, h, window.cull) {
+            Ok(bounds) => Setup::of(&corners.position, bounds),
+            Err(e) => return Err(*e),
+        };
         let origin = (raster.x_first, raster.y_first);
         // One frame, one reciprocal: the depth plane and the surfaces share it.
         let frame = FitFrame::new(&corners.position, origin);
@@ -383,10 +385,10 @@ impl<const L: usize> ShadedTriangle<L> {
         window: Window,
     ) -> Result<ShadedTriangle<L>, Reject> {
         let (w, h) = window.size;
-        let raster = Setup::of(
-            &corners.position,
-            cull(&corners.position, w, h, Cull::None)?,
-        );
+        let raster = match &cull(&corners.position, w, h, Cull::None) {
+            Ok(bounds) => Setup::of(&corners.position, bounds),
+            Err(e) => return Err(*e),
+        };
         let origin = (raster.x_first, raster.y_first);
         let frame = FitFrame::new(&corners.position, origin);
         let fills = build_fills(corners, layers, midpoints, surface, (&raster, frame));
