@@ -7,19 +7,18 @@ use embedded_graphics::mock_display::MockDisplay;
 use embedded_graphics::pixelcolor::{BinaryColor, Gray8, Rgb565, Rgb888};
 use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::Rectangle;
-use quadshade::display::embedded_graphics::draw_frame;
 use quadshade::frame::Frame;
 use quadshade::intensity::Intensity;
 use quadshade::mode::ShadingMode;
 use quadshade::point::{GridTriangle, SubpixelPoint};
 use quadshade::raster::Cull;
 use quadshade::raster::Setup;
-use quadshade::render::{RenderStats, StripBuffers};
+use quadshade::render::RenderStats;
 use quadshade::span::SpanMethod;
 use quadshade::span::MAX_K;
 use quadshade_harness::framebuffer::FrameBuffer;
 use quadshade_harness::render::{
-    prepare, render_frame, render_strips_with, HostStorage, ProbeMap, RenderBuffers, HOST_ACTIVE,
+    draw_onto, prepare, render_frame, render_strips_with, HostStorage, ProbeMap, HOST_ACTIVE,
 };
 use quadshade_harness::scenes::{built_in, Scene};
 
@@ -46,27 +45,7 @@ where
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).unwrap();
     let mut fb = FrameBuffer::new(size, size, C::default());
-    let (mut colour, mut depth) = (
-        vec![bg; (size * rows) as usize],
-        vec![0u32; (size * rows) as usize],
-    );
-    let mut row = vec![Intensity::ZERO; size as usize];
-    let buffers = StripBuffers {
-        colour: &mut colour,
-        depth: &mut depth,
-        rows: &mut row,
-    };
-    let mut render = RenderBuffers::for_frame(&frame);
-    let stats = draw_frame(
-        &mut fb,
-        &mut frame,
-        mode,
-        Cull::Back,
-        buffers,
-        render.storage(),
-        bg,
-    )
-    .unwrap();
+    let stats = draw_onto(&mut fb, &mut frame, mode, rows, bg).unwrap();
     (fb, stats)
 }
 

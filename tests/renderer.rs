@@ -7,9 +7,9 @@ use embedded_graphics::prelude::*;
 use quadshade::error::{LightError, Storage, StorageTooSmall};
 use quadshade::light::Lit;
 use quadshade::prelude::*;
-use quadshade::render::{ActiveSlot, StripBuffers};
+use quadshade::render::ActiveSlot;
 use quadshade_harness::framebuffer::FrameBuffer;
-use quadshade_harness::render::{prepare, HostStorage, RenderBuffers};
+use quadshade_harness::render::{draw_onto, prepare, HostStorage};
 use quadshade_harness::scenes::{built_in, Scene};
 
 const SIZE: u32 = 96;
@@ -19,25 +19,7 @@ fn by_parts(scene: &Scene, mode: ShadingMode) -> (FrameBuffer<Rgb565>, RenderSta
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).unwrap();
     let mut fb = FrameBuffer::new(SIZE, SIZE, Rgb565::BLACK);
-    let n = (SIZE * 16) as usize;
-    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let mut row = vec![quadshade::intensity::Intensity::ZERO; SIZE as usize];
-    let buffers = StripBuffers {
-        colour: &mut colour,
-        depth: &mut depth,
-        rows: &mut row,
-    };
-    let mut render = RenderBuffers::for_frame(&frame);
-    let stats = quadshade::display::embedded_graphics::draw_frame(
-        &mut fb,
-        &mut frame,
-        mode,
-        Cull::Back,
-        buffers,
-        render.storage(),
-        Rgb565::BLACK,
-    )
-    .unwrap();
+    let stats = draw_onto(&mut fb, &mut frame, mode, 16, Rgb565::BLACK).unwrap();
     (fb, stats)
 }
 

@@ -184,13 +184,7 @@ fn draw_stability(svg: &mut String, curves: &[Curve]) {
                     });
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .ok();
+        legend(&mut chart);
         root.present().ok();
     }
 }
@@ -316,6 +310,11 @@ fn draw_pair<'a, DB, X, Y, S>(
         s.label("bisection-k")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], PALETTE[1]));
     }
+    legend(chart);
+}
+
+/// The series' legend, upper left on a light box.
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(chart: &mut ChartContext<'a, DB, CT>) {
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperLeft)

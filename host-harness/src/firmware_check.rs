@@ -5,14 +5,10 @@
 //! the firmware's own calibration loop.
 
 use crate::modes;
-use crate::render::{prepare, HostStorage, RenderBuffers};
+use crate::render::{prepare, HostStorage};
 use crate::scenes;
 use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
-use quadshade::display::embedded_graphics::draw_frame;
 use quadshade::display::hash::HashTarget;
-use quadshade::intensity::Intensity;
-use quadshade::raster::Cull;
-use quadshade::render::StripBuffers;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
@@ -292,26 +288,9 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
     }
     let mut storage = HostStorage::for_scene(&scene);
     let mut frame = prepare(&scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
-    let n = (f.size.0 * f.rows) as usize;
-    let (mut colour, mut depth) = (vec![Rgb565::BLACK; n], vec![0u32; n]);
-    let mut row = vec![Intensity::ZERO; f.size.0 as usize];
-    let mut render = RenderBuffers::for_frame(&frame);
     let mut target = HashTarget::new(f.size.0, f.size.1);
-    let buffers = StripBuffers {
-        colour: &mut colour,
-        depth: &mut depth,
-        rows: &mut row,
-    };
-    draw_frame(
-        &mut target,
-        &mut frame,
-        mode,
-        Cull::Back,
-        buffers,
-        render.storage(),
-        Rgb565::BLACK,
-    )
-    .map_err(|e| format!("{e:?}"))?;
+    crate::render::draw_onto(&mut target, &mut frame, mode, f.rows, Rgb565::BLACK)
+        .map_err(|e| format!("{e:?}"))?;
     Ok(target.hash)
 }
 

@@ -3,8 +3,11 @@
 //! map that keeps the raw Q16.16 intensity and the triangle of each pixel.
 
 use crate::scenes::Scene;
+use embedded_graphics::pixelcolor::Rgb888;
+use embedded_graphics::prelude::DrawTarget;
 use quadshade::camera::Camera;
-use quadshade::error::Error;
+use quadshade::display::embedded_graphics::draw_frame;
+use quadshade::error::{Error, RenderError};
 use quadshade::frame::{EdgeCache, Frame, FrameStorage, VertexNode};
 use quadshade::intensity::Intensity;
 use quadshade::light::Material;
@@ -158,6 +161,46 @@ pub fn render_strips_with<M: ColourMap>(
         sink(&buf.colour[..(w * strip.rows) as usize]);
     }
     renderer.stats()
+}
+
+/// Draws a prepared frame into `target` as firmware does through
+/// embedded-graphics ([`draw_frame`]: the material's colour scaled by
+/// intensity over `background`), `strip_rows` rows a strip, with buffers
+/// sized for the frame.
+///
+/// # Errors
+/// What [`draw_frame`] returns.
+pub fn draw_onto<D>(
+    target: &mut D,
+    frame: &mut Frame<'_, '_>,
+    mode: ShadingMode,
+    strip_rows: u32,
+    background: D::Color,
+) -> Result<RenderStats, RenderError<D::Error>>
+where
+    D: DrawTarget,
+    D::Color: From<Rgb888>,
+{
+    let w = frame.width();
+    let n = (w * strip_rows) as usize;
+    let (mut colour, mut depth) = (vec![background; n], vec![0u32; n]);
+    let mut row = vec![Intensity::ZERO; w as usize];
+    let buffers = StripBuffers {
+        colour: &mut colour,
+        depth: &mut depth,
+        rows: &mut row,
+    };
+    let mut render = RenderBuffers::for_frame(frame);
+    let storage = render.storage();
+    draw_frame(
+        target,
+        frame,
+        mode,
+        Cull::Back,
+        buffers,
+        storage,
+        background,
+    )
 }
 
 /// [`render_strips_with`] with [`HOST_ACTIVE`] slots.
