@@ -202,25 +202,23 @@ fn a_light_of_zero_length_is_refused() {
     refused(&format!(r#"{{"lights": [{many}]}}"#), "lights");
 }
 
+/// Each material field given, in an object, is refused and named.
+fn material_refused(fields: &[&str], field: &str) {
+    for f in fields {
+        refused(&with_object(&format!(r#""material": {{{f}}}"#)), field);
+    }
+}
+
 #[test]
 fn colours_out_of_range_are_refused() {
-    refused(
-        &with_object(r#""material": {"colour": [1.5, 0, 0]}"#),
-        "objects[0].material.colour",
-    );
-    refused(
-        &with_object(r#""material": {"colour": [0, -0.1, 0]}"#),
-        "objects[0].material.colour",
-    );
+    let colours = [r#""colour": [1.5, 0, 0]"#, r#""colour": [0, -0.1, 0]"#];
+    material_refused(&colours, "objects[0].material.colour");
     refused(
         r#"{"lights": [{"directional": [0, 0, 1], "colour": [-1, 0, 0]}]}"#,
         "lights[0].colour",
     );
     refused(r#"{"ambient": [0, 2, 0]}"#, "ambient");
-    refused(
-        &with_object(r#""material": {"ks": 1.5}"#),
-        "objects[0].material.ks",
-    );
+    material_refused(&[r#""ks": 1.5"#], "objects[0].material.ks");
 }
 
 #[test]
@@ -232,18 +230,12 @@ fn exponents_zero_and_very_large() {
     let mut bytes = vec![9, 9];
     bytes.extend_from_slice(zero.as_bytes());
     assert_eq!(scene_bytes(&bytes), Ok(()));
-    refused(
-        &with_object(r#""material": {"shininess": 1e9}"#),
-        "objects[0].material.shininess",
-    );
-    refused(
-        &with_object(r#""material": {"shininess": -2}"#),
-        "objects[0].material.shininess",
-    );
-    refused(
-        &with_object(r#""material": {"shininess": 1e999}"#),
-        "objects[0].material.shininess",
-    );
+    let shininess = [
+        r#""shininess": 1e9"#,
+        r#""shininess": -2"#,
+        r#""shininess": 1e999"#,
+    ];
+    material_refused(&shininess, "objects[0].material.shininess");
 }
 
 #[test]

@@ -240,27 +240,14 @@ pub fn segments(title: &str, points: &[SegmentPoint]) -> String {
                 .iter()
                 .map(|p| (f64::from(p.k), err_axis(pick(p).1)))
                 .collect();
+            let (seg, bis) = (series(seg, PALETTE[0]), series(bis, PALETTE[1]));
             if log {
-                let Ok(mut chart) = cb.build_cartesian_2d(0.0..k_max, (0.01..y_max).log_scale())
-                else {
-                    continue;
-                };
-                draw_pair(
-                    &mut chart,
-                    label,
-                    series(seg, PALETTE[0]),
-                    series(bis, PALETTE[1]),
-                );
-            } else {
-                let Ok(mut chart) = cb.build_cartesian_2d(0.0..k_max, 0.0..y_max) else {
-                    continue;
-                };
-                draw_pair(
-                    &mut chart,
-                    label,
-                    series(seg, PALETTE[0]),
-                    series(bis, PALETTE[1]),
-                );
+                if let Ok(mut chart) = cb.build_cartesian_2d(0.0..k_max, (0.01..y_max).log_scale())
+                {
+                    draw_pair(&mut chart, label, seg, bis);
+                }
+            } else if let Ok(mut chart) = cb.build_cartesian_2d(0.0..k_max, 0.0..y_max) {
+                draw_pair(&mut chart, label, seg, bis);
             }
         }
     })
