@@ -40,7 +40,7 @@ pub struct FrameLine {
     pub resetups: u64,
     /// Active list slots.
     pub active: u64,
-    /// Ticks per phase, in [`Phase::ALL`] order (projection is `prepare`).
+    /// Ticks per phase, in [`quadshade::render::Phase::ALL`] order (projection is `prepare`).
     pub phases: [u64; 5],
     /// The deepest stack while the frame drew, bytes below the stack's
     /// top, when the firmware says.
