@@ -589,7 +589,7 @@ fn draw_scenes(s: &mut Storage) {
         } else {
             ReflectionModel::Phong
         };
-        let job = FrameJob {
+        let mut job = FrameJob {
             scene,
             mesh,
             camera: &camera,
@@ -611,8 +611,10 @@ fn draw_scenes(s: &mut Storage) {
                     continue;
                 }
                 repaint_stack();
-                let mut line = render(&FrameJob { mode, ..job }, s);
+                job.mode = mode;
+                let mut line = render(&job, s, Output::Hashed);
                 line.stack = repaint_stack();
+                line.null_draw = null_draw(render, &job, s);
                 print_frame(scene, mode, layers, &line);
             }
         }
@@ -660,13 +662,38 @@ struct FrameJob<'c> {
     mode: ShadingMode,
 }
 
+/// Where a frame goes: a hashing target, or a null one (the frame's cost
+/// before any display).
+#[derive(Clone, Copy)]
+enum Output {
+    Hashed,
+    Null,
+}
+
+impl Output {
+    /// The target of `w x h`.
+    fn target(self, (w, h): (u32, u32)) -> HashTarget {
+        match self {
+            Output::Hashed => HashTarget::new(w, h),
+            Output::Null => HashTarget::null(w, h),
+        }
+    }
+}
+
+/// The draw's ticks of `job` into a null target. Out of line: its frame
+/// line is not on the stack of the frames measured.
+#[inline(never)]
+fn null_draw(render: RenderFn, job: &FrameJob, s: &mut Storage) -> u64 {
+    render(job, s, Output::Null).draw
+}
+
 /// A frame's renderer: one layer or two.
-type RenderFn = fn(&FrameJob, &mut Storage) -> FrameLine;
+type RenderFn = fn(&FrameJob, &mut Storage, Output) -> FrameLine;
 
 /// Renders one frame of `scene` in `mode` into a hashing target. Out of
 /// line: only the frame's own locals are on the stack while it draws.
 #[inline(never)]
-fn render_frame(job: &FrameJob, s: &mut Storage) -> FrameLine {
+fn render_frame(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
     let (scene, mode) = (job.scene, job.mode);
     let (w, h) = (scene.width, scene.height);
     let nt = scene.triangles.len();
@@ -682,7 +709,7 @@ fn render_frame(job: &FrameJob, s: &mut Storage) -> FrameLine {
     )
     .expect("valid frame");
     let t1 = now();
-    let mut target = HashTarget::new(w, h);
+    let mut target = output.target((w, h));
     let strip = (w * scene.rows) as usize;
     let buffers = StripBuffers {
         colour: &mut s.colour[..strip],
@@ -721,7 +748,7 @@ const LAYERED_MODES: [ShadingMode; 4] = [
 /// strip by strip, into a hashing target. Out of line, as
 /// [`render_frame`].
 #[inline(never)]
-fn render_layered(job: &FrameJob, s: &mut Storage) -> FrameLine {
+fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
     let (scene, mode) = (job.scene, job.mode);
     let (w, h) = (scene.width, scene.height);
     let nt = scene.triangles.len();
@@ -776,7 +803,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage) -> FrameLine {
         .map_err(quadshade::error::RenderError::from)
         .and_then(|r| r.with_layer::<()>(&mut frame_s))
         .expect("storage fits");
-    let mut target = HashTarget::new(w, h);
+    let mut target = output.target((w, h));
     let strip = (w * scene.rows) as usize;
     let mut buffers = StripBuffers {
         colour: &mut colour[..strip],
@@ -806,6 +833,8 @@ struct FrameLine {
     draw: u64,
     stats: RenderStats,
     phases: [u64; 5],
+    /// The draw's ticks into a null target (0 until measured).
+    null_draw: u64,
 }
 
 impl FrameLine {
@@ -824,6 +853,7 @@ impl FrameLine {
             draw: t2 - t1,
             stats,
             phases: phases.ticks,
+            null_draw: 0,
         }
     }
 }
@@ -835,9 +865,9 @@ fn print_frame(scene: &SceneData, mode: ShadingMode, layers: u32, f: &FrameLine)
     // Projection: the prepare, or (the renderer of a scene) its phase.
     let p = &f.phases;
     hprintln!(
-        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={}",
+        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={} null_draw_ticks={}",
         scene.name, mode, layers, scene.width, scene.height, scene.rows, scene.active, f.hash, f.prepare, f.draw, f.stats.pixels,
-        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack
+        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack, f.null_draw
     );
 }
 
@@ -922,10 +952,19 @@ mod file_scene {
             let mut phases = clock.into_inner();
             phases.stop();
             let t2 = now();
-            let line = FrameLine {
+            let mut line = FrameLine {
                 stack: repaint_stack(),
                 ..FrameLine::new(target.hash, (t1, t1, t2), stats, &phases)
             };
+            // Again into a null target: the frame before any display.
+            let mut null = HashTarget::null(scene.width, scene.height);
+            let objects: &mut [&mut dyn SceneObject] = &mut [a, b];
+            let clock = core::cell::RefCell::new(PhaseTicks::default());
+            let t3 = now();
+            renderer
+                .draw_scene_clocked(&mut null, &camera, &light, objects, &clock)
+                .expect("the scene fits its renderer");
+            line.null_draw = now() - t3;
             let data = SceneData {
                 name: scene.name,
                 width: scene.width,

@@ -45,6 +45,9 @@ pub struct FrameLine {
     /// The deepest stack while the frame drew, bytes below the stack's
     /// top, when the firmware says.
     pub stack: Option<u64>,
+    /// Ticks of the same draw into a null target (no pixel read), when
+    /// the firmware says.
+    pub null_draw_ticks: Option<u64>,
 }
 
 impl FrameLine {
@@ -52,6 +55,12 @@ impl FrameLine {
     #[must_use]
     pub const fn frame_ticks(&self) -> u64 {
         self.prepare_ticks + self.draw_ticks
+    }
+
+    /// The whole frame's ticks with its output into a null target.
+    #[must_use]
+    pub fn null_frame_ticks(&self) -> Option<u64> {
+        self.null_draw_ticks.map(|d| self.prepare_ticks + d)
     }
 
     /// The mode as the tables name it: `+white` for white highlights.
@@ -168,6 +177,10 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                 stack: f
                     .get("stack")
                     .map(|v| v.parse().map_err(|_| at("bad stack")))
+                    .transpose()?,
+                null_draw_ticks: f
+                    .get("null_draw_ticks")
+                    .map(|v| v.parse().map_err(|_| at("bad null_draw_ticks")))
                     .transpose()?,
             });
         } else if line.starts_with("part ") {
@@ -302,14 +315,15 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     let insns = |t: u64| t as f64 * log.instructions_per_tick;
     let mut out = format!(
         "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
-         whole frames (prepare + draw), instructions per shaded pixel, and per phase\n\
-         {:<12} {:<18} {:>8} {:>7} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
+         whole frames (prepare + draw; null: the output into a null target), instructions per shaded pixel, and per phase\n\
+         {:<12} {:<18} {:>8} {:>7} {:>9} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
         log.instructions_per_tick,
         "scene",
         "mode",
         "size",
         "rows",
         "frame",
+        "null",
         "per px",
         "/gour.",
         "project",
@@ -338,12 +352,14 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         let per = |t: u64| format!("{:.1}", insns(t) / px);
         let _ = writeln!(
             out,
-            "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
+            "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>9} {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
             f.scene,
             f.label(),
             format!("{}x{}", f.size.0, f.size.1),
             f.rows,
             frame / 1e6,
+            f.null_frame_ticks()
+                .map_or("-".to_string(), |t| format!("{:.2}M", insns(t) / 1e6)),
             frame / px,
             ratio("gouraud"),
             per(f.phases[0]),

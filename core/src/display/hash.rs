@@ -1,7 +1,9 @@
 //! A `DrawTarget` that hashes what it is given (FNV-1a, 32 bit, taking each
 //! pixel's 16-bit raw storage as one unit, in drawing order), so a render
 //! on an MCU and on the host can be compared bit for bit without a frame
-//! buffer, at an exclusive-or and a multiply per pixel.
+//! buffer, at an exclusive-or and a multiply per pixel. A null target of
+//! the same type ([`HashTarget::null`]) takes the strips and reads none
+//! of their pixels: what a frame costs before any display.
 
 use embedded_graphics::pixelcolor::{IntoStorage, Rgb565};
 use embedded_graphics::prelude::*;
@@ -23,6 +25,8 @@ pub struct HashTarget {
     pub pixels: u32,
     /// `fill_contiguous` calls received.
     pub fills: u32,
+    /// Whether the pixels are read and hashed (not for a null target).
+    hashing: bool,
 }
 
 impl HashTarget {
@@ -34,6 +38,17 @@ impl HashTarget {
             hash: FNV_OFFSET,
             pixels: 0,
             fills: 0,
+            hashing: true,
+        }
+    }
+
+    /// A null target of `width x height`: it counts the strips and their
+    /// pixels and reads none of them; its hash stays the offset basis.
+    #[must_use]
+    pub const fn null(width: u32, height: u32) -> Self {
+        HashTarget {
+            hashing: false,
+            ..HashTarget::new(width, height)
         }
     }
 
@@ -59,17 +74,25 @@ impl DrawTarget for HashTarget {
         pixels: I,
     ) -> Result<(), Self::Error> {
         for Pixel(_, c) in pixels {
-            self.add(c);
+            if self.hashing {
+                self.add(c);
+            } else {
+                self.pixels += 1;
+            }
         }
         Ok(())
     }
 
     fn fill_contiguous<I: IntoIterator<Item = Self::Color>>(
         &mut self,
-        _area: &Rectangle,
+        area: &Rectangle,
         colors: I,
     ) -> Result<(), Self::Error> {
         self.fills += 1;
+        if !self.hashing {
+            self.pixels += area.size.width * area.size.height;
+            return Ok(());
+        }
         for c in colors {
             self.add(c);
         }
@@ -95,5 +118,15 @@ mod tests {
         assert_eq!(t.hash, h);
         assert_eq!(h, 0x04b4_351f);
         assert_eq!((t.pixels, t.fills), (1, 1));
+    }
+
+    #[test]
+    fn a_null_target_counts_and_reads_nothing() {
+        let mut t = HashTarget::null(4, 2);
+        let area = Rectangle::new(Point::zero(), Size::new(4, 2));
+        // An iterator that would panic if a pixel were read.
+        let colours = (0..8).map(|_| -> Rgb565 { unreachable!("a pixel was read") });
+        t.fill_contiguous(&area, colours).unwrap();
+        assert_eq!((t.hash, t.pixels, t.fills), (FNV_OFFSET, 8, 1));
     }
 }
