@@ -236,7 +236,7 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
 }
 
 /// Bytes of stack a board must have left under every frame.
-pub const STACK_MARGIN: u64 = 512;
+pub const STACK_MARGIN: u64 = 1024;
 
 /// What every frame of `log` would leave of a board with `ram` bytes of
 /// RAM: `ram - statics - deepest stack`, the frames' table, and the frames
@@ -527,13 +527,13 @@ mod tests {
     fn a_frame_that_leaves_less_than_the_margin_is_counted() {
         let ok = parse(&log([3000, 4000], 10_000), "ok").unwrap();
         assert_eq!(stack_room(&ok, 16_384, "m").unwrap().1, 0);
-        // 16384 - 10000 - 5900 = 484: under 512.
-        let short = parse(&log([3000, 5900], 10_000), "short").unwrap();
+        // 16384 - 10000 - 5400 = 984: under 1024.
+        let short = parse(&log([3000, 5400], 10_000), "short").unwrap();
         let (table, n) = stack_room(&short, 16_384, "m").unwrap();
         assert_eq!(n, 1);
-        assert!(table.contains("484  too little"), "{table}");
+        assert!(table.contains("984  too little"), "{table}");
         // Exactly the margin is enough.
-        let edge = parse(&log([3000, 16_384 - 10_000 - 512], 10_000), "edge").unwrap();
+        let edge = parse(&log([3000, 16_384 - 10_000 - 1024], 10_000), "edge").unwrap();
         assert_eq!(stack_room(&edge, 16_384, "m").unwrap().1, 0);
     }
 

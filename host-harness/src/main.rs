@@ -78,7 +78,7 @@ enum Command {
         #[arg(long)]
         same_as: Option<String>,
         /// The RAM, bytes, of the board the frames are for: each frame's
-        /// stack must leave at least 512 bytes of it beside the statics
+        /// stack must leave at least 1024 bytes of it beside the statics
         /// (the micro:bit's 16384, checked on a log of its code measured
         /// with more RAM).
         #[arg(long)]
