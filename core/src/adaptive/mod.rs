@@ -138,6 +138,24 @@ pub struct TriangleLayers<'a, const L: usize> {
     pub whole: &'a Lighting,
 }
 
+impl<'a, const L: usize> TriangleLayers<'a, L> {
+    /// Whether layer `k` gets surfaces: the first always, a later one
+    /// below `count` when its bit in `drawn` is set.
+    #[inline]
+    #[must_use]
+    pub fn is_drawn(&self, k: usize) -> bool {
+        k < self.count.clamp(1, L) && (k == 0 || self.drawn & (1 << k) != 0)
+    }
+
+    /// Each layer's light where it gets surfaces, `None` where not: what
+    /// a setup of the whole triangle takes.
+    #[inline]
+    #[must_use]
+    pub fn drawn_lights(&self) -> [Option<LayerLight<'a>>; L] {
+        core::array::from_fn(|k| self.is_drawn(k).then_some(self.light[k]))
+    }
+}
+
 /// Where a piece's corners lie, for lighting them in each layer: a
 /// corner on a vertex or an edge midpoint of the whole triangle takes
 /// that node's intensity (as the decisions did); any other the layer's
@@ -279,10 +297,7 @@ pub fn shade_triangle<const L: usize>(
         Plan::Whole(c) => {
             // The whole triangle as the fixed modes set it up: the same
             // bits as a root piece, one setup instead of two.
-            let drawn = core::array::from_fn(|k| {
-                let drawn = k == 0 || layers.drawn & (1 << k) != 0;
-                (k < count && drawn).then_some(layers.light[k])
-            });
+            let drawn = layers.drawn_lights();
             draw_whole((nodes, &drawn, window), |k| mids.get(k), (c, total), draw);
         }
         Plan::Split(children) => {
@@ -525,10 +540,11 @@ fn emit_layers<const L: usize>(
 ) {
     let corners = piece.corners(cx.normal);
     let quadric = choice == Choice::Quadric;
-    let (count, drawn) = (layers.of.count.clamp(1, L), layers.of.drawn);
     // The first layer is always relit: it is the corners' intensities.
     let lit: [Option<([Intensity; 3], [Intensity; 3])>; L] = core::array::from_fn(|k| {
-        (k < count && (k == 0 || drawn & (1 << k) != 0))
+        layers
+            .of
+            .is_drawn(k)
             .then(|| layers.relit(piece, cx.normal, k, quadric))
     });
     let light = core::array::from_fn(|k| {

@@ -210,10 +210,7 @@ fn shade_fixed<const L: usize>(
     (surface, window): (Surface, Window),
     place: &mut Place<'_, L>,
 ) -> Result<(), Reject> {
-    let drawn = core::array::from_fn(|k| {
-        let drawn = k == 0 || layers.drawn & (1 << k) != 0;
-        (k < layers.count && drawn).then_some(layers.light[k])
-    });
+    let drawn = layers.drawn_lights();
     // Borrowed in place: a triangle is too big to move for free.
     match &mut ShadedTriangle::layered(nodes, &drawn, midpoints, surface, window) {
         Ok(shaded) => place(shaded, None, 1),
