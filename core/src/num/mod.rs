@@ -15,6 +15,6 @@ mod scaled;
 pub(crate) mod xorshift;
 
 pub use clz::{leading_zeros, leading_zeros_u64};
-pub use product::{mul_32x16, mul_full, mul_full_u};
+pub use product::{cross, mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;

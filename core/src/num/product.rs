@@ -67,6 +67,37 @@ pub fn mul_32x16(a: i32, b: i16) -> i64 {
     }
 }
 
+/// `a b - c d`, exact: a 2D cross product (twice a triangle's signed
+/// area). On ARMv6-M, factors that all fit `i16` take two 32-bit
+/// multiplies (each product under 2^30, their difference under 2^31);
+/// elsewhere, or for larger factors, two full products.
+///
+/// ```
+/// use quadshade::num::cross;
+/// assert_eq!(cross(3, 4, 2, 5), 2);
+/// assert_eq!(cross(1 << 27, 1 << 27, -(1 << 27), 1 << 27), 1 << 55);
+/// ```
+#[must_use]
+#[inline(always)]
+pub fn cross(a: i32, b: i32, c: i32, d: i32) -> i64 {
+    #[cfg(thumb_v6m)]
+    {
+        cross_of_shorts(a, b, c, d).unwrap_or_else(|| mul_full(a, b) - mul_full(c, d))
+    }
+    #[cfg(not(thumb_v6m))]
+    {
+        mul_full(a, b) - mul_full(c, d)
+    }
+}
+
+/// `a b - c d` in `i32` when every factor fits `i16`.
+#[inline(always)]
+#[cfg(any(thumb_v6m, test))]
+fn cross_of_shorts(a: i32, b: i32, c: i32, d: i32) -> Option<i64> {
+    let short = |x: i32| x.wrapping_add(1 << 15) as u32 >> 16 == 0;
+    (short(a) && short(b) && short(c) && short(d)).then(|| i64::from(a * b - c * d))
+}
+
 /// The product from four 16 x 16 -> 32-bit multiplies (single `muls` each
 /// on ARMv6-M) and 64-bit adds.
 #[inline(always)]
@@ -84,6 +115,34 @@ fn halves_u(a: u32, b: u32) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cross_product_is_exact_for_short_and_long_factors() {
+        let edges = [
+            0,
+            1,
+            -1,
+            0x7fff,
+            -0x8000,
+            0x8000,
+            -0x8001,
+            1 << 27,
+            -(1 << 27),
+        ];
+        for &a in &edges {
+            for &b in &edges {
+                for &c in &edges {
+                    for &d in &edges {
+                        let exact = i64::from(a) * i64::from(b) - i64::from(c) * i64::from(d);
+                        assert_eq!(cross(a, b, c, d), exact, "{a} {b} {c} {d}");
+                        let shorts = [a, b, c, d].iter().all(|x| i16::try_from(*x).is_ok());
+                        let by_shorts = cross_of_shorts(a, b, c, d);
+                        assert_eq!(by_shorts, shorts.then_some(exact), "{a} {b} {c} {d}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn the_halves_give_the_full_product() {

@@ -20,7 +20,7 @@
 //! local origin pixel is done in [`super::fit`] and [`super::plane`].
 
 use super::surface::FitError;
-use crate::num::{leading_zeros_u64, mul_full, mul_full_u, reciprocal, Scaled};
+use crate::num::{cross, leading_zeros_u64, mul_full_u, reciprocal, Scaled};
 use crate::point::GridTriangle;
 
 /// Largest edge or corner offset, in grid units, for which every fit
@@ -75,7 +75,7 @@ impl FitFrame {
             edge(centre(origin.0)?, c[0].x)?,
             edge(centre(origin.1)?, c[0].y)?,
         ];
-        let det = mul_full(e1[0], e2[1]) - mul_full(e1[1], e2[0]);
+        let det = cross(e1[0], e2[1], e1[1], e2[0]);
         if det == 0 {
             return Err(FitError::ZeroArea);
         }

@@ -35,7 +35,7 @@ mod walker;
 
 pub use walker::Walker;
 
-use crate::num::mul_full;
+use crate::num::cross;
 use crate::point::{Grid, GridTriangle, GUARD_BAND_PX};
 use walker::{Lane, Lanes};
 
@@ -108,16 +108,21 @@ pub struct Bounds {
 /// [`Reject`] says why the triangle has no pixels.
 pub fn cull(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<Bounds, Reject> {
     let (v, grid) = (&tri.corners, tri.grid);
+    // |x| > band as an add and an unsigned compare: x + band leaves
+    // [0, 2 band] (band < 2^27, so nothing wraps into it).
     let band = GUARD_BAND_PX << grid.bits();
-    if v.iter()
-        .any(|p| p.x.unsigned_abs() > band as u32 || p.y.unsigned_abs() > band as u32)
-    {
+    let beyond = |x: i32| x.wrapping_add(band) as u32 > 2 * band as u32;
+    if v.iter().any(|p| beyond(p.x) || beyond(p.y)) {
         return Err(Reject::BeyondGuardBand);
     }
     // Within the band differences are under 2^27: exact in i32.
     let d = |a: i32, b: i32| b - a;
-    let area2 = mul_full(d(v[0].x, v[1].x), d(v[0].y, v[2].y))
-        - mul_full(d(v[0].y, v[1].y), d(v[0].x, v[2].x));
+    let area2 = cross(
+        d(v[0].x, v[1].x),
+        d(v[0].y, v[2].y),
+        d(v[0].y, v[1].y),
+        d(v[0].x, v[2].x),
+    );
     if area2 == 0 {
         return Err(Reject::ZeroArea);
     }
