@@ -31,7 +31,7 @@
 
 use crate::camera::Camera;
 use crate::mesh::{Bounds, INVALID_POSITION, PACKED_ONE};
-use crate::num::{leading_zeros_u64, mul_32x16, mul_full_u, reciprocal, Scaled};
+use crate::num::{mul_32x16, mul_full_u, reciprocal, top32, Scaled};
 use crate::placement::Placement;
 use crate::point::{SubpixelPoint, GUARD_BAND_PX, SUBPIXEL_BITS};
 use crate::vector::Vec3q;
@@ -94,18 +94,6 @@ impl Row {
     fn at(&self, q: [i16; 3]) -> i64 {
         let c = &self.coefficient;
         mul_32x16(c[0], q[0]) + mul_32x16(c[1], q[1]) + mul_32x16(c[2], q[2]) + self.constant
-    }
-}
-
-/// `|x|` as a 32-bit mantissa and its power of two: `|x| ~ m 2^e`,
-/// truncated (relative error under 2^-31).
-fn top32(x: i64) -> (u32, i32) {
-    let mag = x.unsigned_abs();
-    let lz = leading_zeros_u64(mag) as i32;
-    if lz >= 32 {
-        (mag as u32, 0)
-    } else {
-        ((mag >> (32 - lz)) as u32, 32 - lz)
     }
 }
 

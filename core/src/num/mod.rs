@@ -11,6 +11,7 @@ mod clz;
 mod product;
 mod reciprocal;
 mod scaled;
+mod top;
 #[cfg(test)]
 pub(crate) mod xorshift;
 
@@ -18,3 +19,4 @@ pub use clz::{leading_zeros, leading_zeros_u64};
 pub use product::{cross, mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;
+pub use top::{top32, top32_u};

@@ -20,7 +20,7 @@
 //! local origin pixel is done in [`super::fit`] and [`super::plane`].
 
 use super::surface::FitError;
-use crate::num::{cross, leading_zeros_u64, mul_full_u, reciprocal, Scaled};
+use crate::num::{cross, leading_zeros_u64, mul_full_u, reciprocal, top32, top32_u, Scaled};
 use crate::point::GridTriangle;
 
 /// Largest edge or corner offset, in grid units, for which every fit
@@ -139,22 +139,6 @@ impl FitFrame {
         } else {
             once
         }
-    }
-}
-
-/// `|x|` as a 32-bit mantissa and its power of two, truncated.
-fn top32(x: i64) -> (u32, i32) {
-    top32_u(x.unsigned_abs())
-}
-
-/// `x` as a 32-bit mantissa and its power of two, truncated (relative
-/// error under 2^-31).
-fn top32_u(x: u64) -> (u32, i32) {
-    let lz = leading_zeros_u64(x) as i32;
-    if lz >= 32 {
-        (x as u32, 0)
-    } else {
-        ((x >> (32 - lz)) as u32, 32 - lz)
     }
 }
 
