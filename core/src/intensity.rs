@@ -84,13 +84,16 @@ impl Intensity {
     #[inline(always)]
     pub const fn to_u8(self) -> u8 {
         let rounded = (self.to_bits() >> 15).saturating_add(1) >> 1;
-        if rounded < 0 {
+        // Clamped as an `i32`, then cut once: one saturating instruction
+        // where the core has one (`usat` on ARMv7-M), wherever it is inlined.
+        let clamped = if rounded < 0 {
             0
         } else if rounded > 255 {
             255
         } else {
-            rounded as u8
-        }
+            rounded
+        };
+        clamped as u8
     }
 
     /// Saturating conversion from a wider raw value with 16 fraction bits.

@@ -46,6 +46,39 @@ pub(super) fn write_span<M: LayerColours<L>, const L: usize>(
     }
 }
 
+/// [`write_span`] of one layer's span whose intensities are a line:
+/// `first` at column `x0`, `step` more per column (wrapping), the same
+/// colours and keys with no row of intensities in between.
+#[inline]
+pub(super) fn write_line<M: LayerColours<L>, const L: usize>(
+    (triangle, x0, y): (u16, u32, u32),
+    (first, step): (Intensity, i32),
+    (depth0, depth_step): (i32, i32),
+    palette: &M,
+    colour: &mut [M::Colour],
+    depth: &mut [u32],
+) {
+    let id = u32::from(triangle);
+    let n = colour.len().min(depth.len());
+    let (colour, depth) = (&mut colour[..n], &mut depth[..n]);
+    let (mut z, mut i) = (depth0, first.to_bits());
+    let mut j = 0;
+    while j < n {
+        let key = key(z, id);
+        if key < depth[j] {
+            depth[j] = key;
+            let layers = core::array::from_fn(|k| match k {
+                0 => Intensity::from_bits(i),
+                _ => Intensity::ZERO,
+            });
+            colour[j] = palette.pixel(&layers, 1, id, x0.wrapping_add(j as u32), y);
+        }
+        z = z.wrapping_add(depth_step);
+        i = i.wrapping_add(step);
+        j += 1;
+    }
+}
+
 /// [`write_span`] of the first layer alone (`FIRST`, a constant the loop
 /// folds), or of the layers in `layers.drawn`, any set.
 #[inline(never)]

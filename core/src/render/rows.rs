@@ -5,7 +5,7 @@ use super::depth::{self, SpanLayers};
 use super::storage::StripBuffers;
 use super::{LayerColours, RenderStats};
 use crate::light::Lighting;
-use crate::shade::{LayerRows, ShadedTriangle};
+use crate::shade::{LayerRows, RowLine, ShadedTriangle};
 use crate::span::SpanPath;
 
 /// The rows of a strip a triangle is drawn in: the first and the last,
@@ -28,6 +28,9 @@ pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
     buf: &mut StripBuffers<'_, M::Colour>,
     stats: &mut RenderStats,
 ) -> bool {
+    if L == 1 && shaded.is_line() && !palette.is_overlay() {
+        return draw_line_rows((shaded, triangle), lightings[0], palette, strip, buf, stats);
+    }
     let StripRows { top, bottom, width } = strip;
     let last = shaded.last_row().min(bottom);
     let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
@@ -77,6 +80,63 @@ pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
             let colour = &mut colour[base..base + row.len];
             let depth = &mut depth[base..base + row.len];
             depth::write_span(key, &span, depths, palette, colour, depth);
+        }
+        shaded.advance();
+    }
+    stats.spans += spans;
+    stats.pixels += u64::from(pixels);
+    stats.guarded_spans += guarded;
+    shaded.is_done()
+}
+
+/// [`draw_rows`] of a triangle of one layer whose rows are lines
+/// ([`ShadedTriangle::is_line`]): each pixel's intensity by an add as its
+/// colour is written, no row of intensities in between. A row the line
+/// does not cover (beyond the surface's checked rectangle) is shaded.
+fn draw_line_rows<M: LayerColours<L>, const L: usize>(
+    (shaded, triangle): (&mut ShadedTriangle<L>, u16),
+    lighting: &Lighting,
+    palette: &M,
+    strip: StripRows,
+    buf: &mut StripBuffers<'_, M::Colour>,
+    stats: &mut RenderStats,
+) -> bool {
+    let StripRows { top, bottom, width } = strip;
+    let last = shaded.last_row().min(bottom);
+    let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
+    while shaded.row() <= last {
+        let py = shaded.row();
+        let (row, line) = match shaded.line_row() {
+            RowLine::Line(row, first, step) => (row, Some((first, step))),
+            RowLine::Shaded => match shaded.shade_row(lighting, buf.rows) {
+                Some(row) => (row, None),
+                None => {
+                    shaded.advance();
+                    continue;
+                }
+            },
+            RowLine::Empty => {
+                shaded.advance();
+                continue;
+            }
+        };
+        spans += 1;
+        pixels += row.len as u32;
+        guarded += u32::from(row.path == SpanPath::Guarded);
+        let base = (py - top) as usize * width + row.x as usize;
+        let key = (triangle, row.x as u32, py as u32);
+        let depths = (row.depth, row.depth_step);
+        let colour = &mut buf.colour[base..base + row.len];
+        let depth = &mut buf.depth[base..base + row.len];
+        match line {
+            Some(line) => depth::write_line(key, line, depths, palette, colour, depth),
+            None => {
+                let span = SpanLayers {
+                    rows: [&buf.rows[..row.len]; L],
+                    drawn: 1,
+                };
+                depth::write_span(key, &span, depths, palette, colour, depth);
+            }
         }
         shaded.advance();
     }

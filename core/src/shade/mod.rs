@@ -133,6 +133,19 @@ pub struct Row {
     pub path: SpanPath,
 }
 
+/// The current row of a triangle whose first layer's surface is a line
+/// along each row ([`ShadedTriangle::line_row`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum RowLine {
+    /// No covered pixel.
+    Empty,
+    /// The row, its first pixel's intensity and the step per pixel
+    /// (wrapping adds): the values [`ShadedTriangle::shade_row`] writes.
+    Line(Row, Intensity, i32),
+    /// A span the unguarded line does not cover: shade it.
+    Shaded,
+}
+
 /// What a surface is built from: three corners on a sub-pixel grid, their
 /// normals and intensities (a whole triangle, or a piece of one).
 #[derive(Clone, Copy, Debug)]
@@ -448,6 +461,36 @@ impl<const L: usize> ShadedTriangle<L> {
         // Local coordinates stay within the target, so the domain holds.
         let path = self.fill_row(&self.fill[0], lighting, (x0, py), out).ok()?;
         Some(self.row_at(x0, len, path))
+    }
+
+    /// Whether the first layer's surface is a line along each row (flat,
+    /// or Gouraud), so that [`ShadedTriangle::line_row`] gives its rows.
+    #[must_use]
+    pub(crate) const fn is_line(&self) -> bool {
+        matches!(self.fill[0], Fill::Flat(_) | Fill::Gouraud(_))
+    }
+
+    /// The current row of the first layer as a line of intensities, its
+    /// values not written anywhere: the bits
+    /// [`ShadedTriangle::shade_row`] writes for a surface that
+    /// [`ShadedTriangle::is_line`].
+    #[inline]
+    pub(crate) fn line_row(&self) -> RowLine {
+        let Some((x0, x1)) = self.walker.span() else {
+            return RowLine::Empty;
+        };
+        let py = self.walker.row();
+        let len = (x1 - x0 + 1) as usize;
+        let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
+        let line = match &self.fill[0] {
+            Fill::Flat(i) => Some((*i, 0)),
+            Fill::Gouraud(q) => q.linear_span(u0, v, len),
+            _ => None,
+        };
+        match line {
+            Some((first, step)) => RowLine::Line(self.row_at(x0, len, SpanPath::Fast), first, step),
+            None => RowLine::Shaded,
+        }
     }
 
     /// Shades the current row of every layer that has a surface, layer

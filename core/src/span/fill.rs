@@ -164,6 +164,18 @@ impl CheckedQuadric {
         }
     }
 
+    /// A linear surface's span of `n` pixels from `(u0, v)` as a line: the
+    /// bits [`CheckedQuadric::fill_linear`] writes, without writing them,
+    /// as the first pixel's value and the step per pixel (wrapping adds).
+    /// `None` for a surface that is not linear or a span that leaves the
+    /// checked rectangle (the guarded fill decides those).
+    #[must_use]
+    #[inline]
+    pub fn linear_span(&self, u0: i32, v: i32, n: usize) -> Option<(Intensity, i32)> {
+        let linear = self.contains(SpanMethod::Direct, u0, v, n) && self.quadric.is_linear();
+        linear.then(|| recurrence::linear_start(&mut Wrapping, &self.quadric, u0, v))
+    }
+
     fn contains(&self, method: SpanMethod, u0: i32, v: i32, n: usize) -> bool {
         let reach = n + method.overhang(n);
         u0 >= 0

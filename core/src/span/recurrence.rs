@@ -288,13 +288,20 @@ pub fn forward_difference_pixels<A: Alu>(
 /// Linear interpolation (Gouraud): `I += D`, 1 add per pixel; `q` must be
 /// linear (`a = b = c = 0`).
 pub fn fill_linear<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32, out: &mut [Intensity]) {
+    let (first_value, step) = linear_start(alu, q, u0, v);
+    if let Some((first, rest)) = out.split_first_mut() {
+        *first = first_value;
+        linear_pixels(alu, first_value.to_bits(), step, rest);
+    }
+}
+
+/// A linear surface's value at `(u0, v)` by formula (9), and its step per
+/// pixel: where [`fill_linear`]'s recurrence starts.
+#[inline(always)]
+pub fn linear_start<A: Alu>(alu: &mut A, q: &Quadric, u0: i32, v: i32) -> (Intensity, i32) {
     debug_assert!(q.is_linear());
     let cv = alu.mul(q.c, v);
-    let i = horner(alu, q, u0, v, cv);
-    if let Some((first, rest)) = out.split_first_mut() {
-        *first = Intensity::from_bits(i);
-        linear_pixels(alu, i, q.d, rest);
-    }
+    (Intensity::from_bits(horner(alu, q, u0, v, cv)), q.d)
 }
 
 /// The per-pixel loop of linear interpolation. Not inlined (see the
