@@ -178,8 +178,9 @@ impl Walker {
     }
 
     /// The covered columns `first..=last` of the current row, or `None`.
+    /// Always inline: a call would cost a row as much as its edges do.
     #[must_use]
-    #[inline]
+    #[inline(always)]
     pub fn span(&self) -> Option<(i32, i32)> {
         if self.is_done() {
             return None;
