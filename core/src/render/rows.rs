@@ -20,7 +20,28 @@ pub(super) struct StripRows {
 /// Shades the rows of `shaded`, each layer `k` lit by `lightings[k]`, from
 /// its current one to the strip's last, depth-tested into the strip; true
 /// when the triangle is finished.
+#[inline]
 pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
+    shaded: (&mut ShadedTriangle<L>, u16),
+    lightings: &[&Lighting; L],
+    palette: &M,
+    strip: StripRows,
+    buf: &mut StripBuffers<'_, M::Colour>,
+    stats: &mut RenderStats,
+) -> bool {
+    if L == 1 && shaded.0.is_line() && !palette.is_overlay() {
+        draw_line_rows(shaded, lightings[0], palette, strip, buf, stats)
+    } else {
+        draw_layer_rows(shaded, lightings, palette, strip, buf, stats)
+    }
+}
+
+/// [`draw_rows`] of any triangle: each layer's row shaded into the strip's
+/// rows of intensities, then depth-tested. Out of line on ARMv6-M, as is
+/// [`draw_line_rows`], so that the stack holds the frame of one of them
+/// (the micro:bit's stack budget, `docs/design.md`).
+#[cfg_attr(thumb_v6m, inline(never))]
+fn draw_layer_rows<M: LayerColours<L>, const L: usize>(
     (shaded, triangle): (&mut ShadedTriangle<L>, u16),
     lightings: &[&Lighting; L],
     palette: &M,
@@ -28,9 +49,6 @@ pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
     buf: &mut StripBuffers<'_, M::Colour>,
     stats: &mut RenderStats,
 ) -> bool {
-    if L == 1 && shaded.is_line() && !palette.is_overlay() {
-        return draw_line_rows((shaded, triangle), lightings[0], palette, strip, buf, stats);
-    }
     let StripRows { top, bottom, width } = strip;
     let last = shaded.last_row().min(bottom);
     let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
@@ -93,6 +111,7 @@ pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
 /// ([`ShadedTriangle::is_line`]): each pixel's intensity by an add as its
 /// colour is written, no row of intensities in between. A row the line
 /// does not cover (beyond the surface's checked rectangle) is shaded.
+#[cfg_attr(thumb_v6m, inline(never))]
 fn draw_line_rows<M: LayerColours<L>, const L: usize>(
     (shaded, triangle): (&mut ShadedTriangle<L>, u16),
     lighting: &Lighting,
