@@ -63,17 +63,28 @@ pub struct SceneData {
 }
 
 impl SceneData {
-    /// The scene's nodes in `vertices` and `midpoints`, as many as it has.
+    /// The active slots of a frame of this scene whose mode needs no
+    /// midpoints or plans: its active list, and the slots that the bytes
+    /// of its midpoints and plans hold. The frame takes the RAM of one of
+    /// a six-node mode, on every board.
+    fn lean_slots(&self) -> usize {
+        let six_node_bytes = self.edges * core::mem::size_of::<Intensity>()
+            + self.triangles.len() * core::mem::size_of::<u16>();
+        self.active + six_node_bytes / core::mem::size_of::<ActiveSlot>()
+    }
+
+    /// The scene's nodes in `vertices` and, for a mode that lights
+    /// midpoints, `midpoints`, as many as it has.
     fn frame_storage<'s>(
         &self,
         vertices: &'s mut [VertexNode],
-        midpoints: &'s mut [Intensity],
+        midpoints: Option<&'s mut [Intensity]>,
     ) -> FrameStorage<'static, 's> {
         FrameStorage {
             vertices: &mut vertices[..self.positions.len()],
-            edges: Some(EdgeCache {
+            edges: midpoints.map(|m| EdgeCache {
                 map: self.edge_map,
-                midpoints: &mut midpoints[..self.edges],
+                midpoints: &mut m[..self.edges],
             }),
         }
     }
@@ -468,17 +479,116 @@ fn run_deepest() -> usize {
 /// Every buffer of the largest frame, caller storage as a firmware has it.
 struct Storage {
     vertices: [VertexNode; MAX_VERTICES],
-    midpoints: [Intensity; MAX_EDGES],
-    plans: [u16; MAX_TRIANGLES],
     bins: [u16; MAX_TRIANGLES],
     heads: [u16; MAX_HEIGHT as usize],
-    active: [ActiveSlot; ACTIVE],
+    /// The active list, and what only six-node modes use.
+    modes: ModeStorage,
     colour: [Rgb565; (MAX_WIDTH * STRIP_ROWS) as usize],
     depth: [u32; (MAX_WIDTH * STRIP_ROWS) as usize],
     row: [Intensity; MAX_WIDTH as usize],
     /// The specular layer of white highlights (empty on boards that do
     /// not draw them).
     layer: LayerStorage,
+}
+
+/// The storage of the modes that fit six nodes (the quadrics and adaptive
+/// shading): the active list, the edge midpoints and the plans; in every
+/// other frame (flat, Gouraud, Phong) the same bytes are one longer
+/// active list, so that fewer triangles are set up again. A frame uses
+/// what its mode needs.
+union ModeStorage {
+    six: SixNodeStorage,
+    slots: [ActiveSlot; ALL_SLOTS],
+}
+
+/// The six-node modes' view of [`ModeStorage`].
+#[derive(Clone, Copy)]
+#[repr(C)]
+struct SixNodeStorage {
+    active: [ActiveSlot; ACTIVE],
+    midpoints: [Intensity; MAX_EDGES],
+    plans: [u16; MAX_TRIANGLES],
+}
+
+/// The active slots of a frame whose mode needs no midpoints or plans.
+const ALL_SLOTS: usize =
+    core::mem::size_of::<SixNodeStorage>() / core::mem::size_of::<ActiveSlot>();
+
+/// What a frame gets of [`ModeStorage`]: the active list, and the edge
+/// midpoints and plans of a six-node mode.
+struct ModeParts<'m> {
+    active: &'m mut [ActiveSlot],
+    six: Option<(&'m mut [Intensity], &'m mut [u16])>,
+}
+
+/// `n` copies of `v` from `p` on, written in place (a whole array as a
+/// value could pass through the stack).
+///
+/// # Safety
+/// `p..p + n` is writable memory of `T`s.
+unsafe fn fill_in_place<T: Copy>(p: *mut T, n: usize, v: T) {
+    for k in 0..n {
+        // SAFETY: within the `n` writable `T`s the caller gives.
+        unsafe { p.add(k).write(v) };
+    }
+}
+
+impl ModeStorage {
+    /// The storage in its six-node view, every value cleared.
+    const EMPTY: ModeStorage = ModeStorage {
+        six: SixNodeStorage {
+            active: [ActiveSlot::EMPTY; ACTIVE],
+            midpoints: [Intensity::ZERO; MAX_EDGES],
+            plans: [0; MAX_TRIANGLES],
+        },
+    };
+
+    /// The storage as a frame of `mode` uses it, every value written
+    /// first: the other view may have left any bytes.
+    fn for_mode(&mut self, mode: ShadingMode) -> ModeParts<'_> {
+        let six_nodes = !matches!(
+            mode,
+            ShadingMode::Flat | ShadingMode::Gouraud | ShadingMode::Phong
+        );
+        if six_nodes {
+            let p = core::ptr::addr_of_mut!(self.six);
+            // SAFETY: the fields of `six` lie in `self`; each is written in
+            // full before the references to it are made.
+            unsafe {
+                fill_in_place(
+                    core::ptr::addr_of_mut!((*p).active).cast::<ActiveSlot>(),
+                    ACTIVE,
+                    ActiveSlot::EMPTY,
+                );
+                fill_in_place(
+                    core::ptr::addr_of_mut!((*p).midpoints).cast::<Intensity>(),
+                    MAX_EDGES,
+                    Intensity::ZERO,
+                );
+                fill_in_place(
+                    core::ptr::addr_of_mut!((*p).plans).cast::<u16>(),
+                    MAX_TRIANGLES,
+                    0,
+                );
+                let six = &mut *p;
+                ModeParts {
+                    active: &mut six.active,
+                    six: Some((&mut six.midpoints, &mut six.plans)),
+                }
+            }
+        } else {
+            let p = core::ptr::addr_of_mut!(self.slots).cast::<ActiveSlot>();
+            // SAFETY: `slots` lies in `self` and is written in full before
+            // the reference to it is made.
+            unsafe {
+                fill_in_place(p, ALL_SLOTS, ActiveSlot::EMPTY);
+                ModeParts {
+                    active: &mut *core::ptr::addr_of_mut!(self.slots),
+                    six: None,
+                }
+            }
+        }
+    }
 }
 
 /// The specular layer's storage, drawn in the same pass as the diffuse
@@ -494,11 +604,9 @@ struct LayerStorage {
 
 static mut STORAGE: Storage = Storage {
     vertices: [VertexNode::EMPTY; MAX_VERTICES],
-    midpoints: [Intensity::ZERO; MAX_EDGES],
-    plans: [0; MAX_TRIANGLES],
     bins: [0; MAX_TRIANGLES],
     heads: [0; MAX_HEIGHT as usize],
-    active: [ActiveSlot::EMPTY; ACTIVE],
+    modes: ModeStorage::EMPTY,
     colour: [Rgb565::BLACK; (MAX_WIDTH * STRIP_ROWS) as usize],
     depth: [0; (MAX_WIDTH * STRIP_ROWS) as usize],
     row: [Intensity::ZERO; MAX_WIDTH as usize],
@@ -560,7 +668,7 @@ fn start(s: &mut Storage) {
         core::mem::size_of::<VertexNode>(),
         core::mem::size_of::<Intensity>(),
         // bin link, plan
-        core::mem::size_of_val(&s.bins[0]) + core::mem::size_of_val(&s.plans[0]),
+        2 * core::mem::size_of_val(&s.bins[0]),
         core::mem::size_of::<ActiveSlot>(),
         core::mem::size_of::<Rgb565>() + core::mem::size_of::<u32>(),
         core::mem::size_of::<Intensity>(),
@@ -697,8 +805,14 @@ fn render_frame(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
     let (scene, mode) = (job.scene, job.mode);
     let (w, h) = (scene.width, scene.height);
     let nt = scene.triangles.len();
+    // Before the frame's clock: a firmware of one mode sets this once.
+    let ModeParts { active, six } = s.modes.for_mode(mode);
+    let (midpoints, plans, slots) = match six {
+        Some((m, p)) => (Some(m), Some(&mut p[..nt]), scene.active),
+        None => (None, None, scene.lean_slots().min(active.len())),
+    };
     let t0 = now();
-    let storage = scene.frame_storage(&mut s.vertices, &mut s.midpoints);
+    let storage = scene.frame_storage(&mut s.vertices, midpoints);
     let mut frame = Frame::prepare(
         job.mesh,
         job.camera,
@@ -719,8 +833,8 @@ fn render_frame(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
     let render = RenderStorage {
         bins: &mut s.bins[..nt],
         heads: &mut s.heads[..h as usize],
-        active: &mut s.active[..scene.active],
-        plans: Some(&mut s.plans[..nt]),
+        active: &mut active[..slots],
+        plans,
     };
     let style = Style {
         mode,
@@ -732,7 +846,7 @@ fn render_frame(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
         .expect("infallible target");
     phases.stop();
     let t2 = now();
-    FrameLine::new(target.hash, (t0, t1, t2), stats, &phases)
+    FrameLine::new(target.hash, (t0, t1, t2), (stats, slots), &phases)
 }
 
 /// The modes drawn with white highlights: two layers in one pass.
@@ -754,8 +868,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
     let nt = scene.triangles.len();
     let Storage {
         vertices,
-        midpoints,
-        plans,
+        modes,
         bins,
         heads,
         colour,
@@ -763,6 +876,12 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
         layer,
         ..
     } = s;
+    // The diffuse layer's midpoints and plans where the mode needs them;
+    // its active list is the layers' own.
+    let (midpoints, plans) = match modes.for_mode(mode).six {
+        Some((m, p)) => (Some(m), Some(&mut p[..nt])),
+        None => (None, None),
+    };
     let highlight = layer
         .highlight
         .first_mut()
@@ -770,7 +889,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
         .get_or_insert_with(|| highlight(Rgb565::BLACK));
     let t0 = now();
     let diffuse_storage = scene.frame_storage(vertices, midpoints);
-    let specular_storage = scene.frame_storage(&mut layer.vertices, &mut layer.midpoints);
+    let specular_storage = scene.frame_storage(&mut layer.vertices, Some(&mut layer.midpoints));
     let (diffuse, specular) = (job.material.diffuse_part(), job.material.specular_part());
     let mut frame_d = Frame::prepare(
         job.mesh,
@@ -796,7 +915,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
         bins: &mut bins[..nt],
         heads: &mut heads[..h as usize],
         active: &mut layer.active[..scene.active],
-        plans: Some(&mut plans[..nt]),
+        plans,
     };
     let mut phases = PhaseTicks::default();
     let mut render = FrameRenderer::new(&mut frame_d, style, storage, &mut phases)
@@ -820,7 +939,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
     drop(render);
     phases.stop();
     let t2 = now();
-    FrameLine::new(target.hash, (t0, t1, t2), stats, &phases)
+    FrameLine::new(target.hash, (t0, t1, t2), (stats, scene.active), &phases)
 }
 
 /// What one frame measured.
@@ -832,6 +951,8 @@ struct FrameLine {
     prepare: u64,
     draw: u64,
     stats: RenderStats,
+    /// Slots of the active list.
+    slots: usize,
     phases: [u64; 5],
     /// The draw's ticks into a null target (0 until measured).
     null_draw: u64,
@@ -843,7 +964,7 @@ impl FrameLine {
     fn new(
         hash: u32,
         (t0, t1, t2): (u64, u64, u64),
-        stats: RenderStats,
+        (stats, slots): (RenderStats, usize),
         phases: &PhaseTicks,
     ) -> Self {
         FrameLine {
@@ -852,6 +973,7 @@ impl FrameLine {
             prepare: t1 - t0,
             draw: t2 - t1,
             stats,
+            slots,
             phases: phases.ticks,
             null_draw: 0,
         }
@@ -866,7 +988,7 @@ fn print_frame(scene: &SceneData, mode: ShadingMode, layers: u32, f: &FrameLine)
     let p = &f.phases;
     hprintln!(
         "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={} null_draw_ticks={}",
-        scene.name, mode, layers, scene.width, scene.height, scene.rows, scene.active, f.hash, f.prepare, f.draw, f.stats.pixels,
+        scene.name, mode, layers, scene.width, scene.height, scene.rows, f.slots, f.hash, f.prepare, f.draw, f.stats.pixels,
         f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack, f.null_draw
     );
 }
@@ -954,7 +1076,7 @@ mod file_scene {
             let t2 = now();
             let mut line = FrameLine {
                 stack: repaint_stack(),
-                ..FrameLine::new(target.hash, (t1, t1, t2), stats, &phases)
+                ..FrameLine::new(target.hash, (t1, t1, t2), (stats, SLOTS), &phases)
             };
             // Again into a null target: the frame before any display.
             let mut null = HashTarget::null(scene.width, scene.height);
