@@ -68,9 +68,18 @@ impl SceneData {
     /// of its midpoints and plans hold. The frame takes the RAM of one of
     /// a six-node mode, on every board.
     fn lean_slots(&self) -> usize {
-        let six_node_bytes = self.edges * core::mem::size_of::<Intensity>()
-            + self.triangles.len() * core::mem::size_of::<u16>();
-        self.active + six_node_bytes / core::mem::size_of::<ActiveSlot>()
+        self.active + self.six_node_bytes() / core::mem::size_of::<ActiveSlot>()
+    }
+
+    /// The same for a frame of two layers.
+    fn lean_pairs(&self) -> usize {
+        self.active + self.six_node_bytes() / core::mem::size_of::<ActiveSlot<2>>()
+    }
+
+    /// The bytes of this scene's midpoints and plans.
+    fn six_node_bytes(&self) -> usize {
+        self.edges * core::mem::size_of::<Intensity>()
+            + self.triangles.len() * core::mem::size_of::<u16>()
     }
 
     /// The scene's nodes in `vertices` and, for a mode that lights
@@ -499,6 +508,8 @@ struct Storage {
 union ModeStorage {
     six: SixNodeStorage,
     slots: [ActiveSlot; ALL_SLOTS],
+    /// The slots of triangles of two layers (white highlights).
+    pairs: [ActiveSlot<2>; ALL_PAIRS],
 }
 
 /// The six-node modes' view of [`ModeStorage`].
@@ -513,6 +524,10 @@ struct SixNodeStorage {
 /// The active slots of a frame whose mode needs no midpoints or plans.
 const ALL_SLOTS: usize =
     core::mem::size_of::<SixNodeStorage>() / core::mem::size_of::<ActiveSlot>();
+
+/// The same of a frame of two layers.
+const ALL_PAIRS: usize =
+    core::mem::size_of::<SixNodeStorage>() / core::mem::size_of::<ActiveSlot<2>>();
 
 /// What a frame gets of [`ModeStorage`]: the active list, and the edge
 /// midpoints and plans of a six-node mode.
@@ -533,6 +548,15 @@ unsafe fn fill_in_place<T: Copy>(p: *mut T, n: usize, v: T) {
     }
 }
 
+/// Whether frames of `mode` fit six nodes: they need the edge midpoints
+/// (and adaptive shading the plans).
+fn six_nodes(mode: ShadingMode) -> bool {
+    !matches!(
+        mode,
+        ShadingMode::Flat | ShadingMode::Gouraud | ShadingMode::Phong
+    )
+}
+
 impl ModeStorage {
     /// The storage in its six-node view, every value cleared.
     const EMPTY: ModeStorage = ModeStorage {
@@ -546,11 +570,7 @@ impl ModeStorage {
     /// The storage as a frame of `mode` uses it, every value written
     /// first: the other view may have left any bytes.
     fn for_mode(&mut self, mode: ShadingMode) -> ModeParts<'_> {
-        let six_nodes = !matches!(
-            mode,
-            ShadingMode::Flat | ShadingMode::Gouraud | ShadingMode::Phong
-        );
-        if six_nodes {
+        if six_nodes(mode) {
             let p = core::ptr::addr_of_mut!(self.six);
             // SAFETY: the fields of `six` lie in `self`; each is written in
             // full before the references to it are made.
@@ -587,6 +607,25 @@ impl ModeStorage {
                     six: None,
                 }
             }
+        }
+    }
+}
+
+impl ModeStorage {
+    /// The active list of a frame of two layers whose mode needs no
+    /// midpoints or plans, every slot written first; `None` for a
+    /// six-node mode, whose midpoints and plans this storage holds (its
+    /// active list is [`LayerStorage::active`]).
+    fn pairs_for(&mut self, mode: ShadingMode) -> Option<&mut [ActiveSlot<2>]> {
+        if six_nodes(mode) {
+            return None;
+        }
+        let p = core::ptr::addr_of_mut!(self.pairs).cast::<ActiveSlot<2>>();
+        // SAFETY: `pairs` lies in `self` and is written in full before the
+        // reference to it is made.
+        unsafe {
+            fill_in_place(p, ALL_PAIRS, ActiveSlot::EMPTY);
+            Some(&mut *core::ptr::addr_of_mut!(self.pairs))
         }
     }
 }
@@ -876,12 +915,24 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
         layer,
         ..
     } = s;
-    // The diffuse layer's midpoints and plans where the mode needs them;
-    // its active list is the layers' own.
-    let (midpoints, plans) = match modes.for_mode(mode).six {
-        Some((m, p)) => (Some(m), Some(&mut p[..nt])),
-        None => (None, None),
+    // The diffuse layer's midpoints and plans where the mode needs them,
+    // with the layers' own active list; in the other modes their bytes
+    // are a longer active list.
+    let (midpoints, plans, active) = match modes.pairs_for(mode) {
+        Some(pairs) => {
+            let n = scene.lean_pairs().min(pairs.len());
+            (None, None, &mut pairs[..n])
+        }
+        None => {
+            let (m, p) = modes.for_mode(mode).six.expect("a six-node mode");
+            (
+                Some(m),
+                Some(&mut p[..nt]),
+                &mut layer.active[..scene.active],
+            )
+        }
     };
+    let slots = active.len();
     let highlight = layer
         .highlight
         .first_mut()
@@ -914,7 +965,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
     let storage = RenderStorage {
         bins: &mut bins[..nt],
         heads: &mut heads[..h as usize],
-        active: &mut layer.active[..scene.active],
+        active,
         plans,
     };
     let mut phases = PhaseTicks::default();
@@ -939,7 +990,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
     drop(render);
     phases.stop();
     let t2 = now();
-    FrameLine::new(target.hash, (t0, t1, t2), (stats, scene.active), &phases)
+    FrameLine::new(target.hash, (t0, t1, t2), (stats, slots), &phases)
 }
 
 /// What one frame measured.
