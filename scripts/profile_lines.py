@@ -13,9 +13,10 @@ of its chain whose function name ends with the suffix, so a line that
 calls inlined code counts that code too (calls out of line do not).
 """
 import re
-import subprocess
 import sys
 from collections import Counter
+
+from profile_symbols import inline_blocks
 
 
 def counts_of(path):
@@ -29,14 +30,7 @@ def counts_of(path):
 
 def inline_chains(elf, pcs):
     """Each address's inline chain, innermost first: (function, file:line)."""
-    out = subprocess.run(
-        ["llvm-symbolizer", "--obj", elf, "--inlines", "--demangle", "--functions=linkage"],
-        input="".join(f"0x{pc:x}\n" for pc in pcs),
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
-    for block in out.strip("\n").split("\n\n"):
+    for block in inline_blocks(elf, pcs):
         lines = block.split("\n")
         yield [
             (re.sub(r"::h[0-9a-f]{16}$", "", lines[i]), lines[i + 1])

@@ -14,6 +14,8 @@ import subprocess
 import sys
 from collections import Counter
 
+from profile_symbols import inline_blocks
+
 elf = sys.argv[1]
 trace = re.compile(r"Trace \d+: 0x[0-9a-f]+ \[[0-9a-f]+/([0-9a-f]+)/")
 nm = subprocess.run(["llvm-nm", "--defined-only", elf], capture_output=True, text=True, check=True).stdout
@@ -58,15 +60,7 @@ if len(sys.argv) > 2:
         for pc in sorted(counts):
             f.write(f"{pc:x} {counts[pc]}\n")
 pcs = sorted(counts)
-out = subprocess.run(
-    ["llvm-symbolizer", "--obj", elf, "--inlines", "--demangle", "--functions=linkage"],
-    input="".join(f"0x{pc:x}\n" for pc in pcs),
-    capture_output=True,
-    text=True,
-    check=True,
-).stdout
-blocks = out.strip("\n").split("\n\n")
-assert len(blocks) == len(pcs), (len(blocks), len(pcs))
+blocks = inline_blocks(elf, pcs)
 
 
 def short(name):
