@@ -8,6 +8,33 @@ use crate::light::Lighting;
 use crate::shade::{LayerRows, RowLine, ShadedTriangle};
 use crate::span::SpanPath;
 
+/// What a triangle's rows in one strip shaded, counted in registers and
+/// added to the render's counts once.
+#[derive(Clone, Copy, Default)]
+struct RowCounts {
+    spans: u32,
+    pixels: u32,
+    guarded: u32,
+}
+
+impl RowCounts {
+    /// `spans` spans of `pixels` pixels, `guarded` of them guarded.
+    #[inline(always)]
+    fn add(&mut self, spans: u32, pixels: u32, guarded: u32) {
+        self.spans += spans;
+        self.pixels += pixels;
+        self.guarded += guarded;
+    }
+
+    /// Adds these counts to `stats`.
+    #[inline(always)]
+    fn add_to(self, stats: &mut RenderStats) {
+        stats.spans += self.spans;
+        stats.pixels += u64::from(self.pixels);
+        stats.guarded_spans += self.guarded;
+    }
+}
+
 /// The rows of a strip a triangle is drawn in: the first and the last,
 /// and the target's width.
 #[derive(Clone, Copy)]
@@ -51,7 +78,7 @@ fn draw_layer_rows<M: LayerColours<L>, const L: usize>(
 ) -> bool {
     let StripRows { top, bottom, width } = strip;
     let last = shaded.last_row().min(bottom);
-    let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
+    let mut counts = RowCounts::default();
     let (rows, colour, depth) = (&mut *buf.rows, &mut *buf.colour, &mut *buf.depth);
     while shaded.row() <= last {
         let py = shaded.row();
@@ -73,9 +100,7 @@ fn draw_layer_rows<M: LayerColours<L>, const L: usize>(
         };
         if let Some((row, layers)) = shaded_row {
             let n = layers.count;
-            spans += n;
-            pixels += n * row.len as u32;
-            guarded += layers.guarded;
+            counts.add(n, n * row.len as u32, layers.guarded);
             let base = (py - top) as usize * width + row.x as usize;
             let key = (triangle, row.x as u32, py as u32);
             let depths = (row.depth, row.depth_step);
@@ -101,9 +126,7 @@ fn draw_layer_rows<M: LayerColours<L>, const L: usize>(
         }
         shaded.advance();
     }
-    stats.spans += spans;
-    stats.pixels += u64::from(pixels);
-    stats.guarded_spans += guarded;
+    counts.add_to(stats);
     shaded.is_done()
 }
 
@@ -122,7 +145,7 @@ fn draw_line_rows<M: LayerColours<L>, const L: usize>(
 ) -> bool {
     let StripRows { top, bottom, width } = strip;
     let last = shaded.last_row().min(bottom);
-    let (mut spans, mut pixels, mut guarded) = (0u32, 0u32, 0u32);
+    let mut counts = RowCounts::default();
     while shaded.row() <= last {
         let py = shaded.row();
         let (row, line) = match shaded.line_row() {
@@ -139,9 +162,7 @@ fn draw_line_rows<M: LayerColours<L>, const L: usize>(
                 continue;
             }
         };
-        spans += 1;
-        pixels += row.len as u32;
-        guarded += u32::from(row.path == SpanPath::Guarded);
+        counts.add(1, row.len as u32, u32::from(row.path == SpanPath::Guarded));
         let base = (py - top) as usize * width + row.x as usize;
         let key = (triangle, row.x as u32, py as u32);
         let depths = (row.depth, row.depth_step);
@@ -159,8 +180,6 @@ fn draw_line_rows<M: LayerColours<L>, const L: usize>(
         }
         shaded.advance();
     }
-    stats.spans += spans;
-    stats.pixels += u64::from(pixels);
-    stats.guarded_spans += guarded;
+    counts.add_to(stats);
     shaded.is_done()
 }
