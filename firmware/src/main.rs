@@ -177,15 +177,35 @@ fn spin(n: u32) {
     }
 }
 
-/// Ticks per phase of one frame, from the renderer's phase changes.
+/// Ticks per phase of one frame, from the renderer's phase changes; or,
+/// [`PhaseTicks::off`], none: a frame measured whole (into a null target)
+/// does not pay the clock's two SysTick reads per phase change.
 #[derive(Default)]
 struct PhaseTicks {
     current: Option<Phase>,
     since: u64,
     ticks: [u64; 5],
+    off: bool,
 }
 
 impl PhaseTicks {
+    /// A clock that counts nothing.
+    fn off() -> PhaseTicks {
+        PhaseTicks {
+            off: true,
+            ..PhaseTicks::default()
+        }
+    }
+
+    /// The clock of a frame into `output`: counting only into the
+    /// hashing target.
+    fn for_output(output: Output) -> PhaseTicks {
+        match output {
+            Output::Hashed => PhaseTicks::default(),
+            Output::Null => PhaseTicks::off(),
+        }
+    }
+
     fn index(p: Phase) -> usize {
         Phase::ALL.iter().position(|&q| q == p).unwrap_or(0)
     }
@@ -201,6 +221,9 @@ impl PhaseTicks {
 
 impl PhaseClock for PhaseTicks {
     fn enter(&mut self, phase: Phase) {
+        if self.off {
+            return;
+        }
         let t = now();
         if let Some(c) = self.current {
             self.ticks[Self::index(c)] += t - self.since;
@@ -880,7 +903,7 @@ fn render_frame(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine {
         cull: Cull::Back,
         palette: scene.palette,
     };
-    let mut phases = PhaseTicks::default();
+    let mut phases = PhaseTicks::for_output(output);
     let stats = draw_frame_mapped(&mut target, &mut frame, style, buffers, render, &mut phases)
         .expect("infallible target");
     phases.stop();
@@ -968,7 +991,7 @@ fn render_layered(job: &FrameJob, s: &mut Storage, output: Output) -> FrameLine 
         active,
         plans,
     };
-    let mut phases = PhaseTicks::default();
+    let mut phases = PhaseTicks::for_output(output);
     let mut render = FrameRenderer::new(&mut frame_d, style, storage, &mut phases)
         .map_err(quadshade::error::RenderError::from)
         .and_then(|r| r.with_layer::<()>(&mut frame_s))
@@ -1132,7 +1155,7 @@ mod file_scene {
             // Again into a null target: the frame before any display.
             let mut null = HashTarget::null(scene.width, scene.height);
             let objects: &mut [&mut dyn SceneObject] = &mut [a, b];
-            let clock = core::cell::RefCell::new(PhaseTicks::default());
+            let clock = core::cell::RefCell::new(PhaseTicks::off());
             let t3 = now();
             renderer
                 .draw_scene_clocked(&mut null, &camera, &light, objects, &clock)
