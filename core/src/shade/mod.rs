@@ -484,7 +484,9 @@ impl<const L: usize> ShadedTriangle<L> {
         let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
         let line = match &self.fill[0] {
             Fill::Flat(i) => Some((*i, 0)),
-            Fill::Gouraud(q) => q.linear_span(u0, v, len),
+            // The fill was checked over the triangle's candidate
+            // rectangle, which holds each of its spans.
+            Fill::Gouraud(q) => Some(q.linear_span_within(u0, v, len)),
             _ => None,
         };
         match line {

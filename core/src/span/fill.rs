@@ -176,6 +176,17 @@ impl CheckedQuadric {
         linear.then(|| recurrence::linear_start(&mut Wrapping, &self.quadric, u0, v))
     }
 
+    /// [`CheckedQuadric::linear_span`] of a span the checked rectangle
+    /// holds, as every span of the triangle it was checked over is: the
+    /// same first value and step, without the check (asserted in debug
+    /// builds). The surface must be linear.
+    #[must_use]
+    #[inline]
+    pub(crate) fn linear_span_within(&self, u0: i32, v: i32, n: usize) -> (Intensity, i32) {
+        debug_assert!(self.contains(SpanMethod::Direct, u0, v, n) && self.quadric.is_linear());
+        recurrence::linear_start(&mut Wrapping, &self.quadric, u0, v)
+    }
+
     fn contains(&self, method: SpanMethod, u0: i32, v: i32, n: usize) -> bool {
         let reach = n + method.overhang(n);
         u0 >= 0
