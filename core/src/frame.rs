@@ -22,8 +22,9 @@ use crate::intensity::Intensity;
 use crate::light::{Light, Lighting, Lit, Material, ReflectionModel};
 use crate::mesh::Mesh;
 use crate::placement::Placement;
-use crate::point::SubpixelPoint;
+use crate::point::{GridTriangle, SubpixelPoint};
 use crate::projection::{DepthRange, ProjectedVertex, Projection};
+use crate::raster::{self, Bounds, Cull, Reject};
 use crate::vector::Vec3q;
 
 /// The midpoint cache: the mesh's edge map and one intensity per edge.
@@ -384,6 +385,22 @@ impl<'m, 's> Frame<'m, 's> {
             (v.depth != INVALID_DEPTH).then_some(v.position)
         };
         Some([p(0)?, p(1)?, p(2)?])
+    }
+
+    /// Culls triangle `t` for the frame's target ([`raster::cull`]); its
+    /// corners are projected, so within the guard band, unchecked.
+    ///
+    /// # Errors
+    /// [`Reject`] says why the triangle has no pixels; an invalid corner
+    /// is [`Reject::Outside`].
+    #[inline]
+    pub fn cull(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
+        match self.positions(t) {
+            Some(p) => {
+                raster::cull_within_band(&GridTriangle::new(p), self.width, self.height, cull)
+            }
+            None => Err(Reject::Outside),
+        }
     }
 
     /// Lights the vertices of triangle `t` that this render has not lit.

@@ -115,6 +115,25 @@ pub fn cull(tri: &GridTriangle, width: u32, height: u32, cull: Cull) -> Result<B
     if v.iter().any(|p| beyond(p.x) || beyond(p.y)) {
         return Err(Reject::BeyondGuardBand);
     }
+    cull_within_band(tri, width, height, cull)
+}
+
+/// [`cull`] of a triangle whose corners are known to lie within the guard
+/// band: a frame's projected vertices, which the projection bounds
+/// ([`crate::projection::Projection::vertex`]). Without the check the
+/// binning of a frame's triangles inlines it: the M4F's bunny frame is
+/// 5 % cheaper.
+pub(crate) fn cull_within_band(
+    tri: &GridTriangle,
+    width: u32,
+    height: u32,
+    cull: Cull,
+) -> Result<Bounds, Reject> {
+    let (v, grid) = (&tri.corners, tri.grid);
+    debug_assert!(v.iter().all(|p| {
+        let band = GUARD_BAND_PX << grid.bits();
+        p.x.unsigned_abs() <= band as u32 && p.y.unsigned_abs() <= band as u32
+    }));
     // Within the band differences are under 2^27: exact in i32.
     let d = |a: i32, b: i32| b - a;
     let area2 = cross(

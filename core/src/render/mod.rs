@@ -50,8 +50,6 @@ use crate::adaptive;
 use crate::error::{RenderError, Storage, StorageTooSmall};
 use crate::frame::Frame;
 use crate::light::Lighting;
-use crate::point::GridTriangle;
-use crate::raster::{self, Reject};
 use dark::{is_dark, needs_midpoints};
 use rows::{draw_rows, StripRows};
 use storage::NONE;
@@ -181,14 +179,9 @@ impl<'a, 'm, 's, M: LayerColours<L>, K: PhaseClock, const L: usize>
 
         clock.enter(Phase::Setup);
         heads.fill(NONE);
-        let (w, h) = (frame.width(), frame.height());
         // Backwards, so that every bin lists its triangles in order.
         for t in (0..triangles).rev() {
-            let culled = frame
-                .positions(t)
-                .ok_or(Reject::Outside)
-                .and_then(|p| raster::cull(&GridTriangle::new(p), w, h, style.cull));
-            match culled {
+            match frame.cull(t, style.cull) {
                 Ok(b) => {
                     let row = b.y_first as usize;
                     bins[t] = heads[row];
