@@ -5,7 +5,7 @@
 use super::dark::is_dark;
 use super::rows::{draw_rows, StripRows};
 use super::storage::{Active, StripBuffers};
-use super::{FrameRenderer, LayerColours, Phase, PhaseClock, RenderStats};
+use super::{FrameRenderer, LayerColours, Phase, PhaseClock};
 use crate::adaptive::{self, AdaptiveCounts, Choice, TriangleLayers};
 use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
@@ -80,20 +80,21 @@ where
         // them or none, decided at the first (which knows how many).
         let mut to_list = None;
         let mut again = 0;
-        let mut adaptive = stats.adaptive;
-        let mut done = RenderStats::default();
+        // Adaptive shading's decisions, added once; everything else is
+        // counted into the render's counts as it happens.
+        let mut decisions = AdaptiveCounts::default();
         let strip = StripRows {
             top: rows.0,
             bottom: rows.1,
             width: width as usize,
         };
         let mut place = |shaded: &mut ShadedTriangle<L>, choice: Option<Choice>, total: usize| {
-            done.setups += 1;
+            stats.setups += 1;
             if shaded.fallback != Fallback::None {
-                done.fallbacks += 1;
+                stats.fallbacks += 1;
             }
             if let Some(c) = choice {
-                done.adaptive.count(c);
+                stats.adaptive.count(c);
             }
             let list = *to_list.get_or_insert(free >= total);
             if list && shaded.last_row() > rows.1 {
@@ -105,14 +106,7 @@ where
                 return;
             }
             clock.enter(Phase::Spans);
-            draw_rows(
-                (shaded, t),
-                &lightings,
-                style.palette,
-                strip,
-                buf,
-                &mut done,
-            );
+            draw_rows((shaded, t), &lightings, style.palette, strip, buf, stats);
             clock.enter(Phase::Setup);
             if !shaded.is_done() {
                 again += 1;
@@ -148,11 +142,10 @@ where
             &layers,
             midpoints,
             (style.mode, window),
-            (plan, &mut adaptive),
+            (plan, &mut decisions),
             &mut place,
         );
-        stats.adaptive = adaptive;
-        stats.absorb(&done);
+        stats.adaptive += decisions;
         if shaded.is_err() {
             stats.rejected += 1;
             return;

@@ -42,18 +42,3 @@ impl core::ops::AddAssign for RenderStats {
         self.adaptive += o.adaptive;
     }
 }
-
-impl RenderStats {
-    /// Adds what `drawn` counted of the setups and spans (and adaptive
-    /// shading's surfaces).
-    pub(super) fn absorb(&mut self, drawn: &RenderStats) {
-        self.setups += drawn.setups;
-        self.fallbacks += drawn.fallbacks;
-        self.guarded_spans += drawn.guarded_spans;
-        self.spans += drawn.spans;
-        self.pixels += drawn.pixels;
-        self.adaptive.gouraud += drawn.adaptive.gouraud;
-        self.adaptive.quadric += drawn.adaptive.quadric;
-        self.adaptive.phong += drawn.adaptive.phong;
-    }
-}
