@@ -8,6 +8,7 @@
 //! library call; the result is the same integer.
 
 mod clz;
+mod floor_div;
 mod product;
 mod reciprocal;
 mod scaled;
@@ -16,6 +17,7 @@ mod top;
 pub(crate) mod xorshift;
 
 pub use clz::{leading_zeros, leading_zeros_u64};
+pub use floor_div::floor_div_rem;
 pub use product::{cross, mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;

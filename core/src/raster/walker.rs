@@ -43,6 +43,11 @@ impl Lane for i32 {
     fn to_column(self) -> i32 {
         self
     }
+    /// With ARMv6-M's short path for small quotients.
+    #[inline(always)]
+    fn floor_div_rem(self, s: i32) -> (i32, i32) {
+        crate::num::floor_div_rem(self, s)
+    }
 }
 
 impl Lane for i64 {
