@@ -31,7 +31,7 @@
 
 use crate::camera::Camera;
 use crate::mesh::{Bounds, INVALID_POSITION, PACKED_ONE};
-use crate::num::{mul_32x16, mul_full_u, reciprocal, top32, Scaled};
+use crate::num::{mul_32x16, mul_full_u, reciprocal, shr_u64, top32, Scaled};
 use crate::placement::Placement;
 use crate::point::{SubpixelPoint, GUARD_BAND_PX, SUBPIXEL_BITS};
 use crate::vector::Vec3q;
@@ -101,7 +101,7 @@ impl Row {
 fn shift_down(x: u64, s: i32) -> u64 {
     match s {
         64.. => 0,
-        0.. => x >> s,
+        0.. => shr_u64(x, s as u32),
         _ => x
             .checked_shl((-s) as u32)
             .filter(|y| y >> (-s) == x)
@@ -304,8 +304,10 @@ impl Projection {
             let p = if up >= 0 {
                 p.checked_shl(up as u32).filter(|x| x >> up == p)?
             } else if up > -64 {
-                let s = (-up) as u32;
-                (p >> s) + ((p >> (s - 1)) & 1)
+                // Half up: one bit more, its last bit added (one 64-bit
+                // shift, not two).
+                let twice = shr_u64(p, (-up) as u32 - 1);
+                (twice >> 1) + (twice & 1)
             } else {
                 0
             };
@@ -321,7 +323,7 @@ impl Projection {
         let fraction = if down >= 64 {
             0
         } else if down > 0 {
-            (fraction >> down).min(i32::MAX as u64)
+            shr_u64(fraction, down as u32).min(i32::MAX as u64)
         } else {
             i32::MAX as u64
         };

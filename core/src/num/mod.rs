@@ -12,6 +12,7 @@ mod floor_div;
 mod product;
 mod reciprocal;
 mod scaled;
+mod shift;
 mod top;
 #[cfg(test)]
 pub(crate) mod xorshift;
@@ -21,4 +22,5 @@ pub use floor_div::floor_div_rem;
 pub use product::{cross, mul_32x16, mul_full, mul_full_u};
 pub use reciprocal::{reciprocal, Reciprocal};
 pub use scaled::Scaled;
+pub use shift::{shl_u64, shr_i64, shr_u64};
 pub use top::{top32, top32_u};

@@ -35,9 +35,9 @@ impl Scaled {
         let mag = x.unsigned_abs();
         let shift = 33 - super::leading_zeros_u64(mag) as i32;
         let m = if shift >= 0 {
-            mag >> shift
+            super::shr_u64(mag, shift as u32)
         } else {
-            mag << -shift
+            super::shl_u64(mag, (-shift) as u32)
         } as i32;
         Scaled {
             mantissa: if x < 0 { -m } else { m },
@@ -71,13 +71,14 @@ impl Scaled {
         }
         if e >= 0 {
             // |m| < 2^31: fits while e <= 32.
-            return (e <= 32).then(|| m << e);
+            return (e <= 32).then(|| super::shl_u64(m as u64, e as u32) as i64);
         }
         let s = -e;
         if s > 40 {
             return Some(0);
         }
-        let mag = (m.abs() + (1 << (s - 1))) >> s;
+        let half = super::shl_u64(1, (s - 1) as u32) as i64;
+        let mag = super::shr_i64(m.abs() + half, s as u32);
         Some(if m < 0 { -mag } else { mag })
     }
 }
@@ -126,7 +127,7 @@ impl Add for Scaled {
         let wide_lo = if gap >= 62 {
             0
         } else {
-            (i64::from(lo.mantissa) << 31) >> gap
+            super::shr_i64(i64::from(lo.mantissa) << 31, gap as u32)
         };
         let sum = Scaled::from_i64((i64::from(hi.mantissa) << 31) + wide_lo);
         Scaled {

@@ -47,7 +47,7 @@ use super::frame::{FitFrame, EXACT_EXTENT};
 use super::plane::Plane;
 use super::surface::{FitError, Nodes, Quadric, WideQuadric, WIDE_EXTRA};
 use crate::intensity::Intensity;
-use crate::num::{mul_full, Scaled};
+use crate::num::{mul_full, shl_u64, shr_i64, Scaled};
 use crate::point::GridTriangle;
 
 /// Largest node intensity a fit accepts, raw (exclusive): 1024 LSB.
@@ -186,13 +186,13 @@ fn exact_fit(f: &FitFrame, q: &Local) -> Option<Quadric> {
     let [a, b, c, d0, e0] = [c[0]?, c[1]?, c[2]?, c[3]?, c[4]?];
     // Corner 0 lies at p0 / 2^g px from the origin; |p0| < 2^15.
     let [px, py] = f.p0;
-    let round = |x: i64, s: i32| (x + (1 << (s - 1))) >> s;
+    let round = |x: i64, s: i32| shr_i64(x + i64::from(1i32 << (s - 1)), s as u32);
     let d = i64::from(d0) - round(2 * mul_full(a, px) + mul_full(c, py), g);
     let e = i64::from(e0) - round(2 * mul_full(b, py) + mul_full(c, px), g);
     let quad = i64::prod3(a, px, px)
         .checked_add(i64::prod3(b, py, py))?
         .checked_add(i64::prod3(c, px, py))?;
-    let lin = (mul_full(d0, px) + mul_full(e0, py)) << g;
+    let lin = shl_u64((mul_full(d0, px) + mul_full(e0, py)) as u64, g as u32) as i64;
     let fc = i64::from(q.i0) + round(quad.checked_sub(lin)?, 2 * g);
     Some(Quadric {
         a,

@@ -20,7 +20,9 @@
 //! local origin pixel is done in [`super::fit`] and [`super::plane`].
 
 use super::surface::FitError;
-use crate::num::{cross, leading_zeros_u64, mul_full_u, reciprocal, top32, top32_u, Scaled};
+use crate::num::{
+    cross, leading_zeros_u64, mul_full_u, reciprocal, shl_u64, shr_u64, top32, top32_u, Scaled,
+};
 use crate::point::GridTriangle;
 
 /// Largest edge or corner offset, in grid units, for which every fit
@@ -82,7 +84,7 @@ impl FitFrame {
         // |det| < 2^63: its top 32 bits, truncated, then their reciprocal.
         let magnitude = det.unsigned_abs();
         let lz = leading_zeros_u64(magnitude);
-        let top = ((magnitude << lz) >> 32) as u32;
+        let top = (shl_u64(magnitude, lz) >> 32) as u32;
         let r = reciprocal(top).ok_or(FitError::ZeroArea)?;
         // 1/|det| = 1 / (top 2^(32 - lz)) = mantissa 2^-(shift + 32 - lz).
         let inverse_shift = r.shift as i32 + 32 - lz as i32;
@@ -148,13 +150,13 @@ impl FitFrame {
 fn round_to_i32(p: u64, e: i32) -> Option<i32> {
     let m = if e >= 0 {
         // p 2^e < 2^31.
-        if e > 31 || p >> (31 - e) != 0 {
+        if e > 31 || shr_u64(p, (31 - e) as u32) != 0 {
             return None;
         }
-        (p << e) as u32
+        (p as u32) << e
     } else if e >= -64 {
         // Half up: keep one bit more, add it, drop it.
-        let twice = p >> ((-e) as u32 - 1);
+        let twice = shr_u64(p, (-e) as u32 - 1);
         let m = (twice >> 1) + (twice & 1);
         u32::try_from(m).ok()?
     } else {

@@ -11,7 +11,7 @@
 
 use super::frame::FitFrame;
 use super::surface::FitError;
-use crate::num::{mul_32x16, mul_full};
+use crate::num::{mul_32x16, mul_full, shr_i64};
 use crate::point::GridTriangle;
 
 /// Largest value magnitude a plane fit accepts (exclusive).
@@ -73,7 +73,7 @@ impl Plane {
         let e = rate(mul(dv2, e1x) - mul(dv1, e2x))?;
         // (D p0x + E p0y) / 2^g, rounded half up: under 2^60 before the shift.
         let shift = mul(d, f.p0[0]) + mul(e, f.p0[1]);
-        let moved = (shift + (1 << (g - 1))) >> g;
+        let moved = shr_i64(shift + i64::from(1i32 << (g - 1)), g as u32);
         let f = i64::from(values[0]) - moved;
         Ok(Plane {
             d,
