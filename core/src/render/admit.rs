@@ -44,6 +44,7 @@ where
             active_len,
             plans,
             stats,
+            decisions,
             clock,
             ..
         } = self;
@@ -80,9 +81,6 @@ where
         // them or none, decided at the first (which knows how many).
         let mut to_list = None;
         let mut again = 0;
-        // Adaptive shading's decisions, added once; everything else is
-        // counted into the render's counts as it happens.
-        let mut decisions = AdaptiveCounts::default();
         let strip = StripRows {
             top: rows.0,
             bottom: rows.1,
@@ -142,10 +140,9 @@ where
             &layers,
             midpoints,
             (style.mode, window),
-            (plan, &mut decisions),
+            (plan, decisions),
             &mut place,
         );
-        stats.adaptive += decisions;
         if shaded.is_err() {
             stats.rejected += 1;
             return;

@@ -46,7 +46,7 @@ pub use phase::{Phase, PhaseClock};
 pub use stats::RenderStats;
 pub use storage::{ActiveSlot, RenderStorage, StripBuffers, Style, DEPTH_CLEAR};
 
-use crate::adaptive;
+use crate::adaptive::{self, AdaptiveCounts};
 use crate::error::{RenderError, Storage, StorageTooSmall};
 use crate::frame::Frame;
 use crate::light::Lighting;
@@ -82,6 +82,10 @@ pub struct FrameRenderer<'a, 'm, 's, M, K, const L: usize = 1> {
     plans: Option<&'a mut [u16]>,
     next_row: u32,
     stats: RenderStats,
+    /// Adaptive shading's decisions, kept apart from `stats` (which the
+    /// surfaces are counted into as a triangle is placed) and added to
+    /// them by [`FrameRenderer::stats`].
+    decisions: AdaptiveCounts,
     clock: K,
 }
 
@@ -229,6 +233,7 @@ impl<'a, 'm, 's, M: LayerColours<L>, K: PhaseClock, const L: usize>
             plans,
             next_row: 0,
             stats,
+            decisions: AdaptiveCounts::default(),
             clock,
         })
     }
@@ -280,8 +285,10 @@ impl<'a, 'm, 's, M: LayerColours<L>, K: PhaseClock, const L: usize>
 impl<'m, 's, M: LayerColours<L>, K: PhaseClock, const L: usize> FrameRenderer<'_, 'm, 's, M, K, L> {
     /// What the render did so far.
     #[must_use]
-    pub const fn stats(&self) -> RenderStats {
-        self.stats
+    pub fn stats(&self) -> RenderStats {
+        let mut stats = self.stats;
+        stats.adaptive += self.decisions;
+        stats
     }
 
     /// The phase clock, to count the output of each strip.
