@@ -225,7 +225,9 @@ impl Lighting {
         }
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
         let shift = VEC_FRAC - FRAC_BITS;
-        Intensity::from_bits(((i * 255 + (1 << (shift - 1))) >> shift) as i32)
+        // i 255 as (i 2^8 - i): no 64-bit multiply (a library call on
+        // ARMv6-M); |i| < 2^31, so exact.
+        Intensity::from_bits((((i << 8) - i + (1 << (shift - 1))) >> shift) as i32)
     }
 
     /// Light `t`'s diffuse and specular terms at the unit normal `n`,

@@ -68,8 +68,13 @@ impl FitFrame {
         let edge = |a: i32, b: i32| b.checked_sub(a).ok_or(FitError::OutOfRange);
         let e1 = [edge(c[0].x, c[1].x)?, edge(c[0].y, c[1].y)?];
         let e2 = [edge(c[0].x, c[2].x)?, edge(c[0].y, c[2].y)?];
+        // o 2^bits fits i32 exactly when o lies within i32's range shifted
+        // down (a compare, where `checked_mul` is a 64-bit multiply on
+        // ARMv6-M).
         let centre = |o: i32| {
-            o.checked_mul(1 << bits)
+            (i32::MIN >> bits..=i32::MAX >> bits)
+                .contains(&o)
+                .then_some(o << bits)
                 .and_then(|x| x.checked_add(1 << (bits - 1)))
                 .ok_or(FitError::OutOfRange)
         };
