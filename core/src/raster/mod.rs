@@ -191,7 +191,8 @@ enum Lines {
 /// measured from the centre of pixel `(x0, y0)`, in lane `T`.
 fn lines<T: Lane>(tri: &GridTriangle, sign: i64, (x0, y0): (i32, i32)) -> [Line<T>; 3] {
     let bits = tri.grid.bits();
-    let half = T::from_i64(1 << (bits - 1));
+    // Half a pixel in 32 bits (bits <= 11): no 64-bit shift by a variable.
+    let half = T::from_i64(i64::from(1i32 << (bits - 1)));
     let origin = (
         (T::from_i64(i64::from(x0)) << bits) + half,
         (T::from_i64(i64::from(y0)) << bits) + half,
