@@ -1,11 +1,19 @@
 //! Leading zeros without a library call on cores that have no `clz`
-//! instruction (ARMv6-M): three compares and shifts and a 16-entry table,
+//! instruction (ARMv6-M): two compares and shifts and a 256-entry table,
 //! inline, where the generic routine costs a call and tens of
 //! instructions. Elsewhere the instruction itself.
 
-/// Leading zeros of each 4-bit value.
+/// Leading zeros of each 8-bit value.
 #[cfg(any(thumb_v6m, test))]
-const NIBBLE: [u8; 16] = [4, 3, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0];
+const BYTE: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut i = 0;
+    while i < 256 {
+        t[i] = (i as u8).leading_zeros() as u8;
+        i += 1;
+    }
+    t
+};
 
 /// `x.leading_zeros()`.
 ///
@@ -20,7 +28,7 @@ const NIBBLE: [u8; 16] = [4, 3, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0];
 pub fn leading_zeros(x: u32) -> u32 {
     #[cfg(thumb_v6m)]
     {
-        by_nibbles(x)
+        by_bytes(x)
     }
     #[cfg(not(thumb_v6m))]
     {
@@ -28,10 +36,10 @@ pub fn leading_zeros(x: u32) -> u32 {
     }
 }
 
-/// Leading zeros by halving: 16, 8 and 4 bits, then the table.
+/// Leading zeros by halving: 16 and 8 bits, then the table.
 #[cfg(any(thumb_v6m, test))]
 #[inline(always)]
-fn by_nibbles(x: u32) -> u32 {
+fn by_bytes(x: u32) -> u32 {
     let (mut x, mut n) = (x, 0);
     if x >> 16 == 0 {
         n += 16;
@@ -41,11 +49,7 @@ fn by_nibbles(x: u32) -> u32 {
         n += 8;
         x <<= 8;
     }
-    if x >> 28 == 0 {
-        n += 4;
-        x <<= 4;
-    }
-    n + u32::from(NIBBLE[(x >> 28) as usize])
+    n + u32::from(BYTE[(x >> 24) as usize])
 }
 
 /// `x.leading_zeros()` for 64 bits, from the two halves.
@@ -75,10 +79,10 @@ mod tests {
         for k in 0..32 {
             for x in [1u32 << k, (1u32 << k) | 1, (2u32 << k).wrapping_sub(1)] {
                 assert_eq!(leading_zeros(x), x.leading_zeros(), "{x:#x}");
-                assert_eq!(by_nibbles(x), x.leading_zeros(), "{x:#x}");
+                assert_eq!(by_bytes(x), x.leading_zeros(), "{x:#x}");
             }
         }
-        assert_eq!(by_nibbles(0), 32);
+        assert_eq!(by_bytes(0), 32);
         for k in 0..64 {
             let x = 1u64 << k;
             assert_eq!(leading_zeros_u64(x), x.leading_zeros());
