@@ -48,10 +48,6 @@ pub struct FrameLine {
     /// Ticks of the same draw into a null target (no pixel read), when
     /// the firmware says.
     pub null_draw_ticks: Option<u64>,
-    /// Ticks of that draw's output phase (the strips' clears and the null
-    /// sink), when the firmware says: the hashing target's cost is the
-    /// output phase less these.
-    pub null_output_ticks: Option<u64>,
 }
 
 impl FrameLine {
@@ -186,10 +182,6 @@ pub fn parse(text: &str, name: &str) -> Result<Log, String> {
                     .get("null_draw_ticks")
                     .map(|v| v.parse().map_err(|_| at("bad null_draw_ticks")))
                     .transpose()?,
-                null_output_ticks: f
-                    .get("null_output_ticks")
-                    .map(|v| v.parse().map_err(|_| at("bad null_output_ticks")))
-                    .transpose()?,
             });
         } else if line.starts_with("part ") {
             parts.push(PartLine {
@@ -323,8 +315,8 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     let insns = |t: u64| t as f64 * log.instructions_per_tick;
     let mut out = format!(
         "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
-         whole frames (prepare + draw; null: the output into a null target), instructions per shaded pixel, and per phase (null out: the null target's output phase)\n\
-         {:<12} {:<18} {:>8} {:>7} {:>9} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
+         whole frames (prepare + draw; null: the output into a null target), instructions per shaded pixel, and per phase\n\
+         {:<12} {:<18} {:>8} {:>7} {:>9} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
         log.instructions_per_tick,
         "scene",
         "mode",
@@ -339,7 +331,6 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         "setup",
         "spans",
         "output",
-        "null out",
         "setups"
     );
     let mut mismatches = 0;
@@ -361,7 +352,7 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
         let per = |t: u64| format!("{:.1}", insns(t) / px);
         let _ = writeln!(
             out,
-            "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>9} {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
+            "{:<12} {:<18} {:>8} {:>7} {:>8.2}M {:>9} {:>8.1} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  {}",
             f.scene,
             f.label(),
             format!("{}x{}", f.size.0, f.size.1),
@@ -376,7 +367,6 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
             per(f.phases[2]),
             per(f.phases[3]),
             per(f.phases[4]),
-            f.null_output_ticks.map_or("-".to_string(), per),
             if f.resetups > 0 {
                 format!("{}+{}", f.setups - f.resetups, f.resetups)
             } else {
@@ -545,21 +535,6 @@ mod tests {
         // Exactly the margin is enough.
         let edge = parse(&log([3000, 16_384 - 10_000 - 1024], 10_000), "edge").unwrap();
         assert_eq!(stack_room(&edge, 16_384, "m").unwrap().1, 0);
-    }
-
-    #[test]
-    fn the_null_targets_draw_and_output_are_read_when_given() {
-        let text = log([1, 1], 10).replacen(
-            " stack=1\n",
-            " stack=1 null_draw_ticks=7 null_output_ticks=3\n",
-            1,
-        );
-        let parsed = parse(&text, "null").unwrap();
-        assert_eq!(parsed.frames[0].null_draw_ticks, Some(7));
-        assert_eq!(parsed.frames[0].null_output_ticks, Some(3));
-        assert_eq!(parsed.frames[1].null_output_ticks, None);
-        let bad = text.replace("null_output_ticks=3", "null_output_ticks=x");
-        assert!(parse(&bad, "bad").is_err());
     }
 
     #[test]
