@@ -178,33 +178,31 @@ fn spin(n: u32) {
 }
 
 /// Ticks per phase of one frame, from the renderer's phase changes; or,
-/// [`PhaseTicks::output_only`], the output phase alone: a frame measured
-/// whole (into a null target) then pays the clock's SysTick reads only
-/// where its output starts and ends, four a strip, not two at every
-/// phase change (twice a triangle).
+/// [`PhaseTicks::off`], none: a frame measured whole (into a null target)
+/// does not pay the clock's two SysTick reads per phase change.
 #[derive(Default)]
 struct PhaseTicks {
     current: Option<Phase>,
     since: u64,
     ticks: [u64; 5],
-    output_only: bool,
+    off: bool,
 }
 
 impl PhaseTicks {
-    /// A clock of the output phase alone.
-    fn output_only() -> PhaseTicks {
+    /// A clock that counts nothing.
+    fn off() -> PhaseTicks {
         PhaseTicks {
-            output_only: true,
+            off: true,
             ..PhaseTicks::default()
         }
     }
 
-    /// The clock of a frame into `output`: every phase into the hashing
-    /// target, the output alone into the null one.
+    /// The clock of a frame into `output`: counting only into the
+    /// hashing target.
     fn for_output(output: Output) -> PhaseTicks {
         match output {
             Output::Hashed => PhaseTicks::default(),
-            Output::Null => PhaseTicks::output_only(),
+            Output::Null => PhaseTicks::off(),
         }
     }
 
@@ -222,19 +220,15 @@ impl PhaseTicks {
 }
 
 impl PhaseClock for PhaseTicks {
-    #[inline(never)]
     fn enter(&mut self, phase: Phase) {
-        // Counting the output alone, a phase is timed only when it is
-        // the output; between outputs nothing is read.
-        let timed = !self.output_only || phase == Phase::Output;
-        if !timed && self.current.is_none() {
+        if self.off {
             return;
         }
         let t = now();
         if let Some(c) = self.current {
             self.ticks[Self::index(c)] += t - self.since;
         }
-        self.current = timed.then_some(phase);
+        self.current = Some(phase);
         self.since = now();
     }
 }
@@ -790,7 +784,7 @@ fn draw_scenes(s: &mut Storage) {
                 job.mode = mode;
                 let mut line = render(&job, s, Output::Hashed);
                 line.stack = repaint_stack();
-                (line.null_draw, line.null_output) = null_draw(render, &job, s);
+                line.null_draw = null_draw(render, &job, s);
                 print_frame(scene, mode, layers, &line);
             }
         }
@@ -856,13 +850,11 @@ impl Output {
     }
 }
 
-/// The draw's ticks of `job` into a null target, and its output phase's.
-/// Out of line: its frame line is not on the stack of the frames
-/// measured.
+/// The draw's ticks of `job` into a null target. Out of line: its frame
+/// line is not on the stack of the frames measured.
 #[inline(never)]
-fn null_draw(render: RenderFn, job: &FrameJob, s: &mut Storage) -> (u64, u64) {
-    let line = render(job, s, Output::Null);
-    (line.draw, line.phases[PhaseTicks::index(Phase::Output)])
+fn null_draw(render: RenderFn, job: &FrameJob, s: &mut Storage) -> u64 {
+    render(job, s, Output::Null).draw
 }
 
 /// A frame's renderer: one layer or two.
@@ -1038,8 +1030,6 @@ struct FrameLine {
     phases: [u64; 5],
     /// The draw's ticks into a null target (0 until measured).
     null_draw: u64,
-    /// Their output phase's ticks.
-    null_output: u64,
 }
 
 impl FrameLine {
@@ -1060,7 +1050,6 @@ impl FrameLine {
             slots,
             phases: phases.ticks,
             null_draw: 0,
-            null_output: 0,
         }
     }
 }
@@ -1072,9 +1061,9 @@ fn print_frame(scene: &SceneData, mode: ShadingMode, layers: u32, f: &FrameLine)
     // Projection: the prepare, or (the renderer of a scene) its phase.
     let p = &f.phases;
     hprintln!(
-        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={} null_draw_ticks={} null_output_ticks={}",
+        "frame scene={} mode={} layers={} size={}x{} rows={} active={} hash={:08x} prepare_ticks={} draw_ticks={} pixels={} spans={} setups={} resetups={} projection_ticks={} lighting_ticks={} setup_ticks={} spans_ticks={} output_ticks={} stack={} null_draw_ticks={}",
         scene.name, mode, layers, scene.width, scene.height, scene.rows, f.slots, f.hash, f.prepare, f.draw, f.stats.pixels,
-        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack, f.null_draw, f.null_output
+        f.stats.spans, f.stats.setups, f.stats.resetups, f.prepare + p[0], p[1], p[2], p[3], p[4], f.stack, f.null_draw
     );
 }
 
@@ -1166,15 +1155,12 @@ mod file_scene {
             // Again into a null target: the frame before any display.
             let mut null = HashTarget::null(scene.width, scene.height);
             let objects: &mut [&mut dyn SceneObject] = &mut [a, b];
-            let clock = core::cell::RefCell::new(PhaseTicks::output_only());
+            let clock = core::cell::RefCell::new(PhaseTicks::off());
             let t3 = now();
             renderer
                 .draw_scene_clocked(&mut null, &camera, &light, objects, &clock)
                 .expect("the scene fits its renderer");
-            let mut null_phases = clock.into_inner();
-            null_phases.stop();
             line.null_draw = now() - t3;
-            line.null_output = null_phases.ticks[PhaseTicks::index(Phase::Output)];
             let data = SceneData {
                 name: scene.name,
                 width: scene.width,
