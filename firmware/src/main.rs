@@ -428,7 +428,23 @@ fn parts(s: &mut Storage) {
         black_box(&mut walking).advance();
         walking.row()
     });
+    // A strip's row handed to the hashing target and to the null one, as
+    // a frame's output does: the difference is what hashing costs a frame.
+    let colours = &s.colour[..SINK_ROW];
+    let area = Rectangle::new(Point::zero(), Size::new(SINK_ROW as u32, 1));
+    for (name, mut target) in [
+        ("sink/hash-128px", HashTarget::new(SINK_ROW as u32, 1)),
+        ("sink/null-128px", HashTarget::null(SINK_ROW as u32, 1)),
+    ] {
+        part(name, REPS, || {
+            let _ = black_box(&mut target).fill_contiguous(&area, colours.iter().copied());
+            target.pixels
+        });
+    }
 }
+
+/// The row the sink parts hand to a target: the micro:bit's width.
+const SINK_ROW: usize = 128;
 
 /// The word painted over the free stack.
 const PAINT: u32 = 0x5EED_F00D;
