@@ -1,11 +1,13 @@
 //! Integer arithmetic the per-frame path is written in: exact products of
-//! 32-bit operands, and reciprocals without a divide.
+//! 32-bit operands, 64-bit shifts, leading zeros, floor division, and
+//! reciprocals without a divide.
 //!
 //! Every function here is exact or has a stated error, and gives the same
 //! bits on every target: only integer operations, no target-specific
-//! rounding. Where a core has no 64-bit product (ARMv6-M: `muls` keeps the
-//! low 32 bits), the products are built from 16-bit halves instead of a
-//! library call; the result is the same integer.
+//! rounding. Where a core lacks the instruction (ARMv6-M: `muls` keeps the
+//! low 32 bits, and there is no `clz`, no divide and no 64-bit shift), the
+//! operation is built from 32-bit halves, a table or a few compares
+//! instead of a library call; the result is the same integer.
 
 mod clz;
 mod floor_div;
