@@ -12,7 +12,7 @@ use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::mode::{ShadingMode, Surface, SurfaceRule};
 use crate::raster::Reject;
-use crate::shade::{Fallback, LayerLight, ShadedTriangle, Window};
+use crate::shade::{CornerSource, Fallback, LayerLight, ShadedTriangle, Window};
 
 impl<M, K, const L: usize> FrameRenderer<'_, '_, '_, M, K, L>
 where
@@ -136,7 +136,7 @@ where
             None => [Intensity::ZERO; 3],
         };
         let shaded = shade_layers(
-            &nodes,
+            (&nodes, CornerSource::Projected),
             &layers,
             midpoints,
             (style.mode, window),
@@ -164,7 +164,7 @@ type Place<'p, const L: usize> = dyn FnMut(&mut ShadedTriangle<L>, Option<Choice
 /// Shades one triangle of `layers` in `mode`, handing every surface it is
 /// drawn with to `place`.
 fn shade_layers<const L: usize>(
-    nodes: &TriangleNodes,
+    (nodes, source): (&TriangleNodes, CornerSource),
     layers: &TriangleLayers<'_, L>,
     midpoints: impl FnMut(usize) -> [Intensity; 3],
     (mode, window): (ShadingMode, Window),
@@ -173,7 +173,7 @@ fn shade_layers<const L: usize>(
 ) -> Result<(), Reject> {
     match mode.rule() {
         SurfaceRule::Fixed(surface) => {
-            shade_fixed(nodes, layers, midpoints, (surface, window), place)
+            shade_fixed((nodes, source), layers, midpoints, (surface, window), place)
         }
         SurfaceRule::Adaptive { budget } => adaptive::shade_triangle(
             nodes,
@@ -194,7 +194,7 @@ fn shade_layers<const L: usize>(
 /// budget, `docs/design.md`).
 #[cfg_attr(thumb_v6m, inline(never))]
 fn shade_fixed<const L: usize>(
-    nodes: &TriangleNodes,
+    nodes: (&TriangleNodes, CornerSource),
     layers: &TriangleLayers<'_, L>,
     midpoints: impl FnMut(usize) -> [Intensity; 3],
     (surface, window): (Surface, Window),
@@ -202,7 +202,7 @@ fn shade_fixed<const L: usize>(
 ) -> Result<(), Reject> {
     let drawn = layers.drawn_lights();
     // Borrowed in place: a triangle is too big to move for free.
-    match &mut ShadedTriangle::layered(nodes, &drawn, midpoints, surface, window) {
+    match &mut ShadedTriangle::layered_from(nodes, &drawn, midpoints, surface, window) {
         Ok(shaded) => place(shaded, None, 1),
         Err(e) => return Err(*e),
     }
@@ -239,7 +239,7 @@ pub fn shade_triangle(
     let mut once = Some(midpoints);
     let midpoints = move |_| once.take().map_or([Intensity::ZERO; 3], |f| f());
     shade_layers(
-        nodes,
+        (nodes, CornerSource::Given),
         &layers,
         midpoints,
         (mode, window),

@@ -28,7 +28,7 @@ use crate::light::Lighting;
 use crate::mode::Surface;
 use crate::point::GridTriangle;
 use crate::quadric::{FitFrame, Nodes, Plane, Quadric, WideQuadric};
-use crate::raster::{cull, Cull, Reject, Setup, Walker};
+use crate::raster::{cull, cull_within_band, Cull, Reject, Setup, Walker};
 use crate::span::wide::fill_wide;
 use crate::span::{fill_span, CheckedQuadric, SpanMethod, SpanPath};
 use crate::vector::Vec3q;
@@ -63,6 +63,17 @@ enum Fill {
     Phong([Plane; 3]),
     /// No surface: a layer not drawn at this triangle.
     Absent,
+}
+
+/// Where a whole triangle's corners come from, for its cull: a frame's
+/// projection, whose every vertex lies within the guard band (the check
+/// left out, `raster::cull_within_band`), or anywhere (checked).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum CornerSource {
+    /// [`crate::frame::Frame::triangle`]'s nodes.
+    Projected,
+    /// Nodes from anywhere.
+    Given,
 }
 
 /// Where a triangle is drawn: the target size, culling, and the rows the
@@ -348,12 +359,9 @@ impl<const L: usize> ShadedTriangle<L> {
     /// raster setup and fit frame for all. `midpoints(k)` lights layer
     /// `k`'s edge midpoints, asked only by quadrics.
     ///
-    /// Out of line on ARMv6-M, so that its frame is paid for only here
-    /// (the micro:bit's stack budget, `docs/design.md`).
-    ///
     /// # Errors
     /// [`Reject`] when the triangle has no pixels.
-    #[cfg_attr(thumb_v6m, inline(never))]
+    #[inline]
     pub fn layered(
         nodes: &TriangleNodes,
         layers: &[Option<LayerLight<'_>>; L],
@@ -361,11 +369,33 @@ impl<const L: usize> ShadedTriangle<L> {
         surface: Surface,
         window: Window,
     ) -> Result<ShadedTriangle<L>, Reject> {
+        let source = CornerSource::Given;
+        ShadedTriangle::layered_from((nodes, source), layers, midpoints, surface, window)
+    }
+
+    /// [`ShadedTriangle::layered`] of nodes from `source`. Out of line on
+    /// ARMv6-M, so that its frame is paid for only here (the micro:bit's
+    /// stack budget, `docs/design.md`).
+    ///
+    /// # Errors
+    /// [`Reject`] when the triangle has no pixels.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    pub(crate) fn layered_from(
+        (nodes, source): (&TriangleNodes, CornerSource),
+        layers: &[Option<LayerLight<'_>>; L],
+        midpoints: impl FnMut(usize) -> [Intensity; 3],
+        surface: Surface,
+        window: Window,
+    ) -> Result<ShadedTriangle<L>, Reject> {
         let corners = Corners::of(nodes);
         let (w, h) = window.size;
+        let culled = match source {
+            CornerSource::Projected => cull_within_band(&corners.position, w, h, window.cull),
+            CornerSource::Given => cull(&corners.position, w, h, window.cull),
+        };
         // A match, not `?`: the bounds are read in place, not copied
         // through the operator's control flow (two copies on ARMv6-M).
-        let raster = match &cull(&corners.position, w, h, window.cull) {
+        let raster = match &culled {
             Ok(bounds) => Setup::of(&corners.position, bounds),
             Err(e) => return Err(*e),
         };
