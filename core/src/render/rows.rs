@@ -5,7 +5,7 @@ use super::depth::{self, SpanLayers};
 use super::storage::StripBuffers;
 use super::{LayerColours, RenderStats};
 use crate::light::Lighting;
-use crate::shade::{LayerRows, RowLine, ShadedTriangle};
+use crate::shade::{LayerRows, ShadedTriangle};
 use crate::span::SpanPath;
 
 /// What a triangle's rows in one strip shaded, counted in registers and
@@ -57,7 +57,7 @@ pub(super) fn draw_rows<M: LayerColours<L>, const L: usize>(
     stats: &mut RenderStats,
 ) -> bool {
     if L == 1 && shaded.0.is_line() && !palette.is_overlay() {
-        draw_line_rows(shaded, lightings[0], palette, strip, buf, stats)
+        draw_line_rows(shaded, palette, strip, buf, stats)
     } else {
         draw_layer_rows(shaded, lightings, palette, strip, buf, stats)
     }
@@ -132,12 +132,10 @@ fn draw_layer_rows<M: LayerColours<L>, const L: usize>(
 
 /// [`draw_rows`] of a triangle of one layer whose rows are lines
 /// ([`ShadedTriangle::is_line`]): each pixel's intensity by an add as its
-/// colour is written, no row of intensities in between. A row the line
-/// does not cover (beyond the surface's checked rectangle) is shaded.
+/// colour is written, no row of intensities in between.
 #[cfg_attr(thumb_v6m, inline(never))]
 fn draw_line_rows<M: LayerColours<L>, const L: usize>(
     (shaded, triangle): (&mut ShadedTriangle<L>, u16),
-    lighting: &Lighting,
     palette: &M,
     strip: StripRows,
     buf: &mut StripBuffers<'_, M::Colour>,
@@ -148,35 +146,15 @@ fn draw_line_rows<M: LayerColours<L>, const L: usize>(
     let mut counts = RowCounts::default();
     while shaded.row() <= last {
         let py = shaded.row();
-        let (row, line) = match shaded.line_row() {
-            RowLine::Line(row, first, step) => (row, Some((first, step))),
-            RowLine::Shaded => match shaded.shade_row(lighting, buf.rows) {
-                Some(row) => (row, None),
-                None => {
-                    shaded.advance();
-                    continue;
-                }
-            },
-            RowLine::Empty => {
-                shaded.advance();
-                continue;
-            }
-        };
-        counts.add(1, row.len as u32, u32::from(row.path == SpanPath::Guarded));
-        let base = (py - top) as usize * width + row.x as usize;
-        let key = (triangle, row.x as u32, py as u32);
-        let depths = (row.depth, row.depth_step);
-        let colour = &mut buf.colour[base..base + row.len];
-        let depth = &mut buf.depth[base..base + row.len];
-        match line {
-            Some(line) => depth::write_line(key, line, depths, palette, colour, depth),
-            None => {
-                let span = SpanLayers {
-                    rows: [&buf.rows[..row.len]; L],
-                    drawn: 1,
-                };
-                depth::write_span(key, &span, depths, palette, colour, depth);
-            }
+        if let Some((row, first, step)) = shaded.line_row() {
+            // A line is never guarded.
+            counts.add(1, row.len as u32, 0);
+            let base = (py - top) as usize * width + row.x as usize;
+            let key = (triangle, row.x as u32, py as u32);
+            let depths = (row.depth, row.depth_step);
+            let colour = &mut buf.colour[base..base + row.len];
+            let depth = &mut buf.depth[base..base + row.len];
+            depth::write_line(key, (first, step), depths, palette, colour, depth);
         }
         shaded.advance();
     }

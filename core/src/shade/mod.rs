@@ -144,19 +144,6 @@ pub struct Row {
     pub path: SpanPath,
 }
 
-/// The current row of a triangle whose first layer's surface is a line
-/// along each row ([`ShadedTriangle::line_row`]).
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum RowLine {
-    /// No covered pixel.
-    Empty,
-    /// The row, its first pixel's intensity and the step per pixel
-    /// (wrapping adds): the values [`ShadedTriangle::shade_row`] writes.
-    Line(Row, Intensity, i32),
-    /// A span the unguarded line does not cover: shade it.
-    Shaded,
-}
-
 /// What a surface is built from: three corners on a sub-pixel grid, their
 /// normals and intensities (a whole triangle, or a piece of one).
 #[derive(Clone, Copy, Debug)]
@@ -501,28 +488,25 @@ impl<const L: usize> ShadedTriangle<L> {
     }
 
     /// The current row of the first layer as a line of intensities, its
-    /// values not written anywhere: the bits
-    /// [`ShadedTriangle::shade_row`] writes for a surface that
-    /// [`ShadedTriangle::is_line`].
+    /// values not written anywhere: the row, its first pixel's intensity
+    /// and the step per pixel (wrapping adds), the bits
+    /// [`ShadedTriangle::shade_row`] writes. `None` for an empty row; a
+    /// surface must be a line ([`ShadedTriangle::is_line`]).
     #[inline]
-    pub(crate) fn line_row(&self) -> RowLine {
-        let Some((x0, x1)) = self.walker.span() else {
-            return RowLine::Empty;
-        };
+    pub(crate) fn line_row(&self) -> Option<(Row, Intensity, i32)> {
+        debug_assert!(self.is_line());
+        let (x0, x1) = self.walker.span()?;
         let py = self.walker.row();
         let len = (x1 - x0 + 1) as usize;
         let (u0, v) = (x0 - self.origin.0, py - self.origin.1);
-        let line = match &self.fill[0] {
-            Fill::Flat(i) => Some((*i, 0)),
+        let (first, step) = match &self.fill[0] {
+            Fill::Flat(i) => (*i, 0),
             // The fill was checked over the triangle's candidate
             // rectangle, which holds each of its spans.
-            Fill::Gouraud(q) => Some(q.linear_span_within(u0, v, len)),
-            _ => None,
+            Fill::Gouraud(q) => q.linear_span_within(u0, v, len),
+            _ => return None,
         };
-        match line {
-            Some((first, step)) => RowLine::Line(self.row_at(x0, len, SpanPath::Fast), first, step),
-            None => RowLine::Shaded,
-        }
+        Some((self.row_at(x0, len, SpanPath::Fast), first, step))
     }
 
     /// Shades the current row of every layer that has a surface, layer

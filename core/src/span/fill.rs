@@ -167,19 +167,9 @@ impl CheckedQuadric {
     /// A linear surface's span of `n` pixels from `(u0, v)` as a line: the
     /// bits [`CheckedQuadric::fill_linear`] writes, without writing them,
     /// as the first pixel's value and the step per pixel (wrapping adds).
-    /// `None` for a surface that is not linear or a span that leaves the
-    /// checked rectangle (the guarded fill decides those).
-    #[must_use]
-    #[inline]
-    pub fn linear_span(&self, u0: i32, v: i32, n: usize) -> Option<(Intensity, i32)> {
-        let linear = self.contains(SpanMethod::Direct, u0, v, n) && self.quadric.is_linear();
-        linear.then(|| recurrence::linear_start(&mut Wrapping, &self.quadric, u0, v))
-    }
-
-    /// [`CheckedQuadric::linear_span`] of a span the checked rectangle
-    /// holds, as every span of the triangle it was checked over is: the
-    /// same first value and step, without the check (asserted in debug
-    /// builds). The surface must be linear.
+    /// The span must lie in the checked rectangle, as every span of the
+    /// triangle it was checked over does, and the surface must be linear
+    /// (both asserted in debug builds).
     #[must_use]
     #[inline]
     pub(crate) fn linear_span_within(&self, u0: i32, v: i32, n: usize) -> (Intensity, i32) {
