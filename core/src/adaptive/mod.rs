@@ -7,6 +7,7 @@
 //!   only where no bound settles the piece;
 //! - [`split`] cuts a triangle at its edge midpoints into four pieces that
 //!   cover exactly its pixels, two levels deep;
+//! - [`upper`] is the bound's arithmetic: integers that only round up;
 //! - [`plan`] keeps a whole triangle's decision in 16 bits, so a triangle
 //!   set up again is not decided again.
 //!
@@ -21,6 +22,7 @@ mod choice;
 pub mod estimate;
 pub mod plan;
 pub mod split;
+pub mod upper;
 
 pub use choice::Choice;
 
