@@ -6,6 +6,7 @@
 
 pub mod animate;
 pub mod baseline;
+pub mod bound_tightness;
 pub mod charts;
 pub mod firmware_check;
 pub mod fixed_hash;

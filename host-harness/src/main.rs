@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadshade::display::palette;
+use quadshade::intensity::Intensity;
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::report::{self, Options};
 use quadshade_harness::scenes::{self, Scene};
@@ -35,6 +36,19 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+    },
+    /// How tight adaptive shading's proven bound is on a scene's visible
+    /// triangles: bound against sampled error by decile of N.H.
+    BoundTightness {
+        /// A built-in scene.
+        #[arg(long, default_value = "bunny")]
+        scene: String,
+        /// Target size, WxH.
+        #[arg(long, default_value = "240x240")]
+        size: String,
+        /// The budget, LSB.
+        #[arg(long, default_value_t = 1.0)]
+        budget: f32,
     },
     /// Render one image.
     Render {
@@ -186,6 +200,20 @@ fn run(cli: Cli) -> Result<(), String> {
             } else {
                 print!("{}", ops::render_text(&rows, n));
             }
+        }
+        Command::BoundTightness {
+            scene,
+            size,
+            budget,
+        } => {
+            if !(budget.is_finite() && budget > 0.0 && budget <= 255.0) {
+                return Err(format!("--budget {budget}: expected 0 to 255 LSB"));
+            }
+            let scene = scenes::built_in(&scene)?;
+            let budget = Intensity::from_bits((budget * 65536.0) as i32);
+            let d =
+                quadshade_harness::bound_tightness::deciles(&scene, parse_size(&size)?, budget)?;
+            print!("{}", quadshade_harness::bound_tightness::table(&d));
         }
         Command::Render {
             scene,
