@@ -5,8 +5,8 @@
 //! same normals, never stray further from that lighting than the bound
 //! says, wherever the bound is given.
 
-use quadshade::adaptive::bound::{bound, ErrorBound};
-use quadshade::light::{LightTerm, Lighting, Material, ReflectionModel};
+use quadshade::adaptive::bound::{bound, regularity, regularity_within, ErrorBound, Regularity};
+use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::vector::{Vec3q, VEC_ONE};
 
 use quadshade_harness::xorshift::Xorshift as Stream;
@@ -19,60 +19,12 @@ fn q(v: [f64; 3]) -> Vec3q {
     Vec3q(v.map(|c| (c * f64::from(VEC_ONE)).round() as i32))
 }
 
-fn f(v: Vec3q) -> [f64; 3] {
-    v.0.map(|c| f64::from(c) / f64::from(VEC_ONE))
-}
-
-/// Formula (1), Blinn, in f64 at the normalised `m`, in raw Q16.16.
-fn truth(m: [f64; 3], l: [f64; 3], h: [f64; 3], (ka, kd, ks, n): (f64, f64, f64, i32)) -> f64 {
-    let len = dot(m, m).sqrt();
-    let nn = m.map(|c| c / len);
-    let nl = dot(nn, l);
-    let mut i = ka;
-    if nl > 0.0 {
-        i += kd * nl;
-        let c = dot(nn, h);
-        if c > 0.0 || n == 0 {
-            i += ks * c.max(0.0).powi(n);
-        }
-    }
-    i * 255.0 * 65536.0
-}
-
 /// The largest distances of Gouraud's plane and the quadric from the f64
-/// lighting (every light of `lighting`, at its level; the ambient, a
-/// constant both reproduce, left out) over the piece of corner normals
-/// `unit`, sampled densely, and the bound, where it is given.
+/// lighting over the piece of corner normals `unit`, sampled densely, and
+/// the bound, where it is given.
 fn sampled_errors(unit: &[Vec3q; 3], lighting: &Lighting) -> Option<(f64, f64, ErrorBound)> {
     let b = bound(unit, lighting)?;
-    let n = i32::from(lighting.material().shininess());
-    let p = unit.map(f);
-    let at = |w: [f64; 3]| {
-        let mix = [0, 1, 2].map(|c| (0..3).map(|k| w[k] * p[k][c]).sum::<f64>());
-        let one = |t: &LightTerm| {
-            let k = |x: i32| f64::from(x) / f64::from(VEC_ONE);
-            truth(mix, f(t.light), f(t.half), (0.0, k(t.kd), k(t.ks), n))
-        };
-        lighting.terms().iter().map(one).sum::<f64>()
-    };
-    let vertex = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(at);
-    let mid = [[0.5, 0.5, 0.0], [0.0, 0.5, 0.5], [0.5, 0.0, 0.5]].map(at);
-    let (mut e_g, mut e_q) = (0.0f64, 0.0f64);
-    let steps = 24;
-    for i in 0..=steps {
-        for j in 0..=steps - i {
-            let w = [i, j, steps - i - j].map(|x| f64::from(x) / f64::from(steps));
-            let t = at(w);
-            let plane: f64 = (0..3).map(|k| vertex[k] * w[k]).sum();
-            let quad: f64 = (0..3)
-                .map(|k| {
-                    vertex[k] * w[k] * (2.0 * w[k] - 1.0) + 4.0 * mid[k] * w[k] * w[(k + 1) % 3]
-                })
-                .sum();
-            e_g = e_g.max((t - plane).abs());
-            e_q = e_q.max((t - quad).abs());
-        }
-    }
+    let (e_g, e_q) = quadshade_harness::bound_tightness::sampled_errors(unit, lighting, 24);
     Some((e_g, e_q, b))
 }
 
@@ -162,4 +114,39 @@ fn the_bound_of_several_lights_holds_against_dense_sampling() {
         }
         lighting
     });
+}
+
+/// The bound computed only up to an allowance admits exactly what the
+/// whole bound admits, and is the whole bound wherever that is admitted.
+#[test]
+fn a_bound_within_an_allowance_decides_as_the_whole_bound() {
+    let mut s = Stream(0x51a7_3c0d_e1f2_9b48);
+    let mut cut = 0;
+    for case in 0..4000 {
+        let unit = corners(&mut s, case);
+        let lighting = Lighting::new(
+            q(s.direction_f64()),
+            ReflectionModel::Blinn,
+            material(&mut s),
+        )
+        .unwrap();
+        let whole = regularity(&unit, &lighting);
+        // Allowances from 1/64 to 4 LSB.
+        let allowance = (1i64 << 10) << (s.unit_f64() * 8.0) as u32;
+        let within = regularity_within(&unit, &lighting, allowance);
+        match (whole, within) {
+            (Regularity::Bounded(w), Regularity::Bounded(b)) => {
+                for (w, b) in [(w.gouraud, b.gouraud), (w.quadric, b.quadric)] {
+                    assert_eq!(w <= allowance, b <= allowance, "case {case}");
+                    assert!(b <= w, "case {case}: {b} > {w}");
+                    if w <= allowance {
+                        assert_eq!(b, w, "case {case}");
+                    }
+                }
+                cut += usize::from(w != b);
+            }
+            (w, b) => assert_eq!(w, b, "case {case}"),
+        }
+    }
+    assert!(cut > 100, "only {cut} bounds cut short");
 }

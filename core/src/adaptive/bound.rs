@@ -33,10 +33,10 @@
 //!    `F = ka + kd c_L + ks max(0, c_H)^n` (Blinn); both interpolants are
 //!    linear, so the terms' errors add. The specular term's `k`-th
 //!    derivative in the angle is at most `G_k = ks D_k`, `D_k` the
-//!    largest `k`-th derivative of `cos^n`: `D_1 <= sqrt(n)`, `D_2 <= n`,
-//!    `D_3 <= (3^(3/2) + 3) n^(3/2)` (from `max cos^a sin^b <=
-//!    (b / (a + b))^(b / 2)`; for `n >= 3`, else the exact 1, 1, 1 of
-//!    `cos` and 1, 2, 4 of `cos^2`), or, where the piece stays below
+//!    largest `k`-th derivative of `cos^n`: `D_1 < 0.6671 sqrt(n)`,
+//!    `D_2 = n`, `D_3 <= 1.40 n^(3/2)` (for `n >= 3`, see
+//!    `peak_derivatives`; else the exact 1, 1, 1 of `cos` and 1, 2, 4 of
+//!    `cos^2`), or, where the piece stays below
 //!    `c_max = min(1, max_k p_k.H / mu)` with `|sin| <= s_max` (1, or
 //!    `sqrt(1 - c_min^2)` where every `p_k.H >= c_min > 0`), the smaller
 //!    `n c^(n - 1) s`, `n (n - 1) c^(n - 2) s^2 + n c^n` and
@@ -73,16 +73,24 @@
 //!
 //! **Arithmetic.** The dot products and distances are exact integers
 //! (Q8.56), and so are the differences that could cancel (`delta`,
-//! `1 / mu - 1`); the rest is `f32` multiplication and addition of
-//! positive terms (and `libm::sqrtf`), each within `2^-24` of its value:
-//! IEEE operations without fused multiply-adds, so the same bits on every
-//! target. A final `2^-10` and 16 raw steps more cover the roundings.
+//! `1 / mu - 1`, `beta` within a stated slack); the rest is products and
+//! sums of positive terms in [`Upper`], integers with a 16-bit mantissa
+//! that round every result up, so each bound is at least the formula's
+//! exact value. No float anywhere: the same bits on every target, and no
+//! soft float on cores without an FPU. A final `2^-10` and 16 raw steps
+//! more cover the inputs' own rounding (unit normals in Q4.28, the
+//! measured constants `K`).
+//!
+//! [`regularity_within`] stops once a surface's partial sum passes the
+//! decision's allowance: the same decisions, less work where no surface
+//! is proven (most of a highlight's small triangles).
 //! `tests/adaptive_bound.rs` checks the bound against dense sampling of
 //! the true lighting; the Phong reflection model gets no bound (its `R.V`
 //! is not a cosine of `N`).
 
+use super::upper::Upper;
 use crate::intensity::Intensity;
-use crate::light::{power, LightTerm, Lighting, ReflectionModel};
+use crate::light::{LightTerm, Lighting, ReflectionModel};
 use crate::num::{mul_full, mul_full_u};
 use crate::vector::{rsqrt_q30, Vec3q, VEC_FRAC, VEC_ONE};
 
@@ -110,16 +118,6 @@ fn distance2(a: Vec3q, b: Vec3q) -> i64 {
             mul_full(d, d)
         })
         .sum()
-}
-
-/// A Q8.56 value as `f32`.
-fn q56(x: i64) -> f32 {
-    x as f32 * (1.0 / (1u64 << 56) as f32)
-}
-
-/// A Q4.28 value as `f32`.
-fn q28(x: i32) -> f32 {
-    x as f32 * (1.0 / (1u32 << 28) as f32)
 }
 
 /// What the lighting over a piece is, as far as its corners tell.
@@ -151,13 +149,22 @@ pub fn bound(p: &[Vec3q; 3], lighting: &Lighting) -> Option<ErrorBound> {
 /// surfaces are linear in the nodes, so their errors add).
 #[must_use]
 pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
+    regularity_within(p, lighting, i64::MAX)
+}
+
+/// [`regularity`] for a decision against `allowance`: a surface whose
+/// bound exceeds it may get any bound above it, computed only until a
+/// part of the sum passes it. Against `allowance` the same decisions, for
+/// less work where neither surface is proven.
+#[must_use]
+pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, allowance: i64) -> Regularity {
     let mut sum = ErrorBound {
         gouraud: 0,
         quadric: 0,
     };
     let mut smooth = false;
     for term in lighting.terms() {
-        match regularity_of(p, term, lighting) {
+        match regularity_of(p, term, lighting, allowance) {
             Regularity::Kinked => return Regularity::Kinked,
             Regularity::Smooth => smooth = true,
             Regularity::Bounded(b) => {
@@ -173,8 +180,14 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
     }
 }
 
-/// The regularity of one light's term.
-fn regularity_of(p: &[Vec3q; 3], term: &LightTerm, lighting: &Lighting) -> Regularity {
+/// The regularity of one light's term, its bounds computed only until
+/// both pass `allowance`.
+fn regularity_of(
+    p: &[Vec3q; 3],
+    term: &LightTerm,
+    lighting: &Lighting,
+    allowance: i64,
+) -> Regularity {
     let (light, half) = (term.light, term.half);
     let m = lighting.material();
     let (kd, ks) = (term.kd, term.ks);
@@ -212,20 +225,19 @@ fn regularity_of(p: &[Vec3q; 3], term: &LightTerm, lighting: &Lighting) -> Regul
             quadric: 0,
         });
     }
-    // The diameter of the corners' triangle.
-    let diameter = libm::sqrtf(q56(d2_max));
+    // The squared diameter of the corners' triangle, and the diameter.
+    let (l2, l) = (Upper::q56(d2_max), Upper::q56(d2_max).sqrt());
     // 1 / mu, Q30 rounded up (mu^2 in [1/4, 1]).
     let inv_mu_q30 = i64::from(rsqrt_q30((mu2 >> 26) as u32)) + 1;
-    let inv_mu = inv_mu_q30 as f32 * (1.0 / (1u32 << 30) as f32);
-    let u = inv_mu * inv_mu;
-    let delta = q56((1 << 56) - mu2);
-    let e = delta + 3.0 * diameter * diameter;
+    let u = Upper::scaled(inv_mu_q30 as u64, 30).times(Upper::scaled(inv_mu_q30 as u64, 30));
+    let delta = Upper::q56((1 << 56) - mu2);
+    let e = delta.plus(Upper::int(3).times(l2));
     // 3. The specular term's G_k = ks D_k.
     let n = u32::from(m.shininess());
     let b = p.map(|v| dot56(v, half));
     let b_max = b.into_iter().max().unwrap_or(0);
-    let g = if b_max <= 0 || ks == 0 {
-        [0.0; 3]
+    let g = if b_max <= 0 || ks <= 0 {
+        [Upper::ZERO; 3]
     } else {
         if n < 3 && b.iter().any(|&x| x <= 0) {
             return Regularity::Kinked;
@@ -236,122 +248,184 @@ fn regularity_of(p: &[Vec3q; 3], term: &LightTerm, lighting: &Lighting) -> Regul
         // Where every corner faces H, c_H >= min_k p_k.H on the piece, so
         // |sin| <= sqrt(1 - c_min^2) there.
         let b_min = b.into_iter().min().unwrap_or(0);
-        let s_max = if b_min > 0 {
+        let (s2_max, s_max) = if b_min > 0 {
             let c_min = b_min >> VEC_FRAC;
-            libm::sqrtf(q56((1 << 56) - c_min * c_min))
+            let s2 = Upper::q56((1 << 56) - c_min * c_min);
+            (s2, s2.sqrt())
         } else {
-            1.0
+            (Upper::ONE, Upper::ONE)
         };
-        let (peak, below) = (peak_derivatives(n), below_derivatives(n, c_max, s_max));
-        let ks = q28(ks);
-        [0, 1, 2].map(|k| ks * peak[k].min(below[k]))
+        let c = Upper::scaled(c_max as u64, VEC_FRAC as i32);
+        let (peak, below) = (
+            peak_derivatives(n),
+            below_derivatives(n, c, (s_max, s2_max)),
+        );
+        let ks = Upper::scaled(ks as u64, 28);
+        [0, 1, 2].map(|k| ks.times(peak[k].min(below[k])))
     };
-    // 4.-5. The specular term by the chain rule, node by node.
-    let (l, l2) = (diameter, diameter * diameter);
-    let plane_s = 0.5 * u * u * (J[1] * l2 * g[1] + J[0] * l * e * g[0]);
-    let quadric_s = u * u * u / 6.0
-        * (K[2] * l2 * l * (g[2] + 2.0 * g[0])
-            + 3.0 * K[1] * l2 * e * g[1]
-            + 2.0 * K[0] * l * e * e * g[0]);
-    // 6. The diffuse term exactly.
-    let (plane_d, quadric_d) = diffuse(p, a, q28(kd), (inv_mu_q30, delta, u));
     // In raw Q16.16 intensity (1.0 is 255 LSB), with the margin.
-    let raw = |x: f32| {
-        let y = x * (1.0 + 1.0 / 1024.0) * (255u32 << 16) as f32;
-        if y.is_finite() && y < 9.0e18 {
-            y as i64 + 16
-        } else {
-            i64::MAX
-        }
-    };
+    let raw = |x: Upper| x.times(RAW_MARGIN).ceil_times_pow2(16).saturating_add(16);
+    // 4.-5. The specular term by the chain rule, node by node, and 6. the
+    // diffuse term exactly: Gouraud's plane.
+    let u2 = u.times(u);
+    let plane_s = u2.times(
+        HALF_J[1]
+            .times(l2)
+            .times(g[1])
+            .plus(HALF_J[0].times(l).times(e).times(g[0])),
+    );
+    let kd = Upper::scaled(kd.max(0) as u64, 28);
+    let a_max = Upper::q56(a.into_iter().max().unwrap_or(0));
+    let plane = raw(plane_s.plus(diffuse_plane(kd, a_max, inv_mu_q30)));
+    // The quadric's leading term: with the plane, past the allowance, no
+    // surface is proven, and the rest is left (the full sum is larger).
+    let u3 = SIXTH.times(u2).times(u);
+    let third = K3
+        .times(l2)
+        .times(l)
+        .times(g[2].plus(Upper::int(2).times(g[0])));
+    let leading = raw(u3.times(third));
+    if plane > allowance && leading > allowance {
+        return Regularity::Bounded(ErrorBound {
+            gouraud: plane,
+            quadric: leading,
+        });
+    }
+    let second = THREE_K2.times(l2).times(e).times(g[1]);
+    let first = TWO_K1.times(l).times(e).times(e).times(g[0]);
+    let quadric_s = u3.times(third.plus(second).plus(first));
+    let quadric_d = diffuse_quadric(d, a, (kd, a_max), (delta, u));
     Regularity::Bounded(ErrorBound {
-        gouraud: raw(plane_s + plane_d),
-        quadric: raw(quadric_s + quadric_d),
+        gouraud: plane,
+        quadric: raw(quadric_s.plus(quadric_d)),
     })
 }
 
-/// `max_x sum_k x_k (1 - x_k)^j` over the triangle, `j = 1, 2`: the P1
-/// weights times the powers of the distance to each corner (in units of
-/// the diameter), rounded up.
-const J: [f32; 2] = [0.666_667, 0.444_445];
+/// A bound's margin, `1 + 2^-10`, and the scale from intensity to raw
+/// (1.0 is 255 LSB of 2^16 raw steps, the `2^16` applied apart).
+const RAW_MARGIN: Upper = Upper::ratio(1025 * 255, 1024);
 
-/// `max_x sum_a |l_a(x)| (|a - x|_1 / 2)^j`, `j = 1, 2, 3`, over the
-/// triangle, `l_a` the six P2 basis functions: measured on a grid of
-/// 45,451 points (`2/3`, `0.327 16`, `0.203 56`) and rounded up.
-const K: [f32; 3] = [0.666_667, 0.3272, 0.2036];
+/// One sixth.
+const SIXTH: Upper = Upper::ratio(1, 6);
 
-/// The diffuse term's bounds, section 6 of the module docs: Gouraud's
-/// `kd a_max (1 / mu - 1)` and the quadric's `kd ((|beta| / 27 + sqrt(3) /
-/// 18 sum |gamma|) / 2 + a_max delta^2 u^3)`, from the corners' `a_k =
-/// p_k.L` (Q56, all positive), `1 / mu` (Q30, rounded up), `delta` and
-/// `u = 1 / mu^2`.
-fn diffuse(
-    p: &[Vec3q; 3],
+/// Half of `J_j = max_x sum_k x_k (1 - x_k)^j` over the triangle, `j = 1,
+/// 2`: the P1 weights times the powers of the distance to each corner (in
+/// units of the diameter), `2/3` and `4/9`, halved (the remainder's `1/2`),
+/// rounded up.
+const HALF_J: [Upper; 2] = [Upper::ratio(1, 3), Upper::ratio(2, 9)];
+
+/// `K_3`, of `K_j = max_x sum_a |l_a(x)| (|a - x|_1 / 2)^j`, `j = 1, 2, 3`,
+/// over the triangle, `l_a` the six P2 basis functions: measured on a
+/// grid of 45,451 points (`2/3`, `0.327 16`, `0.203 56`) and rounded up
+/// (`0.6667`, `0.3272`, `0.2036`).
+const K3: Upper = Upper::ratio(2036, 10_000);
+
+/// `2 K_1`, its factor of the chain rule with it.
+const TWO_K1: Upper = Upper::ratio(4, 3);
+
+/// `3 K_2`, likewise.
+const THREE_K2: Upper = Upper::ratio(3 * 3272, 10_000);
+
+/// The diffuse term's bound for Gouraud, section 6 of the module docs:
+/// `kd a_max (1 / mu - 1)`, from `1 / mu` (Q30, rounded up).
+fn diffuse_plane(kd: Upper, a_max: Upper, inv_mu_q30: i64) -> Upper {
+    kd.times(a_max)
+        .times(Upper::scaled((inv_mu_q30 - (1 << 30)).max(0) as u64, 30))
+}
+
+/// The diffuse term's bound for the quadric, section 6 of the module
+/// docs: `kd ((|beta| / 27 + sqrt(3) / 18 sum |gamma|) / 2 + a_max
+/// delta^2 u^3)`, from the edges' `D_ij` (Q56, edges 01, 12, 20), the
+/// corners' `a_k = p_k.L` (Q56, all positive),
+/// `delta` and `u = 1 / mu^2`.
+fn diffuse_quadric(
+    d: [i64; 3],
     a: [i64; 3],
-    kd: f32,
-    (inv_mu_q30, delta, u): (i64, f32, f32),
-) -> (f32, f32) {
-    let a_max = q56(a.into_iter().max().unwrap_or(0));
-    let plane = kd * a_max * ((inv_mu_q30 - (1 << 30)) as f32 * (1.0 / (1u32 << 30) as f32));
-    // Edge (i, j) and the corner k opposite it; the differences of the
-    // a's exactly, in Q57.
-    let mut beta = 0.0f32;
-    let mut gammas = 0.0f32;
-    for (i, j, k) in [(0, 1, 2), (1, 2, 0), (2, 0, 1)] {
-        let dij = q56(distance2(p[i], p[j]));
+    (kd, a_max): (Upper, Upper),
+    (delta, u): (Upper, Upper),
+) -> Upper {
+    // Edge (i, j) and the corner k opposite it. beta's signed sum from
+    // Q28 factors (each truncated by less than 2^-28, so each product is
+    // within 2^-25 + 2^-56 of the exact one: the slack added), the
+    // gammas' positive terms rounded up.
+    let (mut beta, mut gammas) = (0i64, Upper::ZERO);
+    for (dij, (i, j, k)) in d.into_iter().zip([(0, 1, 2), (1, 2, 0), (2, 0, 1)]) {
         let twice_centre = 2 * a[k] - a[i] - a[j];
-        beta += dij * q56(twice_centre) * 0.5;
-        gammas += dij * q56((a[i] - a[j]).abs()) * 0.5;
+        beta += mul_full((dij >> 28) as i32, (twice_centre >> 28) as i32);
+        gammas = gammas.plus(Upper::q56(dij).times(Upper::q56((a[i] - a[j]).abs())));
     }
-    let cubic = (beta.abs() / 27.0 + gammas * (1.732_051 / 18.0)) * 0.5;
-    let quadric = kd * (cubic + a_max * delta * delta * u * u * u);
-    (plane, quadric)
+    let beta = Upper::q56(beta.unsigned_abs() as i64 + 3 * ((1 << 31) + 1));
+    // beta and gamma carry a half each; then the cubic's own half.
+    let cubic = BETA_WEIGHT.times(beta).plus(GAMMA_WEIGHT.times(gammas));
+    kd.times(cubic.plus(a_max.times(delta).times(delta).times(u.times(u).times(u))))
 }
 
-/// `ceil(sqrt(n))` for `n` up to [`crate::light::MAX_SHININESS`].
-fn sqrt_up(n: u32) -> u32 {
-    let mut r = 0u32;
-    while r * r < n {
-        r += 1;
-    }
-    r
-}
+/// `|beta|`'s weight in the cubic: a half, `1/27` and a half.
+const BETA_WEIGHT: Upper = Upper::ratio(1, 4 * 27);
 
-/// The largest first three derivatives of `cos^n` anywhere: `sqrt(n)`,
-/// `n`, `(3^(3/2) + 3) n^(3/2) < 8.2 n^(3/2)`; those of `cos` and `cos^2`
+/// `sum |gamma|`'s weight in the cubic: a half, `sqrt(3) / 18` and a half.
+const GAMMA_WEIGHT: Upper = Upper::ratio(1_732_051, 4 * 18_000_000);
+
+/// The largest first three derivatives of `cos^n` anywhere, `n >= 3`:
+/// `D_1 = sqrt(n) ((n - 1) / n)^((n - 1) / 2) < 0.6671 sqrt(n)` (at
+/// `tan^2 = 1 / (n - 1)`; the factor falls with `n` from its `2/3` at
+/// `n = 3` towards `e^(-1/2)`), `D_2 = n` (at the peak) and `D_3 <= 1.40
+/// n^(3/2)`: sampled over `n` from 3 to 10,000 its ratio rises from 1.372
+/// towards the Gaussian limit `max |x^3 - 3x| e^(-x^2/2) = 1.3806`
+/// (`max_derivatives_hold` samples it); those of `cos` and `cos^2`
 /// exactly.
-fn peak_derivatives(n: u32) -> [f32; 3] {
+fn peak_derivatives(n: u32) -> [Upper; 3] {
+    let int = |x: u32| Upper::int(u64::from(x));
     match n {
-        0 => [0.0; 3],
-        1 => [1.0; 3],
-        2 => [1.0, 2.0, 4.0],
+        0 => [Upper::ZERO; 3],
+        1 => [Upper::ONE; 3],
+        2 => [int(1), int(2), int(4)],
         _ => {
-            let root = sqrt_up(n) as f32;
-            let n = n as f32;
-            [root, n, 8.2 * n * root]
+            let root = int(n).sqrt();
+            [
+                D1_OVER_ROOT_N.times(root),
+                int(n),
+                D3_OVER_N_ROOT_N.times(int(n)).times(root),
+            ]
         }
     }
 }
 
-/// The first three derivatives of `cos^n` where it stays below `c` (Q28)
-/// and `|sin|` below `s`: `n c^(n-1) s`, `n (n-1) c^(n-2) s^2 + n c^n` and
-/// `n (n-1) (n-2) c^(n-3) s^3 + n (3n - 2) c^(n-1) s`, each power rounded
-/// up.
-fn below_derivatives(n: u32, c: i32, s: f32) -> [f32; 3] {
-    // power() truncates at most 2 log2(n) + 2 < 32 times by 2^-28.
-    let c_pow = |k: u32| {
-        if n < k {
-            0.0
-        } else {
-            q28(power(c, (n - k) as u16).saturating_add(32))
-        }
+/// `D_1 / sqrt(n)` at most, for `n >= 3`: `2/3` and a little.
+const D1_OVER_ROOT_N: Upper = Upper::ratio(6671, 10_000);
+
+/// `D_3 / n^(3/2)` at most, for `n >= 3`.
+const D3_OVER_N_ROOT_N: Upper = Upper::ratio(140, 100);
+
+/// The first three derivatives of `cos^n` where it stays below `c` and
+/// `|sin|` below `s` (`s2` its square): `n c^(n-1) s`, `n (n-1) c^(n-2)
+/// s^2 + n c^n` and `n (n-1) (n-2) c^(n-3) s^3 + n (3n - 2) c^(n-1) s`.
+fn below_derivatives(n: u32, c: Upper, (s, s2): (Upper, Upper)) -> [Upper; 3] {
+    // c^(n-k) for k = 3, 2, 1, 0 (a falling factorial of zero takes the
+    // powers of negative exponent, so they may be anything).
+    let p3 = c.pow(n.saturating_sub(3));
+    let p2 = if n >= 3 {
+        p3.times(c)
+    } else {
+        c.pow(n.saturating_sub(2))
     };
-    let n_f = n as f32;
-    let falling = |k: u32| (0..k).map(|j| n.saturating_sub(j) as f32).product::<f32>();
+    let p1 = if n >= 2 {
+        p2.times(c)
+    } else {
+        c.pow(n.saturating_sub(1))
+    };
+    let p0 = if n >= 1 { p1.times(c) } else { Upper::ONE };
+    let int = |x: u64| Upper::int(x);
+    let n64 = u64::from(n);
+    let falling = |k: u64| int((0..k).map(|j| n64.saturating_sub(j)).product());
     [
-        falling(1) * c_pow(1) * s,
-        falling(2) * c_pow(2) * s * s + n_f * c_pow(0),
-        falling(3) * c_pow(3) * s * s * s + n_f * (3.0 * n_f - 2.0).max(0.0) * c_pow(1) * s,
+        falling(1).times(p1).times(s),
+        falling(2).times(p2).times(s2).plus(int(n64).times(p0)),
+        falling(3)
+            .times(p3)
+            .times(s2)
+            .times(s)
+            .plus(int(n64 * (3 * n64).saturating_sub(2)).times(p1).times(s)),
     ]
 }
 
@@ -364,4 +438,61 @@ pub fn allowance(budget: Intensity, (w, h): (i64, i64)) -> i64 {
     let (w, h) = (w.abs(), h.abs());
     let quantisation = (w * w + h * h + w * h + 2 * w + 2 * h + 1) / 2 + 1;
     i64::from(budget.to_bits()) - (1 << 15) - (1 << 10) - quantisation
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The largest `|d^k/dt^k cos^n t|`, `k = 1, 2, 3`, sampled at 20,001
+    /// angles from the peak to where `cos^n` has fallen to nothing, and
+    /// what lies between two samples.
+    fn sampled_peaks(n: u32) -> [f64; 3] {
+        let nf = f64::from(n);
+        let top = (10.0 / nf.sqrt()).min(core::f64::consts::FRAC_PI_2);
+        let steps = 20_000;
+        let mut d = [0.0f64; 3];
+        for i in 0..=steps {
+            let t = top * f64::from(i) / f64::from(steps);
+            let (s, c) = t.sin_cos();
+            let p = |k: f64| c.powf(nf - k);
+            let d1 = nf * p(1.0) * s;
+            let d2 = nf * (nf - 1.0) * p(2.0) * s * s - nf * p(0.0);
+            let d3 = -nf * (nf - 1.0) * (nf - 2.0) * p(3.0) * s * s * s
+                + nf * (3.0 * nf - 2.0) * p(1.0) * s;
+            for (m, v) in d.iter_mut().zip([d1, d2, d3]) {
+                *m = m.max(v.abs());
+            }
+        }
+        // Half a step times a bound on the next derivative: D_2 = n and
+        // D_4 under 3 n^2. D_2 itself is n exactly, at the peak, a sample
+        // (elsewhere its positive lobe stays under 2 (n - 1) ((n - 2) /
+        // n)^((n - 2) / 2) < n): sampled alone.
+        let half_step = top / f64::from(steps) / 2.0;
+        let next = [nf, 0.0, 3.0 * nf * nf];
+        [0, 1, 2].map(|k| d[k] + half_step * next[k])
+    }
+
+    #[test]
+    fn max_derivatives_hold() {
+        let ns = (3..200)
+            .chain((200..2000).step_by(37))
+            .chain((2000..=10_000).step_by(500));
+        for n in ns {
+            let bound = peak_derivatives(n).map(Upper::to_f64);
+            let peaks = sampled_peaks(n);
+            for k in 0..3 {
+                assert!(
+                    peaks[k] <= bound[k],
+                    "n {n}, D_{}: {} > {}",
+                    k + 1,
+                    peaks[k],
+                    bound[k]
+                );
+            }
+            // Tight: the sampled maxima are within 12 % of the bound.
+            assert!(peaks[0] * 1.12 > bound[0], "n {n}: D_1 loose");
+            assert!(peaks[2] * 1.04 > bound[2], "n {n}: D_3 loose");
+        }
+    }
 }

@@ -27,7 +27,7 @@
 //! normals with the node's exact barycentric weights, as per-pixel Phong
 //! interpolates them, so a piece's samples see the same truth as its parent.
 
-use super::bound::{allowance, regularity, Regularity};
+use super::bound::{allowance, regularity_within, Regularity};
 use super::estimate::{Candidate, SAMPLES, SAMPLE_DENOMINATOR};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
@@ -162,7 +162,7 @@ impl Piece {
             vertex: self.vertex,
             // Without an allowance nothing but Phong is chosen.
             regularity: if allowance > 0 {
-                regularity(&self.normals(n), lighting)
+                regularity_within(&self.normals(n), lighting, allowance)
             } else {
                 Regularity::Smooth
             },
