@@ -377,6 +377,17 @@ fn parts(s: &mut Storage) {
     part("Lighting::intensity", REPS, || {
         lighting.intensity(black_box(unit))
     });
+    // The proven bound of adaptive shading on corner normals a bunny
+    // triangle's few degrees apart, lit, near the highlight.
+    let spread = [
+        normal,
+        Vec3q([VEC_ONE / 5 + VEC_ONE / 40, -VEC_ONE / 7, VEC_ONE / 2]),
+        Vec3q([VEC_ONE / 5, -VEC_ONE / 7 + VEC_ONE / 40, VEC_ONE / 2]),
+    ]
+    .map(|n| n.normalised().expect("nonzero"));
+    part("adaptive::bound::regularity", REPS, || {
+        quadshade::adaptive::bound::regularity(black_box(&spread), &lighting)
+    });
     let t = TriangleNodes {
         position: tri.corners,
         depth: [100 << 15, 200 << 15, 150 << 15],
