@@ -66,6 +66,8 @@ pub struct AdaptiveChoices {
     pub sampled: u32,
     /// Pieces too small to sample, given Phong.
     pub small: u32,
+    /// Pieces too small for a decision to pay, given Phong undecided.
+    pub undecided: u32,
     /// True lightings the decisions made.
     pub lightings: u32,
     /// Those lightings per drawn triangle.
@@ -84,6 +86,7 @@ impl AdaptiveChoices {
             bounded: c.bounded,
             sampled: c.sampled,
             small: c.small,
+            undecided: c.undecided,
             lightings: c.lightings,
             lightings_per_triangle: f64::from(c.lightings) / f64::from(triangles.max(1)),
         }

@@ -1,7 +1,10 @@
 //! The decision: which surface a triangle (or a piece of one) needs to
 //! stay within the budget.
 //!
-//! First the proven bound of [`super::bound`], from the corner normals
+//! A piece under [`DECIDE_MIN_PX`] pixels takes per-pixel Phong without a
+//! decision: no decision there can pay for itself.
+//!
+//! Otherwise first the proven bound of [`super::bound`], from the corner normals
 //! alone (no lighting): with `a` the [`allowance`](super::bound::allowance)
 //! of the budget,
 //! - Gouraud when the plane's bound is within `a`;
@@ -45,6 +48,22 @@ pub enum Decision {
     /// None does, and the piece is large: split it at the edge midpoints.
     Split,
 }
+
+/// Pieces below this many pixels take per-pixel Phong undecided: no bound
+/// is computed. Deciding pays only where the cheapest surface it may
+/// prove saves more than the decision costs, at best `area (phong -
+/// gouraud)` instructions. Measured (instructions; the bound from the
+/// firmware part `adaptive::bound::regularity`, the surfaces from the
+/// spans phase per pixel of the bunny's Phong and Gouraud frames):
+///
+/// | core | the bound | Phong per px | Gouraud per px | break-even px |
+/// |---|---:|---:|---:|---:|
+/// | Cortex-M0 (ARMv6-M code) | 6,932 | 1,363 | 199 | 6.0 |
+/// | Cortex-M4F | 3,348 | 447 | 145 | 11.1 |
+///
+/// One threshold for every core, so that every core draws the same bits:
+/// between the two break-evens.
+pub const DECIDE_MIN_PX: i64 = 8;
 
 /// Pieces below this many pixels are not sampled: 13 sampled lightings
 /// and a six-node fit cost about what per-pixel Phong spends on this many
@@ -124,6 +143,9 @@ pub enum Basis {
     Samples,
     /// Too small to sample and not proven: Phong.
     Small,
+    /// Too small for any decision to pay ([`DECIDE_MIN_PX`]): Phong, no
+    /// bound computed.
+    Undecided,
 }
 
 /// The decision and what it cost.
@@ -172,6 +194,9 @@ pub fn choose(
     let split_pays = c.may_split && c.area_px >= SPLIT_MIN_PX;
     if c.allowance <= 0 {
         return decided(Decision::Surface(Choice::Phong), Basis::Bound);
+    }
+    if c.area_px < DECIDE_MIN_PX {
+        return decided(Decision::Surface(Choice::Phong), Basis::Undecided);
     }
     match c.regularity {
         Regularity::Bounded(b) if b.gouraud <= c.allowance => {

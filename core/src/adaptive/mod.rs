@@ -54,6 +54,8 @@ pub struct AdaptiveCounts {
     pub sampled: u32,
     /// Pieces too small to sample and not proven: Phong.
     pub small: u32,
+    /// Pieces too small for a decision to pay: Phong, undecided.
+    pub undecided: u32,
     /// True lightings the decisions made (13 per sampled piece).
     pub lightings: u32,
 }
@@ -69,6 +71,7 @@ impl core::ops::AddAssign for AdaptiveCounts {
         self.bounded += o.bounded;
         self.sampled += o.sampled;
         self.small += o.small;
+        self.undecided += o.undecided;
         self.lightings += o.lightings;
     }
 }
@@ -89,6 +92,7 @@ impl AdaptiveCounts {
             Basis::Bound => self.bounded += 1,
             Basis::Samples => self.sampled += 1,
             Basis::Small => self.small += 1,
+            Basis::Undecided => self.undecided += 1,
         }
         self.lightings += e.lightings();
     }

@@ -28,7 +28,7 @@
 //! interpolates them, so a piece's samples see the same truth as its parent.
 
 use super::bound::{allowance, regularity_within, Regularity};
-use super::estimate::{Candidate, SAMPLES, SAMPLE_DENOMINATOR};
+use super::estimate::{Candidate, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::point::{Grid, GridTriangle, SubpixelPoint};
@@ -158,16 +158,18 @@ impl Piece {
         may_split: bool,
     ) -> Candidate {
         let allowance = allowance(budget, self.extent_px());
+        let area_px = self.area_px();
         Candidate {
             vertex: self.vertex,
-            // Without an allowance nothing but Phong is chosen.
-            regularity: if allowance > 0 {
+            // Without an allowance, or too small for a decision to pay,
+            // nothing but Phong is chosen: no bound.
+            regularity: if allowance > 0 && area_px >= DECIDE_MIN_PX {
                 regularity_within(&self.normals(n), lighting, allowance)
             } else {
                 Regularity::Smooth
             },
             allowance,
-            area_px: self.area_px(),
+            area_px,
             may_split: may_split && self.level() < MAX_LEVEL,
         }
     }
