@@ -224,10 +224,15 @@ impl Lighting {
             i += self.term_at(t, n);
         }
         // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
+        // |i| < 2^31. In two 32-bit parts, i = q 2^12 + f with f in [0,
+        // 2^12): (i 255 + 2^11) >> 12 = q 255 + (f 255 + 2^11) >> 12
+        // exactly, and neither product needs 64 bits (a 64-bit multiply,
+        // which LLVM makes of `(i << 8) - i` too, is a library call on
+        // ARMv6-M).
         let shift = VEC_FRAC - FRAC_BITS;
-        // i 255 as (i 2^8 - i): no 64-bit multiply (a library call on
-        // ARMv6-M); |i| < 2^31, so exact.
-        Intensity::from_bits((((i << 8) - i + (1 << (shift - 1))) >> shift) as i32)
+        let i = i as i32;
+        let (q, f) = (i >> shift, i & ((1 << shift) - 1));
+        Intensity::from_bits(q * 255 + ((f * 255 + (1 << (shift - 1))) >> shift))
     }
 
     /// Light `t`'s diffuse and specular terms at the unit normal `n`,
