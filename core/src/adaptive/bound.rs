@@ -90,7 +90,7 @@
 
 use super::upper::Upper;
 use crate::intensity::Intensity;
-use crate::light::{LightTerm, Lighting, ReflectionModel};
+use crate::light::{LightTerm, Lighting, ReflectionModel, MAX_SHININESS};
 use crate::num::{mul_full, mul_full_u};
 use crate::vector::{rsqrt_q30, Vec3q, VEC_FRAC, VEC_ONE};
 
@@ -249,8 +249,8 @@ fn regularity_of(
         // |sin| <= sqrt(1 - c_min^2) there.
         let b_min = b.into_iter().min().unwrap_or(0);
         let (s2_max, s_max) = if b_min > 0 {
-            let c_min = b_min >> VEC_FRAC;
-            let s2 = Upper::q56((1 << 56) - c_min * c_min);
+            let c_min = (b_min >> VEC_FRAC) as i32;
+            let s2 = Upper::q56((1 << 56) - mul_full(c_min, c_min));
             (s2, s2.sqrt())
         } else {
             (Upper::ONE, Upper::ONE)
@@ -397,6 +397,9 @@ const D1_OVER_ROOT_N: Upper = Upper::ratio(6671, 10_000);
 /// `D_3 / n^(3/2)` at most, for `n >= 3`.
 const D3_OVER_N_ROOT_N: Upper = Upper::ratio(140, 100);
 
+// n (3n - 2) and n (n - 1) in `u32` for every shininess.
+const _: () = assert!(3 * (MAX_SHININESS as u64) * (MAX_SHININESS as u64) < 1 << 32);
+
 /// The first three derivatives of `cos^n` where it stays below `c` and
 /// `|sin|` below `s` (`s2` its square): `n c^(n-1) s`, `n (n-1) c^(n-2)
 /// s^2 + n c^n` and `n (n-1) (n-2) c^(n-3) s^3 + n (3n - 2) c^(n-1) s`.
@@ -415,17 +418,19 @@ fn below_derivatives(n: u32, c: Upper, (s, s2): (Upper, Upper)) -> [Upper; 3] {
         c.pow(n.saturating_sub(1))
     };
     let p0 = if n >= 1 { p1.times(c) } else { Upper::ONE };
-    let int = |x: u64| Upper::int(x);
-    let n64 = u64::from(n);
-    let falling = |k: u64| int((0..k).map(|j| n64.saturating_sub(j)).product());
+    // n up to 10,000: n (n - 1) and n (3n - 2) fit `u32` (no 64-bit
+    // multiply, a library call on ARMv6-M); the third factor is a product.
+    let int = |x: u32| Upper::int(u64::from(x));
+    let n2 = n * n.saturating_sub(1);
     [
-        falling(1).times(p1).times(s),
-        falling(2).times(p2).times(s2).plus(int(n64).times(p0)),
-        falling(3)
+        int(n).times(p1).times(s),
+        int(n2).times(p2).times(s2).plus(int(n).times(p0)),
+        int(n2)
+            .times(int(n.saturating_sub(2)))
             .times(p3)
             .times(s2)
             .times(s)
-            .plus(int(n64 * (3 * n64).saturating_sub(2)).times(p1).times(s)),
+            .plus(int(n * (3 * n).saturating_sub(2)).times(p1).times(s)),
     ]
 }
 
@@ -435,9 +440,14 @@ fn below_derivatives(n: u32, c: Upper, (s, s2): (Upper, Upper)) -> [Upper; 3] {
 /// `w x h` pixels from its corner 0 (`span::bounds`), raw.
 #[must_use]
 pub fn allowance(budget: Intensity, (w, h): (i64, i64)) -> i64 {
-    let (w, h) = (w.abs(), h.abs());
-    let quantisation = (w * w + h * h + w * h + 2 * w + 2 * h + 1) / 2 + 1;
-    i64::from(budget.to_bits()) - (1 << 15) - (1 << 10) - quantisation
+    // Past 2^15 px the quantisation alone is over 2^29 raw, more than
+    // any budget: clamped there, the products fit `u32` (no 64-bit
+    // multiply, a library call on ARMv6-M) and the allowance stays
+    // negative.
+    let side = |x: i64| x.unsigned_abs().min(1 << 15) as u32;
+    let (w, h) = (side(w), side(h));
+    let quantisation = (w * w + h * h + w * h + 2 * w + 2 * h).div_ceil(2) + 1;
+    i64::from(budget.to_bits()) - (1 << 15) - (1 << 10) - i64::from(quantisation)
 }
 
 #[cfg(test)]

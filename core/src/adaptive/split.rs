@@ -31,6 +31,7 @@ use super::bound::{allowance, regularity_within, Regularity};
 use super::estimate::{Candidate, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
+use crate::num::{cross, mul_32x16};
 use crate::point::{Grid, GridTriangle, SubpixelPoint};
 use crate::shade::Corners;
 use crate::vector::Vec3q;
@@ -45,11 +46,15 @@ const _: () = assert!(MAX_LEVEL <= Grid::MAX_EXTRA_BITS);
 /// The normal interpolated like Phong, before normalising:
 /// `sum w_k n_k / 2^shift` for weights summing to at most `2^shift`.
 /// Linear in the weights, so pieces of a triangle interpolate exactly
-/// the whole's normal field. Shifts, no division.
+/// the whole's normal field. Shifts, no division; the weights, at most
+/// `2^(MAX_LEVEL + 4)`, are 16-bit factors (no 64-bit multiply, a
+/// library call on ARMv6-M).
 #[must_use]
 pub fn mix(n: &[Vec3q; 3], w: [i64; 3], shift: u32) -> Vec3q {
+    debug_assert!(w.iter().all(|&x| i16::try_from(x).is_ok()));
+    let w = w.map(|x| x as i16);
     let c = |axis: usize| {
-        let sum: i64 = (0..3).map(|k| i64::from(n[k].0[axis]) * w[k]).sum();
+        let sum: i64 = (0..3).map(|k| mul_32x16(n[k].0[axis], w[k])).sum();
         (sum >> shift) as i32
     };
     Vec3q([c(0), c(1), c(2)])
@@ -115,11 +120,15 @@ impl Piece {
     /// The piece's area in whole pixels, rounded down.
     #[must_use]
     pub fn area_px(&self) -> i64 {
-        let p = self
-            .position
-            .corners
-            .map(|p| (i64::from(p.x), i64::from(p.y)));
-        let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
+        let p = self.position.corners;
+        // Corners in the guard band (2^15 px in at most 10 fraction bits):
+        // their differences fit `i32`.
+        let area2 = cross(
+            p[1].x - p[0].x,
+            p[2].y - p[0].y,
+            p[1].y - p[0].y,
+            p[2].x - p[0].x,
+        );
         area2.abs() >> (2 * self.position.grid.bits() + 1)
     }
 
