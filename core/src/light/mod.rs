@@ -57,6 +57,34 @@ pub fn power(c: i32, n: u16) -> i32 {
 /// interpolated normals.
 pub const DARK_MARGIN: i32 = VEC_ONE >> 10;
 
+/// A Q4.28 sum of `[0, 3]` (`|i| < 2^31`) in Q16.16 LSB units: times
+/// 255, shifted right by 12, rounded.
+#[inline(always)]
+fn to_raw(i: i64) -> i32 {
+    #[cfg(thumb_v6m)]
+    {
+        to_raw_halves(i)
+    }
+    #[cfg(not(thumb_v6m))]
+    {
+        let shift = VEC_FRAC - FRAC_BITS;
+        ((i * 255 + (1 << (shift - 1))) >> shift) as i32
+    }
+}
+
+/// [`to_raw`] in two 32-bit parts, for ARMv6-M, where a 64-bit multiply
+/// (which LLVM makes of `(i << 8) - i` too) is a library call: with `i = q
+/// 2^12 + f`, `f` in `[0, 2^12)`, `(i 255 + 2^11) >> 12 = q 255 + (f 255 +
+/// 2^11) >> 12` exactly.
+#[cfg(any(thumb_v6m, test))]
+#[inline(always)]
+fn to_raw_halves(i: i64) -> i32 {
+    let shift = VEC_FRAC - FRAC_BITS;
+    let i = i as i32;
+    let (q, f) = (i >> shift, i & ((1 << shift) - 1));
+    q * 255 + ((f * 255 + (1 << (shift - 1))) >> shift)
+}
+
 /// The most directional lights one [`Lighting`] sums.
 pub const MAX_LIGHTS: usize = 2;
 
@@ -223,16 +251,7 @@ impl Lighting {
         for t in &self.terms[1..usize::from(self.count)] {
             i += self.term_at(t, n);
         }
-        // Q4.28 of [0, 3] -> Q16.16 LSB units: * 255, >> 12, rounded.
-        // |i| < 2^31. In two 32-bit parts, i = q 2^12 + f with f in [0,
-        // 2^12): (i 255 + 2^11) >> 12 = q 255 + (f 255 + 2^11) >> 12
-        // exactly, and neither product needs 64 bits (a 64-bit multiply,
-        // which LLVM makes of `(i << 8) - i` too, is a library call on
-        // ARMv6-M).
-        let shift = VEC_FRAC - FRAC_BITS;
-        let i = i as i32;
-        let (q, f) = (i >> shift, i & ((1 << shift) - 1));
-        Intensity::from_bits(q * 255 + ((f * 255 + (1 << (shift - 1))) >> shift))
+        Intensity::from_bits(to_raw(i))
     }
 
     /// Light `t`'s diffuse and specular terms at the unit normal `n`,
@@ -342,5 +361,37 @@ impl Lighting {
     #[must_use]
     pub fn midpoint_intensity(&self, a: Vec3q, b: Vec3q) -> Intensity {
         self.intensity(a.saturating_add(b).normalised().unwrap_or(Vec3q::ZERO))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_raw_intensity_in_halves_is_the_product() {
+        let shift = VEC_FRAC - FRAC_BITS;
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let edges = [
+            0i64,
+            1,
+            4095,
+            4096,
+            4097,
+            (3 << 28) - 1,
+            3 << 28,
+            -1,
+            -4096,
+            -(3 << 28),
+        ];
+        let random = (0..100_000).map(|_| {
+            let x = crate::num::xorshift::xorshift64(&mut seed);
+            (x % (3 << 29)) as i64 - (3 << 28)
+        });
+        for i in edges.into_iter().chain(random) {
+            let product = ((i * 255 + (1 << (shift - 1))) >> shift) as i32;
+            assert_eq!(to_raw_halves(i), product, "{i}");
+            assert_eq!(to_raw(i), product, "{i}");
+        }
     }
 }
