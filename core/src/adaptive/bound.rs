@@ -226,10 +226,12 @@ fn regularity_of(
         });
     }
     // The squared diameter of the corners' triangle, and the diameter.
-    let (l2, l) = (Upper::q56(d2_max), Upper::q56(d2_max).sqrt());
+    let l2 = Upper::q56(d2_max);
+    let l = l2.sqrt();
     // 1 / mu, Q30 rounded up (mu^2 in [1/4, 1]).
     let inv_mu_q30 = i64::from(rsqrt_q30((mu2 >> 26) as u32)) + 1;
-    let u = Upper::scaled(inv_mu_q30 as u64, 30).times(Upper::scaled(inv_mu_q30 as u64, 30));
+    let inv_mu = Upper::scaled(inv_mu_q30 as u64, 30);
+    let u = inv_mu.times(inv_mu);
     let delta = Upper::q56((1 << 56) - mu2);
     let e = delta.plus(Upper::int(3).times(l2));
     // 3. The specular term's G_k = ks D_k.

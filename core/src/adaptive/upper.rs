@@ -151,8 +151,7 @@ impl Upper {
             // b < 2^a.exponent: one unit of a's last place covers it.
             1
         } else {
-            let m = b.mantissa >> d;
-            m + u32::from(m << d != b.mantissa)
+            shr_up(b.mantissa, d)
         };
         let s = a.mantissa + b_m;
         if s >> BITS == 0 {
@@ -238,8 +237,7 @@ impl Upper {
         if s >= BITS {
             return 1;
         }
-        let q = self.mantissa >> s;
-        i64::from(q + u32::from(q << s != self.mantissa))
+        i64::from(shr_up(self.mantissa, s))
     }
 }
 
@@ -257,6 +255,12 @@ impl Upper {
     pub(crate) fn to_f64(self) -> f64 {
         f64::from(self.mantissa) * 2f64.powi(self.exponent)
     }
+}
+
+/// `x >> s` rounded up, `s < 32`.
+fn shr_up(x: u32, s: u32) -> u32 {
+    let q = x >> s;
+    q + u32::from(q << s != x)
 }
 
 /// `ceil(sqrt((i + 129) 2^24))` and `ceil(sqrt((i + 129) 2^25))` for the
