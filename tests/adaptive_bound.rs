@@ -3,9 +3,14 @@
 //! one), lights and materials (shininess 0 to 256), Gouraud's plane and
 //! the six-node quadric, both computed in f64 from the f64 lighting of the
 //! same normals, never stray further from that lighting than the bound
-//! says, wherever the bound is given.
+//! says, wherever the bound is given; nor does the quadric of each of a
+//! piece's four children through its own nodes, nor a surface the
+//! estimate proves from its samples.
 
 use quadshade::adaptive::bound::{bound, regularity, regularity_within, ErrorBound, Regularity};
+use quadshade::adaptive::estimate::{choose, Basis, Candidate, Decision};
+use quadshade::adaptive::split::blend;
+use quadshade::adaptive::Choice;
 use quadshade::light::{Lighting, Material, ReflectionModel};
 use quadshade::vector::{Vec3q, VEC_ONE};
 
@@ -52,6 +57,19 @@ fn corners(s: &mut Stream, case: usize) -> [Vec3q; 3] {
     [blend([2, 1, 1]), blend([1, 3, 0]), blend([1, 1, 2])]
 }
 
+/// The corners of the four children of a split at the edge midpoints,
+/// twice their blends (exact; the lighting normalises them).
+fn children_of(p: &[Vec3q; 3]) -> [[Vec3q; 3]; 4] {
+    let sum = |i: usize, j: usize| Vec3q([0, 1, 2].map(|c| p[i].0[c] + p[j].0[c]));
+    let (m01, m12, m20) = (sum(0, 1), sum(1, 2), sum(2, 0));
+    [
+        [sum(0, 0), m01, m20],
+        [m01, sum(1, 1), m12],
+        [m20, m12, sum(2, 2)],
+        [m01, m12, m20],
+    ]
+}
+
 /// A random shininess and material.
 fn material(s: &mut Stream) -> Material {
     let n = [0, 1, 2, 3, 5, 10, 20, 40, 100, 256][(s.unit_f64() * 10.0) as usize % 10];
@@ -81,6 +99,15 @@ fn check_cases(
         let (g, q) = (b.gouraud as f64 + 1e-6, b.quadric as f64 + 1e-6);
         assert!(e_g <= g, "case {case}: plane {e_g} > {g} ({unit:?})");
         assert!(e_q <= q, "case {case}: quadric {e_q} > {q} ({unit:?})");
+        let children = b.children as f64 + 1e-6;
+        for child in children_of(&unit) {
+            let (_, e_c) =
+                quadshade_harness::bound_tightness::sampled_errors(&child, &lighting, 12);
+            assert!(
+                e_c <= children,
+                "case {case}: child {e_c} > {children} ({unit:?})"
+            );
+        }
         checked += 1;
         // 0.5 LSB: the bound decides something.
         proven_quadric += usize::from(b.quadric < 1 << 15);
@@ -149,4 +176,54 @@ fn a_bound_within_an_allowance_decides_as_the_whole_bound() {
         }
     }
     assert!(cut > 100, "only {cut} bounds cut short");
+}
+
+/// A surface the estimate proves from its samples is within the
+/// allowance of the f64 lighting, sampled densely: the samples' margin
+/// holds. And samples prove something often enough to matter.
+#[test]
+fn samples_prove_only_what_holds() {
+    let mut s = Stream(0x0bad_5eed_1234_5678);
+    let (mut sampled, mut proven) = (0, 0);
+    for case in 0..20_000 {
+        let p = corners(&mut s, case);
+        let lighting = Lighting::new(
+            q(s.direction_f64()),
+            ReflectionModel::Blinn,
+            material(&mut s),
+        )
+        .unwrap();
+        // Allowances from 1/16 to 4 LSB.
+        let allowance = (1i64 << 12) << (s.unit_f64() * 7.0) as u32;
+        let lit = |w: [i64; 3]| lighting.intensity(blend(&p, w, 4));
+        let c = Candidate {
+            vertex: [[12, 0, 0], [0, 12, 0], [0, 0, 12]].map(lit),
+            regularity: regularity_within(&p, &lighting, allowance),
+            allowance,
+            area_px: 1000,
+            may_split: false,
+        };
+        let e = choose(&c, || [[6, 6, 0], [0, 6, 6], [6, 0, 6]].map(lit), lit);
+        if e.basis != Basis::Samples {
+            continue;
+        }
+        sampled += 1;
+        let (e_g, e_q) = quadshade_harness::bound_tightness::sampled_errors(&p, &lighting, 48);
+        let a = allowance as f64 + 1e-6;
+        match e.decision {
+            Decision::Surface(Choice::Gouraud) => {
+                assert!(e_g <= a, "case {case}: plane {e_g} > {a} ({p:?})");
+                proven += 1;
+            }
+            Decision::Surface(Choice::Quadric) => {
+                assert!(e_q <= a, "case {case}: quadric {e_q} > {a} ({p:?})");
+                proven += 1;
+            }
+            _ => {}
+        }
+    }
+    assert!(
+        sampled > 200 && proven > 100,
+        "{sampled} sampled, {proven} proven"
+    );
 }

@@ -133,6 +133,15 @@ fn a_bad_file_gets_one_line_naming_the_field() {
 /// A scene of an icosphere and a torus turned 70 degrees about x, in
 /// `colour`, written into a temporary folder.
 fn two_object_file(name: &str, colour: &str) -> (std::path::PathBuf, String) {
+    two_object_file_turned(name, colour, [70, 0, 0])
+}
+
+/// The same with the torus turned by `rotate_deg` (about x, y, z).
+fn two_object_file_turned(
+    name: &str,
+    colour: &str,
+    rotate_deg: [i32; 3],
+) -> (std::path::PathBuf, String) {
     let dir = std::env::temp_dir().join(format!("quadshade-scene-report-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
@@ -143,7 +152,7 @@ fn two_object_file(name: &str, colour: &str) -> (std::path::PathBuf, String) {
                 "objects": [
                   {{"mesh": "builtin:icosphere-3", "scale": 0.7, "translate": [-0.6, 0, 0],
                     "material": {{"colour": {colour}, "kd": 0.6, "ks": 0.3, "shininess": 40}}}},
-                  {{"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": [70, 0, 0], "translate": [0.6, 0, -0.4],
+                  {{"mesh": "builtin:torus", "scale": 0.5, "rotate_deg": {rotate_deg:?}, "translate": [0.6, 0, -0.4],
                     "material": {{"colour": {colour}, "kd": 0.7, "ks": 0.4, "shininess": 80}}}}]}}"#
         ),
     )
@@ -191,30 +200,32 @@ fn the_scene_report_measures_every_channel_against_f64() {
     assert!(white_ish > 20, "{white_ish} highlight pixels");
 }
 
-/// The largest error adaptive shading makes on the turned torus
-/// (shininess 80, white materials, 120 x 90), in 8-bit LSB per channel
-/// against f64 Phong, as measured (1.1124, at one pixel of 2266): above
-/// its 1 LSB budget (0.92 before the output's rounding), most likely a
-/// highlight the sampled acceptance missed between its 13 samples.
-/// Pinned so that it gets no worse; bringing it under the budget is open
-/// work.
-const TURNED_TORUS_ADAPTIVE_MAX_LSB: f64 = 1.1125;
-
+/// Adaptive shading within its 1 LSB budget on the shiny torus
+/// (shininess 80, white materials, 320 x 240, where most triangles are
+/// decided) turned 70 degrees about x and in 12 other orientations, in
+/// 8-bit LSB per channel against f64 Phong: every surface it chooses is
+/// proven, by the bound or by samples with a proven margin.
 #[test]
-fn adaptive_on_the_turned_torus_is_no_worse_than_measured() {
+fn adaptive_on_the_turned_torus_is_within_its_budget_in_13_orientations() {
     use quadshade_harness::scene_report;
-    let (dir, white) = two_object_file("white-adaptive.json", "[1, 1, 1]");
-    let r = scene_report::run(
-        &white,
-        (120, 90),
-        &[ShadingMode::ADAPTIVE],
-        &dir.join("adaptive"),
-    )
-    .unwrap();
-    let max = max_err(&r, "adaptive");
-    assert!(max <= TURNED_TORUS_ADAPTIVE_MAX_LSB, "{max} LSB: {r:?}");
-    let over = r[0].pixels_over_1lsb;
-    assert!(over <= 1, "{over} pixels over 1 LSB: {r:?}");
+    let turns =
+        std::iter::once([70, 0, 0]).chain((0..12).map(|k| [30 * k, (45 * k) % 360, 15 * k]));
+    for (k, turn) in turns.enumerate() {
+        let (dir, white) =
+            two_object_file_turned(&format!("white-adaptive-{k}.json"), "[1, 1, 1]", turn);
+        let r = scene_report::run(
+            &white,
+            (640, 480),
+            &[ShadingMode::ADAPTIVE],
+            &dir.join(format!("adaptive-{k}")),
+        )
+        .unwrap();
+        let max = max_err(&r, "adaptive");
+        assert!(max <= 1.0, "turned {turn:?}: {max} LSB: {r:?}");
+        // Not Phong alone: surfaces are chosen.
+        let (g, q) = r[0].surfaces;
+        assert!(g + q > 50, "turned {turn:?}: {r:?}");
+    }
 }
 
 /// The built-in scene of two shiny coloured objects under two grey

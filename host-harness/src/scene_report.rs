@@ -93,6 +93,9 @@ pub struct MethodAccuracy {
     pub pixels: usize,
     /// Host median of whole frames, ns per covered pixel.
     pub ns_per_px: f64,
+    /// Adaptive shading: the triangles and pieces it drew with Gouraud's
+    /// plane and with the quadric (zero for the other methods).
+    pub surfaces: (u32, u32),
 }
 
 fn references(
@@ -177,7 +180,7 @@ pub fn run(
                 .collect();
             references(&file, &camera, &frames)
         })?;
-        let (probe, _) = scene_file::render_mapped(&file, &camera, mode, probe_of, None, 16)?;
+        let (probe, stats) = scene_file::render_mapped(&file, &camera, mode, probe_of, None, 16)?;
         let mut times = Vec::new();
         for _ in 0..3 {
             let t = Instant::now();
@@ -226,6 +229,7 @@ pub fn run(
             pixels_over_1lsb: errs.iter().filter(|&&e| e > 1.0).count(),
             pixels: errs.len(),
             ns_per_px: times[1] * 1e9 / n as f64,
+            surfaces: (stats.adaptive.gouraud, stats.adaptive.quadric),
         };
         let save = |img: image::RgbaImage, file: String| {
             let p = dir.join(file);

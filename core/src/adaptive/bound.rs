@@ -70,6 +70,15 @@
 //!    `ij`) and `gamma_ij = D_ij (a_i - a_j) / 2`, at most `|beta| / 27 +
 //!    (sqrt(3) / 18) sum |gamma_ij|` over the triangle; `a s` adds at most
 //!    `(1 + 5/3) a_max (3/8) delta^2 u^(5/2) <= a_max delta^2 u^3`.
+//! 7. **A child**, one of the four pieces of a split at the edge
+//!    midpoints: its corners are blends too, its diameter is `d / 2`,
+//!    and `mu^2`, `delta`, `u`, `a_max` and the `G_k` of the piece hold
+//!    over it (it lies inside the piece); `e` becomes `delta + 3 (d /
+//!    2)^2`, and its `beta` and `gamma` are an eighth of the piece's (its
+//!    edges' `D_ij` a quarter, the differences of the linear `a` along
+//!    them a half). Sections 5 and 6 with these bound the quadric through
+//!    each child's own six nodes: `children`, what can lie between samples
+//!    taken there (`super::estimate`).
 //!
 //! **Arithmetic.** The dot products and distances are exact integers
 //! (Q8.56), and so are the differences that could cancel (`delta`,
@@ -103,6 +112,19 @@ pub struct ErrorBound {
     pub gouraud: i64,
     /// The six-node quadric.
     pub quadric: i64,
+    /// The quadric of each of the piece's four children (a split at its
+    /// edge midpoints), through that child's own six nodes: what can lie
+    /// between samples taken at those nodes (section 7 of the module docs).
+    pub children: i64,
+}
+
+impl ErrorBound {
+    /// No error: one normal over the piece, or no light on it.
+    pub const ZERO: ErrorBound = ErrorBound {
+        gouraud: 0,
+        quadric: 0,
+        children: 0,
+    };
 }
 
 /// The exact dot product, Q8.56.
@@ -158,10 +180,7 @@ pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
 /// less work where neither surface is proven.
 #[must_use]
 pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, allowance: i64) -> Regularity {
-    let mut sum = ErrorBound {
-        gouraud: 0,
-        quadric: 0,
-    };
+    let mut sum = ErrorBound::ZERO;
     let mut smooth = false;
     for term in lighting.terms() {
         match regularity_of(p, term, lighting, allowance) {
@@ -170,6 +189,7 @@ pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, allowance: i64) ->
             Regularity::Bounded(b) => {
                 sum.gouraud = sum.gouraud.saturating_add(b.gouraud);
                 sum.quadric = sum.quadric.saturating_add(b.quadric);
+                sum.children = sum.children.saturating_add(b.children);
             }
         }
     }
@@ -194,10 +214,7 @@ fn regularity_of(
     // 1. The sign of N.L over the piece.
     let a = p.map(|v| dot56(v, light));
     if a.iter().all(|&x| x <= 0) {
-        return Regularity::Bounded(ErrorBound {
-            gouraud: 0,
-            quadric: 0,
-        });
+        return Regularity::Bounded(ErrorBound::ZERO);
     }
     if a.iter().any(|&x| x <= 0) {
         return Regularity::Kinked;
@@ -220,10 +237,7 @@ fn regularity_of(
     let d2_max = d.into_iter().max().unwrap_or(0);
     if d2_max == 0 {
         // One normal over the whole piece: both surfaces are exact.
-        return Regularity::Bounded(ErrorBound {
-            gouraud: 0,
-            quadric: 0,
-        });
+        return Regularity::Bounded(ErrorBound::ZERO);
     }
     // The squared diameter of the corners' triangle, and the diameter.
     let l2 = Upper::q56(d2_max);
@@ -279,29 +293,55 @@ fn regularity_of(
     let kd = Upper::scaled(kd.max(0) as u64, 28);
     let a_max = Upper::q56(a.into_iter().max().unwrap_or(0));
     let plane = raw(plane_s.plus(diffuse_plane(kd, a_max, inv_mu_q30)));
-    // The quadric's leading term: with the plane, past the allowance, no
-    // surface is proven, and the rest is left (the full sum is larger).
+    // The quadric's leading term, and its children's (half the diameter:
+    // an eighth): with the plane, past the allowance, no surface is
+    // proven, and the rest is left (the full sums are larger).
     let u3 = SIXTH.times(u2).times(u);
     let third = K3
         .times(l2)
         .times(l)
         .times(g[2].plus(Upper::int(2).times(g[0])));
+    let third_children = third.times(EIGHTH);
     let leading = raw(u3.times(third));
-    if plane > allowance && leading > allowance {
+    let leading_children = raw(u3.times(third_children));
+    if [plane, leading, leading_children]
+        .into_iter()
+        .all(|x| x > allowance)
+    {
         return Regularity::Bounded(ErrorBound {
             gouraud: plane,
             quadric: leading,
+            children: leading_children,
         });
     }
     let second = THREE_K2.times(l2).times(e).times(g[1]);
     let first = TWO_K1.times(l).times(e).times(e).times(g[0]);
-    let quadric_s = u3.times(third.plus(second).plus(first));
-    let quadric_d = diffuse_quadric(d, a, (kd, a_max), (delta, u));
+    let [quadric_d, children_d] = diffuse_quadric(d, a, (kd, a_max), (delta, u));
+    // 7. A child: the diameter halved, its `e` from the same `delta`.
+    let (l2_c, l_c) = (QUARTER.times(l2), HALF.times(l));
+    let e_c = delta.plus(THREE_QUARTERS.times(l2));
+    let second_c = THREE_K2.times(l2_c).times(e_c).times(g[1]);
+    let first_c = TWO_K1.times(l_c).times(e_c).times(e_c).times(g[0]);
     Regularity::Bounded(ErrorBound {
         gouraud: plane,
-        quadric: raw(quadric_s.plus(quadric_d)),
+        quadric: raw(u3.times(third.plus(second).plus(first)).plus(quadric_d)),
+        children: raw(u3
+            .times(third_children.plus(second_c).plus(first_c))
+            .plus(children_d)),
     })
 }
+
+/// A child's scale factors: its diameter is half the piece's.
+const HALF: Upper = Upper::ratio(1, 2);
+
+/// Likewise.
+const QUARTER: Upper = Upper::ratio(1, 4);
+
+/// Likewise, `3 (d / 2)^2` of a child's `e` in units of `d^2`.
+const THREE_QUARTERS: Upper = Upper::ratio(3, 4);
+
+/// Likewise.
+const EIGHTH: Upper = Upper::ratio(1, 8);
 
 /// A bound's margin, `1 + 2^-10`, and the scale from intensity to raw
 /// (1.0 is 255 LSB of 2^16 raw steps, the `2^16` applied apart).
@@ -339,13 +379,14 @@ fn diffuse_plane(kd: Upper, a_max: Upper, inv_mu_q30: i64) -> Upper {
 /// docs: `kd ((|beta| / 27 + sqrt(3) / 18 sum |gamma|) / 2 + a_max
 /// delta^2 u^3)`, from the edges' `D_ij` (Q56, edges 01, 12, 20), the
 /// corners' `a_k = p_k.L` (Q56, all positive),
-/// `delta` and `u = 1 / mu^2`.
+/// `delta` and `u = 1 / mu^2`; then a child's (section 7), whose `beta`
+/// and `gamma` are an eighth of the piece's.
 fn diffuse_quadric(
     d: [i64; 3],
     a: [i64; 3],
     (kd, a_max): (Upper, Upper),
     (delta, u): (Upper, Upper),
-) -> Upper {
+) -> [Upper; 2] {
     // Edge (i, j) and the corner k opposite it. beta's signed sum from
     // Q28 factors (each truncated by less than 2^-28, so each product is
     // within 2^-25 + 2^-56 of the exact one: the slack added), the
@@ -359,7 +400,11 @@ fn diffuse_quadric(
     let beta = Upper::q56(beta.unsigned_abs() as i64 + 3 * ((1 << 31) + 1));
     // beta and gamma carry a half each; then the cubic's own half.
     let cubic = BETA_WEIGHT.times(beta).plus(GAMMA_WEIGHT.times(gammas));
-    kd.times(cubic.plus(a_max.times(delta).times(delta).times(u.times(u).times(u))))
+    let rest = a_max.times(delta).times(delta).times(u.times(u).times(u));
+    [
+        kd.times(cubic.plus(rest)),
+        kd.times(EIGHTH.times(cubic).plus(rest)),
+    ]
 }
 
 /// `|beta|`'s weight in the cubic: a half, `1/27` and a half.

@@ -12,26 +12,38 @@
 //!   triangle gets the paper's surface).
 //!
 //! Where the lighting has a kink the corners reveal (a terminator inside,
-//! or a highlight's edge on an exponent under 3), no sample is trusted:
-//! the piece splits when it covers at least [`SPLIT_MIN_PX`] pixels, and
-//! takes Phong otherwise. Where it is smooth but no bound holds (the Phong
-//! reflection model, normals spread wide) or the bound does not settle
-//! the piece, the true
-//! lighting is sampled at 13 points, the centroid, the three points with
-//! one barycentric weight 1/2, the three at (2/3, 1/6, 1/6), and the six
-//! edge points at 1/4 and 3/4. There the six-node quadric has closed forms
-//! in the nodes with small integer weights, e.g. at `w = (1/2, 1/4, 1/4)`:
-//! `I = (I01 + I20) / 2 + I12 / 4 - (I1 + I2) / 8`; Gouraud's value is the
-//! weighted mean of the vertices. With `e_g`, `e_q` the largest sampled
-//! errors and `a / 2` the acceptance (the other half kept for what falls
-//! between the samples): Gouraud when `e_g <= a / 2`, the quadric when
-//! `e_q <= a / 2`, a split when neither holds and the piece covers at
+//! or a highlight's edge on an exponent under 3), or is smooth but
+//! without a bound (the Phong reflection model, normals spread wide), no
+//! sample is trusted: the piece splits when it covers at least
+//! [`SPLIT_MIN_PX`] pixels, and takes Phong otherwise. Where the bound
+//! holds but does not settle the piece, the true lighting is sampled at
+//! 13 points, the centroid, the three points with one weight 1/2, the
+//! three at (2/3, 1/6, 1/6), and the six edge points at 1/4 and 3/4.
+//! There the six-node quadric has closed forms in the nodes with small
+//! integer weights, e.g. at `w = (1/2, 1/4, 1/4)`: `I = (I01 + I20) / 2 +
+//! I12 / 4 - (I1 + I2) / 8`; Gouraud's value is the weighted mean of the
+//! vertices.
+//!
+//! **Samples with a proven margin.** The samples at one weight 1/2 and
+//! the edge points, with the vertices and the edge midpoints, are the six
+//! nodes of each of the piece's four children (a split at the edge
+//! midpoints). On a child, a surface's error `E = F - S` (`F` the
+//! lighting, `S` the plane or the quadric, both at most quadratic) is
+//! its own six-node interpolant `P E` plus `E - P E = F - P F`: the
+//! quadric's error over that child, which the bound gives
+//! ([`super::bound::ErrorBound::children`]). `|P E|` is at most the
+//! P2 Lebesgue constant `5/3` (at the centroid) times the largest `|E|`
+//! at the nodes. So with `e` the largest sampled error (for the plane
+//! also at the edge midpoints, where the quadric's is zero), each sample
+//! within [`SAMPLE_SLACK`] of the exact lighting, and `a` the allowance, a
+//! surface is proven when `5/3 (e + slack) + children <= a`: Gouraud
+//! first, then the quadric; otherwise a split when the piece covers at
 //! least [`SPLIT_MIN_PX`] pixels (its children's normals spread half as
 //! much, so their bounds are a quarter and an eighth), per-pixel Phong
-//! otherwise. The samples are a heuristic, not a
-//! bound; the property test and the report measure how well they hold.
-//! A piece under [`ESTIMATE_MIN_PX`] pixels is not sampled (its per-pixel
-//! Phong costs fewer lightings than the samples): Phong.
+//! otherwise. Where `children` alone passes `a`, no sample can prove
+//! anything: no sample is taken. A piece under [`ESTIMATE_MIN_PX`]
+//! pixels is not sampled (its per-pixel Phong costs fewer lightings
+//! than the samples): Phong.
 //!
 //! The midpoints are asked for only when a sampled piece needs the
 //! quadric's closed forms; the bound needs none.
@@ -198,22 +210,30 @@ pub fn choose(
     if c.area_px < DECIDE_MIN_PX {
         return decided(Decision::Surface(Choice::Phong), Basis::Undecided);
     }
-    match c.regularity {
+    let bound = match c.regularity {
         Regularity::Bounded(b) if b.gouraud <= c.allowance => {
             return decided(Decision::Surface(Choice::Gouraud), Basis::Bound);
         }
         Regularity::Bounded(b) if b.quadric <= c.allowance => {
             return decided(Decision::Surface(Choice::Quadric), Basis::Bound);
         }
+        Regularity::Bounded(b) => Some(b),
+        Regularity::Smooth => None,
         // A kink no sample is sure to see: split it off, or Phong.
         Regularity::Kinked if split_pays => return decided(Decision::Split, Basis::Bound),
         Regularity::Kinked => return decided(Decision::Surface(Choice::Phong), Basis::Bound),
-        _ => {}
-    }
+    };
     if c.area_px < ESTIMATE_MIN_PX {
         return decided(Decision::Surface(Choice::Phong), Basis::Small);
     }
-    let accept = c.allowance / 2;
+    // No bound between the samples, or one no sample can come under.
+    let Some(b) = bound.filter(|b| b.children < c.allowance) else {
+        return if split_pays {
+            decided(Decision::Split, Basis::Bound)
+        } else {
+            decided(Decision::Surface(Choice::Phong), Basis::Bound)
+        };
+    };
     let midpoint = midpoints();
     let mut samples = [Intensity::ZERO; 13];
     let (mut e_g, mut e_q) = (0i64, 0i64);
@@ -223,9 +243,16 @@ pub fn choose(
         e_g = e_g.max((t - linear_at(&c.vertex, w)).abs());
         e_q = e_q.max((t - quadric_at(&c.vertex, &midpoint, w)).abs());
     }
-    let decision = if e_g <= accept {
+    // The plane's error at the edge midpoints, nodes of the children.
+    for (k, m) in midpoint.iter().enumerate() {
+        let mut w = [0; 3];
+        (w[k], w[(k + 1) % 3]) = (6, 6);
+        e_g = e_g.max((i64::from(m.to_bits()) - linear_at(&c.vertex, w)).abs());
+    }
+    let proven = |e: i64| 5 * (e + SAMPLE_SLACK) <= 3 * (c.allowance - b.children);
+    let decision = if proven(e_g) {
         Decision::Surface(Choice::Gouraud)
-    } else if e_q <= accept {
+    } else if proven(e_q) {
         Decision::Surface(Choice::Quadric)
     } else if split_pays {
         Decision::Split
@@ -239,6 +266,12 @@ pub fn choose(
         midpoint: Some(midpoint),
     }
 }
+
+/// How far a sampled error at a node may be from the exact one, raw:
+/// the sample's lighting and the nodes' (1/64 LSB each, the allowance's
+/// figure for a node lighting's arithmetic) and the closed forms'
+/// rounding down (one raw step).
+pub const SAMPLE_SLACK: i64 = 2 * (1 << 10) + 1;
 
 #[cfg(test)]
 mod tests {
@@ -261,7 +294,7 @@ mod tests {
     }
 
     #[test]
-    fn a_highlight_samples_and_splits_when_large_and_goes_to_phong_when_small() {
+    fn a_highlight_no_sample_can_prove_splits_when_large_and_takes_phong_when_small() {
         let lighting = Lighting::new(
             Vec3q([0, 0, VEC_ONE]),
             ReflectionModel::Blinn,
@@ -293,7 +326,14 @@ mod tests {
         };
         let phong = Decision::Surface(Choice::Phong);
         assert_eq!(chosen(&deep).decision, phong);
-        assert_eq!(chosen(&deep).basis, Basis::Samples);
+        // What can lie between samples is itself over the allowance here:
+        // decided without sampling.
+        let Regularity::Bounded(b) = regularity else {
+            panic!("lit everywhere: {regularity:?}")
+        };
+        assert!(b.children > c.allowance, "{b:?}");
+        assert_eq!(chosen(&deep).basis, Basis::Bound);
+        assert_eq!(chosen(&deep).lightings(), 0);
         let small = Candidate {
             area_px: 20,
             ..deep

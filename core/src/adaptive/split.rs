@@ -292,6 +292,7 @@ impl Piece {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::adaptive::bound::ErrorBound;
     use crate::adaptive::estimate::choose;
     use crate::point::SUBPIXEL_ONE;
     use crate::raster::{Cull, Setup};
@@ -402,7 +403,13 @@ mod tests {
         // lights nothing and gives the same children.
         let candidate = Candidate {
             area_px: 128,
-            regularity: Regularity::Smooth,
+            // Bounded, but by nothing the samples can meet: they are
+            // taken, and none proves a surface.
+            regularity: Regularity::Bounded(ErrorBound {
+                gouraud: i64::MAX,
+                quadric: i64::MAX,
+                children: 0,
+            }),
             allowance: 1,
             ..top.candidate(&n, &lighting, Intensity::ZERO, true)
         };
