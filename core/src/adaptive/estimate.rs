@@ -280,6 +280,25 @@ mod tests {
     use crate::light::{Lighting, Material, ReflectionModel};
     use crate::vector::{Vec3q, VEC_ONE};
 
+    /// The P2 Lebesgue constant the sampled acceptance uses: the sum of
+    /// the six basis functions' magnitudes is at most 5/3 over the
+    /// triangle (sampled on a grid of 1/120), and 5/3 at the centroid.
+    #[test]
+    fn the_p2_lebesgue_constant_is_five_thirds() {
+        let steps = 120;
+        let mut max = 0.0f64;
+        for i in 0..=steps {
+            for j in 0..=steps - i {
+                let w = [i, j, steps - i - j].map(|x| f64::from(x) / f64::from(steps));
+                let sum: f64 = (0..3)
+                    .map(|k| (w[k] * (2.0 * w[k] - 1.0)).abs() + 4.0 * w[k] * w[(k + 1) % 3])
+                    .sum();
+                max = max.max(sum);
+            }
+        }
+        assert!((max - 5.0 / 3.0).abs() < 1e-12, "{max}");
+    }
+
     #[test]
     fn the_closed_forms_match_the_formula() {
         let l = |x: i16| Intensity::from_lsb(x);
