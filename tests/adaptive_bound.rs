@@ -201,7 +201,7 @@ fn samples_prove_only_what_holds() {
             regularity: regularity_within(&p, &lighting, allowance),
             allowance,
             area_px: 1000,
-            may_split: false,
+            splits_left: 0,
         };
         let e = choose(&c, || [[6, 6, 0], [0, 6, 6], [6, 0, 6]].map(lit), lit);
         if e.basis != Basis::Samples {

@@ -41,7 +41,9 @@
 //! least [`SPLIT_MIN_PX`] pixels (its children's normals spread half as
 //! much, so their bounds are a quarter and an eighth), per-pixel Phong
 //! otherwise. Where `children` alone passes `a`, no sample can prove
-//! anything: no sample is taken. A piece under [`ESTIMATE_MIN_PX`]
+//! anything: no sample is taken, and the piece splits only where a
+//! descendant may still be proven (`children` within `8^(k - 1) a`, `k`
+//! the splits still allowed below it). A piece under [`ESTIMATE_MIN_PX`]
 //! pixels is not sampled (its per-pixel Phong costs fewer lightings
 //! than the samples): Phong.
 //!
@@ -142,8 +144,9 @@ pub struct Candidate {
     pub allowance: i64,
     /// Its area in whole pixels (rounded down).
     pub area_px: i64,
-    /// Whether a split is still allowed (the depth bound).
-    pub may_split: bool,
+    /// How many levels of splits are still allowed below it (the depth
+    /// bound): 0 when it may not split.
+    pub splits_left: u32,
 }
 
 /// How a decision was reached.
@@ -203,7 +206,7 @@ pub fn choose(
         samples: [Intensity::ZERO; 13],
         midpoint: None,
     };
-    let split_pays = c.may_split && c.area_px >= SPLIT_MIN_PX;
+    let split_pays = c.splits_left > 0 && c.area_px >= SPLIT_MIN_PX;
     if c.allowance <= 0 {
         return decided(Decision::Surface(Choice::Phong), Basis::Bound);
     }
@@ -228,7 +231,7 @@ pub fn choose(
     }
     // No bound between the samples, or one no sample can come under.
     let Some(b) = bound.filter(|b| b.children < c.allowance) else {
-        return if split_pays {
+        return if split_pays && bound.is_none_or(|b| split_may_prove(b.children, c)) {
             decided(Decision::Split, Basis::Bound)
         } else {
             decided(Decision::Surface(Choice::Phong), Basis::Bound)
@@ -265,6 +268,18 @@ pub fn choose(
         samples,
         midpoint: Some(midpoint),
     }
+}
+
+/// Whether splits may still bring a piece's descendants under its
+/// allowance, from `children`, the quadric's bound over each of its
+/// children with the piece's own maxima: each level down halves the
+/// spread, so the leading term falls by 8 (a child's own bound, over its
+/// own range of angles, may be smaller still). A split that no descendant
+/// can use costs four set-ups and their bounds for Phong's picture.
+/// Only the cost depends on it: a piece not split takes Phong.
+fn split_may_prove(children: i64, c: &Candidate) -> bool {
+    let levels_below = 3 * (c.splits_left - 1).min(8);
+    children <= c.allowance.saturating_mul(1 << levels_below)
 }
 
 /// How far a sampled error at a node may be from the exact one, raw:
@@ -322,9 +337,11 @@ mod tests {
         .unwrap();
         // Normals tilted away from the light: the highlight sits in the
         // middle, where no vertex or midpoint sees it.
-        let t = VEC_ONE / 3;
-        let n = [[t, 0, VEC_ONE], [-t, t, VEC_ONE], [-t, -t, VEC_ONE]]
-            .map(|c| Vec3q(c).normalised().unwrap());
+        let tilted = |t: i32| {
+            [[t, 0, VEC_ONE], [-t, t, VEC_ONE], [-t, -t, VEC_ONE]]
+                .map(|c| Vec3q(c).normalised().unwrap())
+        };
+        let n = tilted(VEC_ONE / 16);
         let lit = |w: [i64; 3], s: u32| lighting.intensity(blend(&n, w, s));
         let mids = || [[1, 1, 0], [0, 1, 1], [1, 0, 1]].map(|w| lit(w, 1));
         let regularity = crate::adaptive::bound::regularity(&n, &lighting);
@@ -333,14 +350,14 @@ mod tests {
             regularity,
             allowance: Intensity::from_lsb(1).to_bits().into(),
             area_px: 10_000,
-            may_split: true,
+            splits_left: 2,
         };
         let truth = |w| lit(w, 4);
         let chosen = |c: &Candidate| choose(c, mids, truth);
         let e = chosen(&c);
         assert_eq!(e.decision, Decision::Split);
         let deep = Candidate {
-            may_split: false,
+            splits_left: 0,
             ..c
         };
         let phong = Decision::Surface(Choice::Phong);
@@ -369,6 +386,14 @@ mod tests {
         let none = Candidate { allowance: 0, ..c };
         assert_eq!(chosen(&none).decision, phong);
         assert_eq!(chosen(&none).lightings(), 0);
+        // Spread four times as far, not even the pieces of two splits
+        // could be proven: Phong, not a split.
+        let wide = tilted(VEC_ONE / 4);
+        let c = Candidate {
+            regularity: crate::adaptive::bound::regularity(&wide, &lighting),
+            ..c
+        };
+        assert_eq!(choose(&c, mids, truth).decision, phong);
     }
 
     #[test]
@@ -393,7 +418,7 @@ mod tests {
             regularity: Regularity::Bounded(b),
             allowance: crate::adaptive::bound::allowance(Intensity::from_lsb(1), (30, 30)),
             area_px: 400,
-            may_split: true,
+            splits_left: 2,
         };
         let e = choose(
             &c,

@@ -179,7 +179,11 @@ impl Piece {
             },
             allowance,
             area_px,
-            may_split: may_split && self.level() < MAX_LEVEL,
+            splits_left: if may_split {
+                MAX_LEVEL.saturating_sub(self.level())
+            } else {
+                0
+            },
         }
     }
 
