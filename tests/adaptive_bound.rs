@@ -7,7 +7,9 @@
 //! piece's four children through its own nodes, nor a surface the
 //! estimate proves from its samples.
 
-use quadshade::adaptive::bound::{bound, regularity, regularity_within, ErrorBound, Regularity};
+use quadshade::adaptive::bound::{
+    bound, regularity, regularity_within, ErrorBound, Regularity, Within,
+};
 use quadshade::adaptive::estimate::{choose, Basis, Candidate, Decision};
 use quadshade::adaptive::split::blend;
 use quadshade::adaptive::Choice;
@@ -158,12 +160,22 @@ fn a_bound_within_an_allowance_decides_as_the_whole_bound() {
         )
         .unwrap();
         let whole = regularity(&unit, &lighting);
-        // Allowances from 1/64 to 4 LSB.
+        // Allowances from 1/64 to 4 LSB; the children's none (negative)
+        // every other case, else from 1/64 to 32 LSB.
         let allowance = (1i64 << 10) << (s.unit_f64() * 8.0) as u32;
-        let within = regularity_within(&unit, &lighting, allowance);
-        match (whole, within) {
+        let children = (1i64 << 10) << (s.unit_f64() * 11.0) as u32;
+        let children = if case % 2 == 0 { -1 } else { children };
+        let within = Within {
+            surfaces: allowance,
+            children,
+        };
+        match (whole, regularity_within(&unit, &lighting, within)) {
             (Regularity::Bounded(w), Regularity::Bounded(b)) => {
-                for (w, b) in [(w.gouraud, b.gouraud), (w.quadric, b.quadric)] {
+                for (w, b, allowance) in [
+                    (w.gouraud, b.gouraud, allowance),
+                    (w.quadric, b.quadric, allowance),
+                    (w.children, b.children, children),
+                ] {
                     assert_eq!(w <= allowance, b <= allowance, "case {case}");
                     assert!(b <= w, "case {case}: {b} > {w}");
                     if w <= allowance {
@@ -198,7 +210,14 @@ fn samples_prove_only_what_holds() {
         let lit = |w: [i64; 3]| lighting.intensity(blend(&p, w, 4));
         let c = Candidate {
             vertex: [[12, 0, 0], [0, 12, 0], [0, 0, 12]].map(lit),
-            regularity: regularity_within(&p, &lighting, allowance),
+            regularity: regularity_within(
+                &p,
+                &lighting,
+                Within {
+                    surfaces: allowance,
+                    children: allowance,
+                },
+            ),
             allowance,
             area_px: 1000,
             splits_left: 0,

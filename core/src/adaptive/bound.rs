@@ -171,19 +171,38 @@ pub fn bound(p: &[Vec3q; 3], lighting: &Lighting) -> Option<ErrorBound> {
 /// surfaces are linear in the nodes, so their errors add).
 #[must_use]
 pub fn regularity(p: &[Vec3q; 3], lighting: &Lighting) -> Regularity {
-    regularity_within(p, lighting, i64::MAX)
+    regularity_within(p, lighting, Within::EVERYTHING)
 }
 
-/// [`regularity`] for a decision against `allowance`: a surface whose
-/// bound exceeds it may get any bound above it, computed only until a
-/// part of the sum passes it. Against `allowance` the same decisions, for
-/// less work where neither surface is proven.
+/// How far [`regularity_within`] computes: a bound past its allowance
+/// may be any bound above it, computed only until a part of its sum
+/// passes the allowance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Within {
+    /// The allowance of the surfaces, Gouraud's plane and the quadric.
+    pub surfaces: i64,
+    /// The allowance of [`ErrorBound::children`]: negative where the
+    /// children's bound is not asked for (a piece too small to sample).
+    pub children: i64,
+}
+
+impl Within {
+    /// Every bound in full.
+    pub const EVERYTHING: Within = Within {
+        surfaces: i64::MAX,
+        children: i64::MAX,
+    };
+}
+
+/// [`regularity`] for a decision against the allowances of `within`:
+/// against them the same decisions, for less work where no surface is
+/// proven (and no child, where that is asked).
 #[must_use]
-pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, allowance: i64) -> Regularity {
+pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, within: Within) -> Regularity {
     let mut sum = ErrorBound::ZERO;
     let mut smooth = false;
     for term in lighting.terms() {
-        match regularity_of(p, term, lighting, allowance) {
+        match regularity_of(p, term, lighting, within) {
             Regularity::Kinked => return Regularity::Kinked,
             Regularity::Smooth => smooth = true,
             Regularity::Bounded(b) => {
@@ -201,12 +220,12 @@ pub fn regularity_within(p: &[Vec3q; 3], lighting: &Lighting, allowance: i64) ->
 }
 
 /// The regularity of one light's term, its bounds computed only until
-/// both pass `allowance`.
+/// each passes its allowance.
 fn regularity_of(
     p: &[Vec3q; 3],
     term: &LightTerm,
     lighting: &Lighting,
-    allowance: i64,
+    within: Within,
 ) -> Regularity {
     let (light, half) = (term.light, term.half);
     let m = lighting.material();
@@ -304,10 +323,7 @@ fn regularity_of(
     let third_children = third.times(EIGHTH);
     let leading = raw(u3.times(third));
     let leading_children = raw(u3.times(third_children));
-    if [plane, leading, leading_children]
-        .into_iter()
-        .all(|x| x > allowance)
-    {
+    if plane > within.surfaces && leading > within.surfaces && leading_children > within.children {
         return Regularity::Bounded(ErrorBound {
             gouraud: plane,
             quadric: leading,

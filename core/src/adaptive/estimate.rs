@@ -278,8 +278,29 @@ pub fn choose(
 /// can use costs four set-ups and their bounds for Phong's picture.
 /// Only the cost depends on it: a piece not split takes Phong.
 fn split_may_prove(children: i64, c: &Candidate) -> bool {
-    let levels_below = 3 * (c.splits_left - 1).min(8);
-    children <= c.allowance.saturating_mul(1 << levels_below)
+    children <= split_allowance(c.allowance, c.splits_left)
+}
+
+/// What [`split_may_prove`] admits: the allowance times 8 for every level
+/// of splits below the first.
+fn split_allowance(allowance: i64, splits_left: u32) -> i64 {
+    let levels_below = 3 * splits_left.saturating_sub(1).min(8);
+    allowance.saturating_mul(1 << levels_below)
+}
+
+/// The largest value [`choose`] compares a piece's
+/// [`children`](super::bound::ErrorBound::children) bound with, so the
+/// bound need not be computed past it: negative where it is never read
+/// (a piece too small to sample).
+#[must_use]
+pub fn children_allowance(allowance: i64, area_px: i64, splits_left: u32) -> i64 {
+    if area_px < ESTIMATE_MIN_PX {
+        -1
+    } else if splits_left > 0 && area_px >= SPLIT_MIN_PX {
+        split_allowance(allowance, splits_left).max(allowance)
+    } else {
+        allowance
+    }
 }
 
 /// How far a sampled error at a node may be from the exact one, raw:

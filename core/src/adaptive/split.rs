@@ -27,8 +27,8 @@
 //! normals with the node's exact barycentric weights, as per-pixel Phong
 //! interpolates them, so a piece's samples see the same truth as its parent.
 
-use super::bound::{allowance, regularity_within, Regularity};
-use super::estimate::{Candidate, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR};
+use super::bound::{allowance, regularity_within, Regularity, Within};
+use super::estimate::{children_allowance, Candidate, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::num::{cross, mul_32x16};
@@ -168,22 +168,27 @@ impl Piece {
     ) -> Candidate {
         let allowance = allowance(budget, self.extent_px());
         let area_px = self.area_px();
+        let splits_left = if may_split {
+            MAX_LEVEL.saturating_sub(self.level())
+        } else {
+            0
+        };
         Candidate {
             vertex: self.vertex,
             // Without an allowance, or too small for a decision to pay,
             // nothing but Phong is chosen: no bound.
             regularity: if allowance > 0 && area_px >= DECIDE_MIN_PX {
-                regularity_within(&self.normals(n), lighting, allowance)
+                let within = Within {
+                    surfaces: allowance,
+                    children: children_allowance(allowance, area_px, splits_left),
+                };
+                regularity_within(&self.normals(n), lighting, within)
             } else {
                 Regularity::Smooth
             },
             allowance,
             area_px,
-            splits_left: if may_split {
-                MAX_LEVEL.saturating_sub(self.level())
-            } else {
-                0
-            },
+            splits_left,
         }
     }
 
