@@ -17,9 +17,8 @@
 //! sample is trusted: the piece splits when it covers at least
 //! [`SPLIT_MIN_PX`] pixels, and takes Phong otherwise. Where the bound
 //! holds but does not settle the piece, the true lighting is sampled at
-//! 13 points, the centroid, the three points with one weight 1/2, the
-//! three at (2/3, 1/6, 1/6), and the six edge points at 1/4 and 3/4.
-//! There the six-node quadric has closed forms in the nodes with small
+//! nine points, the three with one weight 1/2 and the six edge points at
+//! 1/4 and 3/4. There the six-node quadric has closed forms in the nodes with small
 //! integer weights, e.g. at `w = (1/2, 1/4, 1/4)`: `I = (I01 + I20) / 2 +
 //! I12 / 4 - (I1 + I2) / 8`; Gouraud's value is the weighted mean of the
 //! vertices.
@@ -79,9 +78,10 @@ pub enum Decision {
 /// between the two break-evens.
 pub const DECIDE_MIN_PX: i64 = 8;
 
-/// Pieces below this many pixels are not sampled: 13 sampled lightings
-/// and a six-node fit cost about what per-pixel Phong spends on this many
-/// pixels.
+/// Pieces below this many pixels are not sampled: nine sampled
+/// lightings, the midpoints' three and the closed forms cost about what
+/// per-pixel Phong spends on 12 to 16 pixels, and they may prove
+/// nothing; sampling starts at about twice that.
 pub const ESTIMATE_MIN_PX: i64 = 24;
 
 /// Pieces below this many pixels go to Phong rather than split: a split
@@ -90,16 +90,13 @@ pub const ESTIMATE_MIN_PX: i64 = 24;
 pub const SPLIT_MIN_PX: i64 = 256;
 
 /// Barycentric sample points, in 1/12 (so every weight is a whole number):
-/// the centroid, the three points with one weight 1/2, the three at
-/// (2/3, 1/6, 1/6), the six edge points at 1/4 and 3/4.
-pub const SAMPLES: [[i64; 3]; 13] = [
-    [4, 4, 4],
+/// the three points with one weight 1/2 and the six edge points at 1/4
+/// and 3/4. With the vertices and the edge midpoints they are the six
+/// nodes of each of the piece's four children.
+pub const SAMPLES: [[i64; 3]; SAMPLE_COUNT] = [
     [6, 3, 3],
     [3, 6, 3],
     [3, 3, 6],
-    [8, 2, 2],
-    [2, 8, 2],
-    [2, 2, 8],
     [9, 3, 0],
     [3, 9, 0],
     [0, 9, 3],
@@ -107,6 +104,12 @@ pub const SAMPLES: [[i64; 3]; 13] = [
     [3, 0, 9],
     [9, 0, 3],
 ];
+
+/// How many samples a sampled piece takes.
+pub const SAMPLE_COUNT: usize = 9;
+
+/// The true lighting at each of the [`SAMPLES`].
+pub type Samples = [Intensity; SAMPLE_COUNT];
 
 /// The sample weights' denominator.
 pub const SAMPLE_DENOMINATOR: i64 = 12;
@@ -154,7 +157,7 @@ pub struct Candidate {
 pub enum Basis {
     /// The proven bound (or a budget only Phong meets): no lighting.
     Bound,
-    /// The 13 samples.
+    /// The samples.
     Samples,
     /// Too small to sample and not proven: Phong.
     Small,
@@ -174,7 +177,7 @@ pub struct Estimate {
     /// sampled). The six edge points at 1/4 and 3/4 and the three points
     /// with one weight 1/2 are exactly the edge midpoints of the four
     /// children of a split, so a sampled split lights nothing new.
-    pub samples: [Intensity; 13],
+    pub samples: Samples,
     /// The midpoints, when the samples asked for them.
     pub midpoint: Option<[Intensity; 3]>,
 }
@@ -203,7 +206,7 @@ pub fn choose(
     let decided = |decision, basis| Estimate {
         decision,
         basis,
-        samples: [Intensity::ZERO; 13],
+        samples: [Intensity::ZERO; SAMPLE_COUNT],
         midpoint: None,
     };
     let split_pays = c.splits_left > 0 && c.area_px >= SPLIT_MIN_PX;
@@ -238,7 +241,7 @@ pub fn choose(
         };
     };
     let midpoint = midpoints();
-    let mut samples = [Intensity::ZERO; 13];
+    let mut samples = [Intensity::ZERO; SAMPLE_COUNT];
     let (mut e_g, mut e_q) = (0i64, 0i64);
     for (w, slot) in SAMPLES.into_iter().zip(&mut samples) {
         *slot = truth(w);

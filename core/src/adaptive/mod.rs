@@ -32,7 +32,7 @@ use crate::light::Lighting;
 use crate::raster::{self, Reject};
 use crate::shade::{Corners, DepthPlane, LayerLight, ShadedTriangle, Window};
 use crate::vector::Vec3q;
-use estimate::{choose, Basis, Decision, Estimate};
+use estimate::{choose, Basis, Decision, Estimate, Samples};
 use plan::{Child, Plan};
 use split::{Piece, MAX_LEVEL};
 
@@ -56,7 +56,7 @@ pub struct AdaptiveCounts {
     pub small: u32,
     /// Pieces too small for a decision to pay: Phong, undecided.
     pub undecided: u32,
-    /// True lightings the decisions made (13 per sampled piece).
+    /// True lightings the decisions made (nine per sampled piece).
     pub lightings: u32,
 }
 
@@ -335,7 +335,7 @@ pub fn shade_triangle<const L: usize>(
 /// does not hold the four children (the micro:bit's stack budget, `docs/design.md`).
 #[inline(never)]
 fn draw_children<const L: usize>(
-    (root, children, samples): (&Piece, [Child; 4], Option<&[Intensity; 13]>),
+    (root, children, samples): (&Piece, [Child; 4], Option<&Samples>),
     cx: &Context<'_, L>,
     counts: &mut AdaptiveCounts,
     (total, draw): (usize, &mut Draw<'_, L>),
@@ -369,7 +369,7 @@ fn draw_children<const L: usize>(
 /// so that a triangle of one layer does not hold the layers.
 #[inline(never)]
 fn draw_children_layers<const L: usize>(
-    split: (&Piece, [Child; 4], Option<&[Intensity; 13]>),
+    split: (&Piece, [Child; 4], Option<&Samples>),
     cx: &Context<'_, L>,
     layers: &Layers<'_, L>,
     counts: &mut AdaptiveCounts,
@@ -409,7 +409,7 @@ fn make_plan<const L: usize>(
     mids: &mut dyn FnMut() -> [Intensity; 3],
     cx: &Context<'_, L>,
     counts: &mut AdaptiveCounts,
-    samples: &mut Option<[Intensity; 13]>,
+    samples: &mut Option<Samples>,
 ) -> Plan {
     let (n, lighting) = (cx.normal, cx.lighting);
     let candidate = root.candidate(n, lighting, cx.budget, true);

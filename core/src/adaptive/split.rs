@@ -28,7 +28,9 @@
 //! interpolates them, so a piece's samples see the same truth as its parent.
 
 use super::bound::{allowance, regularity_within, Regularity, Within};
-use super::estimate::{children_allowance, Candidate, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR};
+use super::estimate::{
+    children_allowance, Candidate, Samples, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR,
+};
 use crate::intensity::Intensity;
 use crate::light::Lighting;
 use crate::num::{cross, mul_32x16};
@@ -222,7 +224,7 @@ impl Piece {
         &self,
         n: &[Vec3q; 3],
         lighting: &Lighting,
-        samples: Option<&[Intensity; 13]>,
+        samples: Option<&Samples>,
     ) -> Option<[Piece; 4]> {
         let mut kids = self.split_corners()?;
         for (c, kid) in kids.iter_mut().enumerate() {
@@ -283,7 +285,7 @@ impl Piece {
         c: usize,
         n: &[Vec3q; 3],
         lighting: &Lighting,
-        samples: Option<&[Intensity; 13]>,
+        samples: Option<&Samples>,
     ) -> [Intensity; 3] {
         let corners = CHILDREN[c % 4];
         [0, 1, 2].map(|e| {
