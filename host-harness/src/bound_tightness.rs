@@ -3,7 +3,8 @@
 //! Gouraud's plane and of the six-node quadric against their true
 //! distance from per-pixel Phong (f64 lighting of the interpolated
 //! normals, sampled densely), by decile of the corners' largest `N.H`
-//! (near a highlight the bound is loosest).
+//! (near a highlight the bound is loosest), and by the triangle's size in
+//! pixels (what a decision there can save).
 
 use quadshade::adaptive::bound::{allowance, regularity, Regularity};
 use quadshade::adaptive::split::Piece;
@@ -87,6 +88,19 @@ struct Case {
     bound: Option<(i64, i64)>,
     error: (f64, f64),
     allowance: i64,
+    area_px: i64,
+}
+
+impl Case {
+    /// Whether the bound admits Gouraud or the quadric.
+    fn proven(&self) -> bool {
+        self.bound.is_some_and(|b| b.0.min(b.1) <= self.allowance)
+    }
+
+    /// Whether the sampled error does (what a tight bound would admit).
+    fn admissible(&self) -> bool {
+        self.error.0.min(self.error.1) <= self.allowance as f64
+    }
 }
 
 /// A decile of the triangles by `N.H`.
@@ -116,15 +130,8 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// The deciles of `scene`'s visible triangles at `w x h` for `budget`.
-///
-/// # Errors
-/// The scene's camera or frame refused.
-pub fn deciles(
-    scene: &Scene,
-    (w, h): (u32, u32),
-    budget: Intensity,
-) -> Result<Vec<Decile>, String> {
+/// Every visible triangle of `scene` at `w x h` for `budget`.
+fn cases(scene: &Scene, (w, h): (u32, u32), budget: Intensity) -> Result<Vec<Case>, String> {
     let camera = scene.camera(w, h).map_err(|e| format!("camera: {e}"))?;
     let mut storage = HostStorage::for_scene(scene);
     let mut frame = prepare(scene, &camera, &mut storage).map_err(|e| format!("{e:?}"))?;
@@ -149,14 +156,24 @@ pub fn deciles(
             _ => None,
         };
         // The extent the decision measures the allowance over.
-        let extent = Piece::whole(&Corners::of(&nodes), [Intensity::ZERO; 3]).extent_px();
+        let whole = Piece::whole(&Corners::of(&nodes), [Intensity::ZERO; 3]);
         cases.push(Case {
             nh,
             bound,
             error: sampled_errors(&unit, lighting, 32),
-            allowance: allowance(budget, extent),
+            allowance: allowance(budget, whole.extent_px()),
+            area_px: whole.area_px(),
         });
     }
+    Ok(cases)
+}
+
+/// The deciles of `scene`'s visible triangles at `size` for `budget`.
+///
+/// # Errors
+/// The scene's camera or frame refused.
+pub fn deciles(scene: &Scene, size: (u32, u32), budget: Intensity) -> Result<Vec<Decile>, String> {
+    let mut cases = cases(scene, size, budget)?;
     cases.sort_by(|a, b| a.nh.total_cmp(&b.nh));
     let n = cases.len();
     let deciles = (0..10)
@@ -181,14 +198,8 @@ pub fn deciles(
                 bounded: bounded.len(),
                 plane_ratio: ratio(|c| (c.bound.map_or(0, |b| b.0) as f64, c.error.0)),
                 quadric_ratio: ratio(|c| (c.bound.map_or(0, |b| b.1) as f64, c.error.1)),
-                proven: part
-                    .iter()
-                    .filter(|c| c.bound.is_some_and(|b| b.0.min(b.1) <= c.allowance))
-                    .count(),
-                admissible: part
-                    .iter()
-                    .filter(|c| c.error.0.min(c.error.1) <= c.allowance as f64)
-                    .count(),
+                proven: part.iter().filter(|c| c.proven()).count(),
+                admissible: part.iter().filter(|c| c.admissible()).count(),
             })
         })
         .collect();
@@ -213,6 +224,79 @@ pub fn table(deciles: &[Decile]) -> String {
             d.quadric_ratio,
             d.proven,
             d.admissible
+        );
+    }
+    out
+}
+
+/// The triangles of one range of sizes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizeRange {
+    /// Whole pixels, from and below.
+    pub px: (i64, i64),
+    /// Triangles in it.
+    pub triangles: usize,
+    /// Their mean size, whole pixels.
+    pub mean_px: f64,
+    /// Triangles whose bound admits Gouraud or the quadric.
+    pub proven: usize,
+    /// Triangles whose sampled error does.
+    pub admissible: usize,
+}
+
+/// The sizes the ranges start at, whole pixels: below 16 no bound is
+/// computed (`adaptive::estimate::DECIDE_MIN_PX`), from 24 the estimate
+/// samples.
+const SIZE_STARTS: [i64; 7] = [0, 8, 16, 24, 48, 96, 192];
+
+/// `scene`'s visible triangles at `size` for `budget`, by their size in
+/// pixels: how often the bound proves a surface where a decision costs
+/// the same whatever the size.
+///
+/// # Errors
+/// The scene's camera or frame refused.
+pub fn by_size(
+    scene: &Scene,
+    size: (u32, u32),
+    budget: Intensity,
+) -> Result<Vec<SizeRange>, String> {
+    let cases = cases(scene, size, budget)?;
+    Ok(SIZE_STARTS
+        .iter()
+        .enumerate()
+        .map(|(k, &from)| {
+            let below = SIZE_STARTS.get(k + 1).copied().unwrap_or(i64::MAX);
+            let part: Vec<&Case> = cases
+                .iter()
+                .filter(|c| (from..below).contains(&c.area_px))
+                .collect();
+            let total: i64 = part.iter().map(|c| c.area_px).sum();
+            SizeRange {
+                px: (from, below),
+                triangles: part.len(),
+                mean_px: total as f64 / part.len().max(1) as f64,
+                proven: part.iter().filter(|c| c.proven()).count(),
+                admissible: part.iter().filter(|c| c.admissible()).count(),
+            }
+        })
+        .collect())
+}
+
+/// The size ranges as a markdown table.
+#[must_use]
+pub fn size_table(ranges: &[SizeRange]) -> String {
+    let mut out = String::from(
+        "| pixels | triangles | mean px | proven | admissible |\n|---|---:|---:|---:|---:|\n",
+    );
+    for r in ranges {
+        let px = if r.px.1 == i64::MAX {
+            format!("{} and more", r.px.0)
+        } else {
+            format!("{} to {}", r.px.0, r.px.1 - 1)
+        };
+        out += &format!(
+            "| {px} | {} | {:.1} | {} | {} |\n",
+            r.triangles, r.mean_px, r.proven, r.admissible
         );
     }
     out

@@ -214,6 +214,9 @@ fn run(cli: Cli) -> Result<(), String> {
             let d =
                 quadshade_harness::bound_tightness::deciles(&scene, parse_size(&size)?, budget)?;
             print!("{}", quadshade_harness::bound_tightness::table(&d));
+            let r =
+                quadshade_harness::bound_tightness::by_size(&scene, parse_size(&size)?, budget)?;
+            print!("\n{}", quadshade_harness::bound_tightness::size_table(&r));
         }
         Command::Render {
             scene,

@@ -63,20 +63,33 @@ pub enum Decision {
 }
 
 /// Pieces below this many pixels take per-pixel Phong undecided: no bound
-/// is computed. Deciding pays only where the cheapest surface it may
-/// prove saves more than the decision costs, at best `area (phong -
-/// gouraud)` instructions. Measured (instructions; the bound from the
-/// firmware part `adaptive::bound::regularity`, the surfaces from the
+/// is computed. Deciding pays only where what it proves saves more than
+/// the bound costs: `share proven x area x (phong - gouraud)` instructions
+/// against the bound's. Measured (instructions; the bound without the
+/// children's, which a piece too small to sample never computes, from the
+/// firmware part `adaptive::bound::regularity`; the surfaces from the
 /// spans phase per pixel of the bunny's Phong and Gouraud frames):
 ///
-/// | core | the bound | Phong per px | Gouraud per px | break-even px |
+/// | core | the bound | Phong per px | Gouraud per px | break-even px, all proven |
 /// |---|---:|---:|---:|---:|
-/// | Cortex-M0 (ARMv6-M code) | 6,932 | 1,363 | 199 | 6.0 |
-/// | Cortex-M4F | 3,348 | 447 | 145 | 11.1 |
+/// | Cortex-M0 (ARMv6-M code) | 6,754 | 1,363 | 199 | 5.8 |
+/// | Cortex-M4F | 3,327 | 447 | 145 | 11.0 |
 ///
-/// One threshold for every core, so that every core draws the same bits:
-/// between the two break-evens.
-pub const DECIDE_MIN_PX: i64 = 8;
+/// and the share the bound proves by size (`quadshade-harness
+/// bound-tightness --scene S --size 240x240`, triangles proven of those
+/// visible, their mean size):
+///
+/// | pixels | icosphere-3 | torus | bunny |
+/// |---|---:|---:|---:|
+/// | 8 to 15 | 63 of 77, 11.4 px | 142 of 280, 10.1 px | 177 of 600, 10.9 px |
+/// | 16 to 23 | 53 of 59, 19.7 px | 36 of 46, 19.3 px | 20 of 243, 18.7 px |
+///
+/// From 8 to 15 px the M4F loses on every scene (at best `0.82 x 11.4 x
+/// 302 = 2,820` against 3,327) and M0 code gains on icosphere-3 alone
+/// (10,900 against 6,754; the torus 5,960, the bunny 3,740); from 16 px
+/// both gain wherever most triangles are proven. One threshold for every
+/// core, so that every core draws the same bits.
+pub const DECIDE_MIN_PX: i64 = 16;
 
 /// Pieces below this many pixels are not sampled: nine sampled
 /// lightings, the midpoints' three and the closed forms cost about what
