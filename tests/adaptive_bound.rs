@@ -10,7 +10,7 @@
 use quadshade::adaptive::bound::{
     bound, regularity, regularity_within, ErrorBound, Regularity, Within,
 };
-use quadshade::adaptive::estimate::{choose, Basis, Candidate, Decision};
+use quadshade::adaptive::estimate::{choose, sample_slack, Basis, Candidate, Decision};
 use quadshade::adaptive::split::blend;
 use quadshade::adaptive::Choice;
 use quadshade::light::{Lighting, Material, ReflectionModel};
@@ -221,6 +221,7 @@ fn samples_prove_only_what_holds() {
             allowance,
             area_px: 1000,
             splits_left: 0,
+            slack: sample_slack(lighting.arithmetic_error()),
         };
         let e = choose(&c, || [[6, 6, 0], [0, 6, 6], [6, 0, 6]].map(lit), lit);
         if e.basis != Basis::Samples {

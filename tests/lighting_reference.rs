@@ -23,7 +23,7 @@ proptest! {
         n in prop::array::uniform3(-1.0f64..1.0),
         l in prop::array::uniform3(-1.0f64..1.0),
         k in prop::array::uniform3(0.0f32..1.0),
-        shininess in 0u16..=1000,
+        shininess in 0u16..=quadshade::light::MAX_SHININESS,
         phong in any::<bool>(),
     ) {
         let (Some(n), Some(l)) = (unit(n), unit(l)) else { return Ok(()) };
@@ -51,6 +51,20 @@ proptest! {
                 + f64::from(k[2]) * (2.0 * n.max(1.0).log2() + 2.0) * 2f64.powi(-28))
             + 2f64.powi(-16);
         prop_assert!((got - truth).abs() <= bound, "fixed {got} f64 {truth} bound {bound}");
+        // The same bound in integers, which adaptive shading's allowance
+        // takes.
+        let raw = f64::from(lighting.arithmetic_error());
+        prop_assert!((got - truth).abs() * 65536.0 <= raw, "fixed {got} f64 {truth} error {raw}");
+    }
+
+    #[test]
+    fn the_arithmetic_error_counts_every_light(level in 0i32..=quadshade::vector::VEC_ONE) {
+        let m = Material::new(0.1, 0.6, 0.4, 10_000.0, [255; 3]).unwrap();
+        let one = Lighting::new(q([0.0, 0.0, 1.0]), ReflectionModel::Blinn, m).unwrap();
+        let two = one.with_light(q([0.6, 0.0, 0.8]), level).unwrap();
+        prop_assert!(two.arithmetic_error() >= one.arithmetic_error());
+        // At shininess 10,000 and level 1: 0.15 LSB times ks (0.4).
+        prop_assert!((3_900..4_100).contains(&one.arithmetic_error()));
     }
 
     #[test]
@@ -135,7 +149,12 @@ proptest! {
                 + 3.0 * 2f64.powi(-27));
         let bound = per_light * (lights.len() + 1) as f64 + 2f64.powi(-16);
         prop_assert!((got - truth).abs() <= bound, "fixed {got} f64 {truth} bound {bound}");
+        // The same bound in integers, which adaptive shading's allowance
+        // takes.
+        let raw = f64::from(lighting.arithmetic_error());
+        prop_assert!((got - truth).abs() * 65536.0 <= raw, "fixed {got} f64 {truth} error {raw}");
     }
+
 }
 
 #[test]

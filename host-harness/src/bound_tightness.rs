@@ -161,7 +161,7 @@ fn cases(scene: &Scene, (w, h): (u32, u32), budget: Intensity) -> Result<Vec<Cas
             nh,
             bound,
             error: sampled_errors(&unit, lighting, 32),
-            allowance: allowance(budget, whole.extent_px()),
+            allowance: allowance(budget, whole.extent_px(), lighting.arithmetic_error()),
             area_px: whole.area_px(),
         });
     }

@@ -498,11 +498,13 @@ fn below_derivatives(n: u32, c: Upper, (s, s2): (Upper, Upper)) -> [Upper; 3] {
 }
 
 /// The bound's allowance of `budget`: what remains after the output's
-/// rounding (1/2 LSB), the node lightings' arithmetic (1/64 LSB, through
-/// the P2 interpolant) and the coefficients' quantisation over a piece
-/// `w x h` pixels from its corner 0 (`span::bounds`), raw.
+/// rounding (1/2 LSB), the node lightings' arithmetic (`5/3` of
+/// `lighting_error`, [`Lighting::arithmetic_error`], through the P2
+/// interpolant, and never less than 1/64 LSB) and the coefficients'
+/// quantisation over a piece `w x h` pixels from its corner 0
+/// (`span::bounds`), raw.
 #[must_use]
-pub fn allowance(budget: Intensity, (w, h): (i64, i64)) -> i64 {
+pub fn allowance(budget: Intensity, (w, h): (i64, i64), lighting_error: i32) -> i64 {
     // Past 2^15 px the quantisation alone is over 2^29 raw, more than
     // any budget: clamped there, the products fit `u32` (no 64-bit
     // multiply, a library call on ARMv6-M) and the allowance stays
@@ -510,7 +512,8 @@ pub fn allowance(budget: Intensity, (w, h): (i64, i64)) -> i64 {
     let side = |x: i64| x.unsigned_abs().min(1 << 15) as u32;
     let (w, h) = (side(w), side(h));
     let quantisation = (w * w + h * h + w * h + 2 * w + 2 * h).div_ceil(2) + 1;
-    i64::from(budget.to_bits()) - (1 << 15) - (1 << 10) - i64::from(quantisation)
+    let nodes = ((5 * i64::from(lighting_error.max(0)) + 2) / 3).max(1 << 10);
+    i64::from(budget.to_bits()) - (1 << 15) - nodes - i64::from(quantisation)
 }
 
 #[cfg(test)]

@@ -34,7 +34,7 @@
 //! P2 Lebesgue constant `5/3` (at the centroid) times the largest `|E|`
 //! at the nodes. So with `e` the largest sampled error (for the plane
 //! also at the edge midpoints, where the quadric's is zero), each sample
-//! within [`SAMPLE_SLACK`] of the exact lighting, and `a` the allowance, a
+//! within [`sample_slack`] of the exact lighting, and `a` the allowance, a
 //! surface is proven when `5/3 (e + slack) + children <= a`: Gouraud
 //! first, then the quadric; otherwise a split when the piece covers at
 //! least [`SPLIT_MIN_PX`] pixels (its children's normals spread half as
@@ -163,6 +163,9 @@ pub struct Candidate {
     /// How many levels of splits are still allowed below it (the depth
     /// bound): 0 when it may not split.
     pub splits_left: u32,
+    /// How far a sampled error may be from the exact one, raw
+    /// ([`sample_slack`]).
+    pub slack: i64,
 }
 
 /// How a decision was reached.
@@ -268,7 +271,7 @@ pub fn choose(
         (w[k], w[(k + 1) % 3]) = (6, 6);
         e_g = e_g.max((i64::from(m.to_bits()) - linear_at(&c.vertex, w)).abs());
     }
-    let proven = |e: i64| 5 * (e + SAMPLE_SLACK) <= 3 * (c.allowance - b.children);
+    let proven = |e: i64| 5 * (e + c.slack) <= 3 * (c.allowance - b.children);
     let decision = if proven(e_g) {
         Decision::Surface(Choice::Gouraud)
     } else if proven(e_q) {
@@ -319,11 +322,17 @@ pub fn children_allowance(allowance: i64, area_px: i64, splits_left: u32) -> i64
     }
 }
 
-/// How far a sampled error at a node may be from the exact one, raw:
-/// the sample's lighting and the nodes' (1/64 LSB each, the allowance's
-/// figure for a node lighting's arithmetic) and the closed forms'
-/// rounding down (one raw step).
-pub const SAMPLE_SLACK: i64 = 2 * (1 << 10) + 1;
+/// How far a sampled error at a node may be from the exact one, raw,
+/// for a lighting within `lighting_error` of f64
+/// ([`crate::light::Lighting::arithmetic_error`]): the sample's own
+/// lighting, the nodes' through the closed forms (whose weights' magnitudes
+/// sum to at most 3/2 at the samples), and the closed forms' rounding down
+/// (one raw step); never less than two lightings of 1/64 LSB and a step.
+#[must_use]
+pub fn sample_slack(lighting_error: i32) -> i64 {
+    let e = i64::from(lighting_error.max(0));
+    ((5 * e + 1) / 2 + 1).max(2 * (1 << 10) + 1)
+}
 
 #[cfg(test)]
 mod tests {
@@ -388,6 +397,7 @@ mod tests {
             allowance: Intensity::from_lsb(1).to_bits().into(),
             area_px: 10_000,
             splits_left: 2,
+            slack: sample_slack(lighting.arithmetic_error()),
         };
         let truth = |w| lit(w, 4);
         let chosen = |c: &Candidate| choose(c, mids, truth);
@@ -453,9 +463,14 @@ mod tests {
         let c = Candidate {
             vertex: n.map(|v| lighting.intensity(v)),
             regularity: Regularity::Bounded(b),
-            allowance: crate::adaptive::bound::allowance(Intensity::from_lsb(1), (30, 30)),
+            allowance: crate::adaptive::bound::allowance(
+                Intensity::from_lsb(1),
+                (30, 30),
+                lighting.arithmetic_error(),
+            ),
             area_px: 400,
             splits_left: 2,
+            slack: sample_slack(lighting.arithmetic_error()),
         };
         let e = choose(
             &c,

@@ -29,7 +29,8 @@
 
 use super::bound::{allowance, regularity_within, Regularity, Within};
 use super::estimate::{
-    children_allowance, Candidate, Samples, DECIDE_MIN_PX, SAMPLES, SAMPLE_DENOMINATOR,
+    children_allowance, sample_slack, Candidate, Samples, DECIDE_MIN_PX, SAMPLES,
+    SAMPLE_DENOMINATOR,
 };
 use crate::intensity::Intensity;
 use crate::light::Lighting;
@@ -168,7 +169,8 @@ impl Piece {
         budget: Intensity,
         may_split: bool,
     ) -> Candidate {
-        let allowance = allowance(budget, self.extent_px());
+        let error = lighting.arithmetic_error();
+        let allowance = allowance(budget, self.extent_px(), error);
         let area_px = self.area_px();
         let splits_left = if may_split {
             MAX_LEVEL.saturating_sub(self.level())
@@ -191,6 +193,7 @@ impl Piece {
             allowance,
             area_px,
             splits_left,
+            slack: sample_slack(error),
         }
     }
 

@@ -150,6 +150,27 @@ pub struct Lighting {
     ambient_level: i32,
     model: ReflectionModel,
     material: Material,
+    /// [`Lighting::arithmetic_error`].
+    error: i32,
+}
+
+/// The bound of the module docs, raw Q16.16 (2^-16 LSB), rounded up:
+/// `255 ((kd + ks n) 2^-24 + ks (2 log2 n + 2) 2^-28) + 2^-16` LSB, each
+/// light's `kd` and `ks` at its level, summed over the lights (the sum is
+/// rounded once). `log2 n` is taken as `n`'s bit length, at least it.
+fn arithmetic_error_of(terms: &[LightTerm], shininess: u16) -> i32 {
+    let n = u64::from(shininess);
+    let log2 = u64::from(u64::BITS - n.leading_zeros());
+    // kd, ks in Q4.28 and at most 1, n at most MAX_SHININESS: under 2^57.
+    let sum: u64 = terms
+        .iter()
+        .map(|t| {
+            let (kd, ks) = (t.kd.max(0) as u64, t.ks.max(0) as u64);
+            255 * 16 * (kd + ks * n) + 255 * ks * (2 * log2 + 2)
+        })
+        .sum();
+    // Over 2^40: 2^-36 for the first term, 2^-40 for the second, in raw.
+    (sum.div_ceil(1 << 40) + 1) as i32
 }
 
 impl Lighting {
@@ -160,14 +181,33 @@ impl Lighting {
     pub fn new(light: Vec3q, model: ReflectionModel, material: Material) -> Option<Lighting> {
         let mut terms = [LightTerm::NONE; MAX_LIGHTS];
         terms[0] = LightTerm::new(light, VEC_ONE, &material)?;
-        Some(Lighting {
-            terms,
-            count: 1,
-            ambient: material.ka,
-            ambient_level: VEC_ONE,
-            model,
-            material,
-        })
+        Some(
+            Lighting {
+                terms,
+                count: 1,
+                ambient: material.ka,
+                ambient_level: VEC_ONE,
+                model,
+                material,
+                error: 0,
+            }
+            .with_error(),
+        )
+    }
+
+    /// The same lighting with its arithmetic error recomputed.
+    fn with_error(mut self) -> Lighting {
+        self.error = arithmetic_error_of(self.terms(), self.material.shininess());
+        self
+    }
+
+    /// How far [`Lighting::intensity`] may be from formula (1) in f64 at
+    /// the same unit normal, raw Q16.16 (2^-16 LSB), rounded up: the bound
+    /// of the module docs for this material and these lights (about
+    /// 1/250 LSB at shininess 100, 0.15 LSB at 10,000).
+    #[must_use]
+    pub const fn arithmetic_error(&self) -> i32 {
+        self.error
     }
 
     /// The same lighting with the first light at `level` (Q4.28, clamped
@@ -178,7 +218,7 @@ impl Lighting {
         t.level = level.clamp(0, VEC_ONE);
         t.kd = scaled(self.material.kd, t.level);
         t.ks = scaled(self.material.ks, t.level);
-        self
+        self.with_error()
     }
 
     /// The same lighting and one more light towards `light` (screen
@@ -189,7 +229,7 @@ impl Lighting {
         let slot = self.terms.get_mut(usize::from(self.count))?;
         *slot = LightTerm::new(light, level.clamp(0, VEC_ONE), &self.material)?;
         self.count += 1;
-        Some(self)
+        Some(self.with_error())
     }
 
     /// The same lighting under ambient level `level` (Q4.28, clamped to
@@ -216,6 +256,7 @@ impl Lighting {
             material,
             ..self
         }
+        .with_error()
     }
 
     /// The lights.
