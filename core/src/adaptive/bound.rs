@@ -500,7 +500,7 @@ fn below_derivatives(n: u32, c: Upper, (s, s2): (Upper, Upper)) -> [Upper; 3] {
 /// The bound's allowance of `budget`: what remains after the output's
 /// rounding (1/2 LSB), the node lightings' arithmetic (`5/3` of
 /// `lighting_error`, [`Lighting::arithmetic_error`], through the P2
-/// interpolant, and never less than 1/64 LSB) and the coefficients'
+/// interpolant, taken as `27/16`, and never less than 1/64 LSB) and the coefficients'
 /// quantisation over a piece `w x h` pixels from its corner 0
 /// (`span::bounds`), raw.
 #[must_use]
@@ -512,7 +512,10 @@ pub fn allowance(budget: Intensity, (w, h): (i64, i64), lighting_error: i32) -> 
     let side = |x: i64| x.unsigned_abs().min(1 << 15) as u32;
     let (w, h) = (side(w), side(h));
     let quantisation = (w * w + h * h + w * h + 2 * w + 2 * h).div_ceil(2) + 1;
-    let nodes = ((5 * i64::from(lighting_error.max(0)) + 2) / 3).max(1 << 10);
+    // 27/16 >= 5/3 in `u32` (no division, a library call on ARMv6-M):
+    // the error is at most 0.15 LSB a light, under 2^15 raw.
+    let error = lighting_error.clamp(0, 1 << 20) as u32;
+    let nodes = i64::from(((27 * error + 15) >> 4).max(1 << 10));
     i64::from(budget.to_bits()) - (1 << 15) - nodes - i64::from(quantisation)
 }
 

@@ -330,8 +330,9 @@ pub fn children_allowance(allowance: i64, area_px: i64, splits_left: u32) -> i64
 /// (one raw step); never less than two lightings of 1/64 LSB and a step.
 #[must_use]
 pub fn sample_slack(lighting_error: i32) -> i64 {
-    let e = i64::from(lighting_error.max(0));
-    ((5 * e + 1) / 2 + 1).max(2 * (1 << 10) + 1)
+    // In `u32`, as the allowance's share (the error is under 2^15 raw).
+    let e = lighting_error.clamp(0, 1 << 20) as u32;
+    i64::from((((5 * e + 1) >> 1) + 1).max(2 * (1 << 10) + 1))
 }
 
 #[cfg(test)]
