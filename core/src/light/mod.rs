@@ -150,27 +150,27 @@ pub struct Lighting {
     ambient_level: i32,
     model: ReflectionModel,
     material: Material,
-    /// [`Lighting::arithmetic_error`].
-    error: i32,
 }
 
 /// The bound of the module docs, raw Q16.16 (2^-16 LSB), rounded up:
 /// `255 ((kd + ks n) 2^-24 + ks (2 log2 n + 2) 2^-28) + 2^-16` LSB, each
-/// light's `kd` and `ks` at its level, summed over the lights (the sum is
-/// rounded once). `log2 n` is taken as `n`'s bit length, at least it.
+/// light's `kd` and `ks` at its level and rounded up to 1/256, summed over
+/// the lights (the sum is rounded once). `log2 n` is taken as `n`'s bit
+/// length, at least it. In `u32`: no 64-bit multiply, a library call on
+/// ARMv6-M.
+// The sum of `arithmetic_error_of` fits `u32` for every lighting.
+const _: () = assert!((MAX_LIGHTS as u64) * 255 * (256 + 256 * MAX_SHININESS as u64) < 1 << 32);
+
 fn arithmetic_error_of(terms: &[LightTerm], shininess: u16) -> i32 {
-    let n = u64::from(shininess);
-    let log2 = u64::from(u64::BITS - n.leading_zeros());
-    // kd, ks in Q4.28 and at most 1, n at most MAX_SHININESS: under 2^57.
-    let sum: u64 = terms
-        .iter()
-        .map(|t| {
-            let (kd, ks) = (t.kd.max(0) as u64, t.ks.max(0) as u64);
-            255 * 16 * (kd + ks * n) + 255 * ks * (2 * log2 + 2)
-        })
-        .sum();
-    // Over 2^40: 2^-36 for the first term, 2^-40 for the second, in raw.
-    (sum.div_ceil(1 << 40) + 1) as i32
+    let n = u32::from(shininess);
+    let log2 = u32::BITS - n.leading_zeros();
+    let q8 = |k: i32| (k.max(0) as u32).div_ceil(1 << (VEC_FRAC - 8));
+    let (first, second) = terms.iter().fold((0u32, 0u32), |(f, g), t| {
+        let (kd, ks) = (q8(t.kd), q8(t.ks));
+        (f + 255 * (kd + ks * n), g + 255 * ks * (2 * log2 + 2))
+    });
+    // 2^-24 LSB is 2^-8 raw, 2^-28 LSB 2^-12 raw; kd and ks in 1/256.
+    (first.div_ceil(1 << 16) + second.div_ceil(1 << 20) + 1) as i32
 }
 
 impl Lighting {
@@ -181,24 +181,14 @@ impl Lighting {
     pub fn new(light: Vec3q, model: ReflectionModel, material: Material) -> Option<Lighting> {
         let mut terms = [LightTerm::NONE; MAX_LIGHTS];
         terms[0] = LightTerm::new(light, VEC_ONE, &material)?;
-        Some(
-            Lighting {
-                terms,
-                count: 1,
-                ambient: material.ka,
-                ambient_level: VEC_ONE,
-                model,
-                material,
-                error: 0,
-            }
-            .with_error(),
-        )
-    }
-
-    /// The same lighting with its arithmetic error recomputed.
-    fn with_error(mut self) -> Lighting {
-        self.error = arithmetic_error_of(self.terms(), self.material.shininess());
-        self
+        Some(Lighting {
+            terms,
+            count: 1,
+            ambient: material.ka,
+            ambient_level: VEC_ONE,
+            model,
+            material,
+        })
     }
 
     /// How far [`Lighting::intensity`] may be from formula (1) in f64 at
@@ -206,8 +196,8 @@ impl Lighting {
     /// of the module docs for this material and these lights (about
     /// 1/250 LSB at shininess 100, 0.15 LSB at 10,000).
     #[must_use]
-    pub const fn arithmetic_error(&self) -> i32 {
-        self.error
+    pub fn arithmetic_error(&self) -> i32 {
+        arithmetic_error_of(self.terms(), self.material.shininess())
     }
 
     /// The same lighting with the first light at `level` (Q4.28, clamped
@@ -218,7 +208,7 @@ impl Lighting {
         t.level = level.clamp(0, VEC_ONE);
         t.kd = scaled(self.material.kd, t.level);
         t.ks = scaled(self.material.ks, t.level);
-        self.with_error()
+        self
     }
 
     /// The same lighting and one more light towards `light` (screen
@@ -229,7 +219,7 @@ impl Lighting {
         let slot = self.terms.get_mut(usize::from(self.count))?;
         *slot = LightTerm::new(light, level.clamp(0, VEC_ONE), &self.material)?;
         self.count += 1;
-        Some(self.with_error())
+        Some(self)
     }
 
     /// The same lighting under ambient level `level` (Q4.28, clamped to
@@ -256,7 +246,6 @@ impl Lighting {
             material,
             ..self
         }
-        .with_error()
     }
 
     /// The lights.
