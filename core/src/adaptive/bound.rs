@@ -330,21 +330,27 @@ fn regularity_of(
             children: leading_children,
         });
     }
-    let second = THREE_K2.times(l2).times(e).times(g[1]);
-    let first = TWO_K1.times(l).times(e).times(e).times(g[0]);
     let [quadric_d, children_d] = diffuse_quadric(d, a, (kd, a_max), (delta, u));
     // 7. A child: the diameter halved, its `e` from the same `delta`.
     let (l2_c, l_c) = (QUARTER.times(l2), HALF.times(l));
     let e_c = delta.plus(THREE_QUARTERS.times(l2));
-    let second_c = THREE_K2.times(l2_c).times(e_c).times(g[1]);
-    let first_c = TWO_K1.times(l_c).times(e_c).times(e_c).times(g[0]);
+    let quadric_s = quadric_specular(third, (l2, l, e), &g);
+    let children_s = quadric_specular(third_children, (l2_c, l_c, e_c), &g);
     Regularity::Bounded(ErrorBound {
         gouraud: plane,
-        quadric: raw(u3.times(third.plus(second).plus(first)).plus(quadric_d)),
-        children: raw(u3
-            .times(third_children.plus(second_c).plus(first_c))
-            .plus(children_d)),
+        quadric: raw(u3.times(quadric_s).plus(quadric_d)),
+        children: raw(u3.times(children_s).plus(children_d)),
     })
+}
+
+/// The specular term's quadric bound of section 5 before its `u^3 / 6`:
+/// the leading `third` (`K_3 d^3 (G_3 + 2 G_1)`) and then `3 K_2 d^2 e G_2`
+/// and `2 K_1 d e^2 G_1`, from `d^2`, `d` and `e` (a piece's, or a
+/// child's).
+fn quadric_specular(third: Upper, (l2, l, e): (Upper, Upper, Upper), g: &[Upper; 3]) -> Upper {
+    let second = THREE_K2.times(l2).times(e).times(g[1]);
+    let first = TWO_K1.times(l).times(e).times(e).times(g[0]);
+    third.plus(second).plus(first)
 }
 
 /// A child's scale factors: its diameter is half the piece's.

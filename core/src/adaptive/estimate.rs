@@ -316,7 +316,7 @@ pub fn children_allowance(allowance: i64, area_px: i64, splits_left: u32) -> i64
     if area_px < ESTIMATE_MIN_PX {
         -1
     } else if splits_left > 0 && area_px >= SPLIT_MIN_PX {
-        split_allowance(allowance, splits_left).max(allowance)
+        split_allowance(allowance, splits_left)
     } else {
         allowance
     }
