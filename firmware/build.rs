@@ -6,7 +6,10 @@
 //! Boards: the BBC micro:bit (Cortex-M0, 16 KiB RAM; `thumbv6m-none-eabi`),
 //! the MPS2 AN385 running the same ARMv6-M code on its Cortex-M3 with 4 MiB
 //! of RAM (`thumbv6m-none-eabi`, feature `an385`), and the MPS2 AN386
-//! (Cortex-M4F; `thumbv7em-none-eabihf`). Feature `stack-probe` builds
+//! (Cortex-M4F; `thumbv7em-none-eabihf`), and QEMU's RISC-V `virt`
+//! machine as an RV32I core without a multiplier
+//! (`riscv32i-unknown-none-elf`; its link script is `link-riscv.x`,
+//! copied beside `memory.x`). Feature `stack-probe` builds
 //! the micro:bit's frames with 4 MiB of RAM, to run on the AN385 and
 //! measure their stack however deep it goes.
 
@@ -96,6 +99,15 @@ fn board(target: &str, an385: bool, layered: bool, stack_probe: bool) -> Board {
             ram_bytes: 4 << 20,
             layered,
         }
+    } else if target.starts_with("riscv32") {
+        // QEMU virt as an RV32I core: 4 MiB of its DRAM for code and
+        // read-only data, 4 MiB for data and the stack; the AN386's frames.
+        Board {
+            memory: "MEMORY { FLASH : ORIGIN = 0x80000000, LENGTH = 4M\n RAM : ORIGIN = 0x80400000, LENGTH = 4M }\n",
+            shots: &LARGE,
+            ram_bytes: 4 << 20,
+            layered: true,
+        }
     } else {
         // MPS2 AN386 (Cortex-M4F): 4 MiB code SRAM, 4 MiB data SRAM.
         Board {
@@ -153,6 +165,8 @@ fn main() {
     let stack_probe = std::env::var_os("CARGO_FEATURE_STACK_PROBE").is_some();
     let b = board(&target, an385, layered, stack_probe);
     std::fs::write(out.join("memory.x"), b.memory).expect("write memory.x");
+    std::fs::copy("link-riscv.x", out.join("link-riscv.x")).expect("copy link-riscv.x");
+    println!("cargo:rerun-if-changed=link-riscv.x");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-env-changed=QUADSHADE_PROFILE");

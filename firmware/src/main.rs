@@ -1,25 +1,24 @@
 //! quadshade on an emulated MCU: renders the built-in scenes with every
 //! shading mode through the embedded-graphics adapter, strip by strip, into
 //! a hashing target (no frame buffer), and prints per frame the hash of the
-//! pixels and the SysTick ticks of each phase over semihosting.
+//! pixels and the clock ticks of each phase over semihosting.
 //!
-//! Under `qemu-system-arm -icount shift=0` every instruction advances
-//! virtual time by 1 ns, so SysTick ticks are instructions times a fixed
+//! Under QEMU's `-icount shift=0` every instruction advances virtual time
+//! by 1 ns, so the clock's ticks (SysTick on the Cortex-M boards,
+//! `minstret` on RISC-V: [`board`]) are instructions times a fixed
 //! factor; a calibration loop of known length measures that factor and is
 //! printed too. The host check (`quadshade-harness firmware-check`)
 //! renders the same frames and compares the hashes.
 #![no_std]
 #![no_main]
 
+mod board;
+
+use board::{hprintln, now};
 use core::sync::atomic::{AtomicU32, Ordering};
-use cortex_m::peripheral::syst::SystClkSource;
-use cortex_m::peripheral::SYST;
-use cortex_m_rt::{entry, exception};
-use cortex_m_semihosting::{debug, hprintln};
 use embedded_graphics::pixelcolor::Rgb565;
 use embedded_graphics::prelude::{DrawTarget, Point, RgbColor, Size};
 use embedded_graphics::primitives::Rectangle;
-use panic_semihosting as _;
 use quadshade::camera::{Camera, CameraBuilder};
 use quadshade::display::embedded_graphics::draw_frame_mapped;
 use quadshade::display::hash::HashTarget;
@@ -147,39 +146,9 @@ const MODES: [ShadingMode; 12] = [
     ShadingMode::Quadric(SpanMethod::Wide),
 ];
 
-const RELOAD: u32 = 0x00FF_FFFF;
-static WRAPS: AtomicU32 = AtomicU32::new(0);
-
-#[exception]
-fn SysTick() {
-    // Only this handler writes WRAPS: a load and a store are enough.
-    WRAPS.store(WRAPS.load(Ordering::Relaxed) + 1, Ordering::Relaxed);
-}
-
-/// Ticks since SysTick started, 64 bit.
-fn now() -> u64 {
-    loop {
-        let w1 = WRAPS.load(Ordering::Relaxed);
-        let current = SYST::get_current();
-        let w2 = WRAPS.load(Ordering::Relaxed);
-        if w1 == w2 {
-            return u64::from(w1) * u64::from(RELOAD + 1) + u64::from(RELOAD - current);
-        }
-    }
-}
-
-/// A loop of exactly `2 n` instructions (`subs`, `bne`), for calibration.
-fn spin(n: u32) {
-    #[allow(unsafe_code)]
-    // SAFETY: a register-only countdown loop; it touches no memory.
-    unsafe {
-        core::arch::asm!("2:", "subs {0}, #1", "bne 2b", inout(reg) n => _, options(nomem, nostack));
-    }
-}
-
 /// Ticks per phase of one frame, from the renderer's phase changes; or,
 /// [`PhaseTicks::off`], none: a frame measured whole (into a null target)
-/// does not pay the clock's two SysTick reads per phase change.
+/// does not pay the clock's two reads per phase change.
 #[derive(Default)]
 struct PhaseTicks {
     current: Option<Phase>,
@@ -465,9 +434,9 @@ const PAINT: u32 = 0x5EED_F00D;
 const PAINT_WINDOW: usize = 64 << 10;
 
 extern "C" {
-    /// End of .bss and .data (cortex-m-rt): the stack may grow down to it.
+    /// End of .bss and .data (the linker script): the stack may grow down to it.
     static __sheap: u32;
-    /// Top of the stack (cortex-m-rt): the end of RAM.
+    /// Top of the stack (the linker script): the end of RAM.
     static _stack_start: u32;
 }
 
@@ -489,7 +458,7 @@ fn paint_bottom() -> usize {
 /// what it paints.
 #[inline(never)]
 fn paint_stack() {
-    let top = cortex_m::register::msp::read() as usize - 256;
+    let top = board::stack_pointer() - 256;
     let mut p = paint_bottom();
     while p < top {
         // SAFETY: [bottom, top) is RAM that no live frame uses yet.
@@ -708,8 +677,8 @@ static mut STORAGE: Storage = Storage {
     },
 };
 
-#[entry]
-fn main() -> ! {
+/// The run: every frame, then the exit (the board's entry calls it).
+fn firmware_main() -> ! {
     paint_stack();
     // SAFETY: the only reference to STORAGE, taken once, before any use.
     #[allow(unsafe_code)]
@@ -723,27 +692,18 @@ fn main() -> ! {
         file_scene::render_all();
     }
     finish();
-    loop {
-        cortex_m::asm::bkpt();
-    }
+    board::exit()
 }
 
-/// SysTick counting, the calibration, the storage's sizes and the parts'
+/// The clock, the calibration, the storage's sizes and the parts'
 /// benches (when not profiling one frame).
 #[inline(never)]
 fn start(s: &mut Storage) {
-    let mut core = cortex_m::Peripherals::take().expect("first take");
-    core.SYST.set_clock_source(SystClkSource::Core);
-    core.SYST.set_reload(RELOAD);
-    core.SYST.clear_current();
-    core.SYST.enable_interrupt();
-    core.SYST.enable_counter();
-    // The counter starts at 0 and reloads on the first tick: wait for it.
-    while SYST::get_current() == 0 {}
+    board::start_clock();
 
     let spins = 1_000_000;
     let t0 = now();
-    spin(spins);
+    board::spin(spins);
     let calibration = now() - t0;
     hprintln!(
         "calibration instructions={} ticks={}",
@@ -844,7 +804,6 @@ fn finish() {
         deepest
     );
     hprintln!("done");
-    debug::exit(debug::EXIT_SUCCESS);
 }
 
 /// One frame to draw: a scene's mesh seen by its camera, lit and shaded
