@@ -1,8 +1,8 @@
 //! The host half of the firmware run: parses what the firmware printed
 //! over semihosting, renders every frame it names on the host with the same
 //! scene, size, strip height and mode into the same hashing target, and
-//! compares the hashes. It also turns SysTick ticks into instructions with
-//! the firmware's own calibration loop.
+//! compares the hashes. It also turns clock ticks (SysTick, or `minstret`
+//! on RISC-V) into instructions with the firmware's own calibration loop.
 
 use crate::modes;
 use crate::render::{prepare, HostStorage};
@@ -101,7 +101,7 @@ pub struct SpanLine {
 /// A parsed log.
 #[derive(Debug, Clone)]
 pub struct Log {
-    /// Instructions per SysTick tick, from the calibration line.
+    /// Instructions per clock tick, from the calibration line.
     pub instructions_per_tick: f64,
     /// The frames.
     pub frames: Vec<FrameLine>,
@@ -314,7 +314,7 @@ pub fn host_hash(f: &FrameLine) -> Result<u32, String> {
 pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
     let insns = |t: u64| t as f64 * log.instructions_per_tick;
     let mut out = format!(
-        "{machine}: {:.2} instructions per SysTick tick (calibration loop)\n\
+        "{machine}: {:.2} instructions per clock tick (calibration loop)\n\
          whole frames (prepare + draw; null: the output into a null target), instructions per shaded pixel, and per phase\n\
          {:<12} {:<18} {:>8} {:>7} {:>9} {:>9} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}  hash\n",
         log.instructions_per_tick,
@@ -456,7 +456,7 @@ pub fn check(log: &Log, machine: &str) -> Result<(String, usize), String> {
 
 /// Compares the instruction counts of the frames two logs share (same
 /// scene, mode, size, strips and active list): the same code on two boards
-/// should count the same instructions, to within one SysTick tick of
+/// should count the same instructions, to within one clock tick of
 /// either clock per measured interval. Returns the table and the frames
 /// that differ by more.
 #[must_use]
