@@ -23,8 +23,10 @@
 //! `(Wc - Wc_min) / Wc`, affine on screen (it is `1 - Wc_min (1 / Wc)`),
 //! from the same reciprocal in two more products, mapped to Q15.15 in
 //! `0 ..= 32767 << 15` over the box's range of `Wc` (0 nearest).
-//! A vertex nearer than the near plane (or behind the camera) or beyond the
-//! guard band is invalid; its triangles are dropped.
+//! A vertex nearer than the near plane (or behind the camera) does not
+//! project; a triangle with one is clipped at the near plane in these
+//! homogeneous coordinates ([`Projection::near_cut`], rows rounded once).
+//! A vertex beyond the guard band is invalid; its triangles are dropped.
 //!
 //! Normals turn by the view's rotation in Q2.30 (a 32 x 16-bit product per
 //! entry), unnormalised: lighting normalises them.
@@ -51,6 +53,27 @@ pub struct ProjectedVertex {
     pub position: SubpixelPoint,
     /// Depth, Q15.15, `0 ..`[`DEPTH_LIMIT`], 0 nearest.
     pub depth: i32,
+}
+
+/// A point in the projection's homogeneous coordinates: its rows `X`,
+/// `Y` and `Wc` (each in its row's scale), on screen at `(X / Wc, Y /
+/// Wc)`. Linear in the point, so a segment's points mix its ends' rows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClipPoint {
+    x: i64,
+    y: i64,
+    w: i64,
+}
+
+/// Why a vertex has no place on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unprojected {
+    /// Nearer than the near plane, or behind the camera: its triangles
+    /// are clipped there.
+    Behind,
+    /// An invalid position, a projection that is not finite, or beyond
+    /// the guard band: its triangles are dropped.
+    Outside,
 }
 
 /// One row over packed coordinates: `c0 q0 + c1 q1 + c2 q2 + constant`,
@@ -284,11 +307,81 @@ impl Projection {
     /// invalid, nearer than the near plane, or beyond the guard band.
     #[must_use]
     pub fn vertex(&self, q: [i16; 3]) -> Option<ProjectedVertex> {
+        self.project(self.clip_point(q)?)
+    }
+
+    /// The vertex at packed coordinates `q` on screen, or why not:
+    /// [`Unprojected::Behind`] when it is nearer than the near plane (a
+    /// triangle of it is clipped, [`Projection::near_cut`]),
+    /// [`Unprojected::Outside`] when it is invalid or beyond the guard
+    /// band.
+    ///
+    /// # Errors
+    /// [`Unprojected`], as above.
+    pub fn classify(&self, q: [i16; 3]) -> Result<ProjectedVertex, Unprojected> {
+        let c = self.clip_point(q).ok_or(Unprojected::Outside)?;
+        if self.is_behind(&c) {
+            return Err(Unprojected::Behind);
+        }
+        self.project(c).ok_or(Unprojected::Outside)
+    }
+
+    /// The rows at packed coordinates `q`, or `None` when `q` is the
+    /// invalid position or the projection is not finite.
+    #[must_use]
+    pub fn clip_point(&self, q: [i16; 3]) -> Option<ClipPoint> {
         if q == INVALID_POSITION || !self.finite {
             return None;
         }
         let [xr, yr, wr] = &self.rows;
-        let wc = wr.at(q);
+        Some(ClipPoint {
+            x: xr.at(q),
+            y: yr.at(q),
+            w: wr.at(q),
+        })
+    }
+
+    /// Whether `c` is nearer than the near plane (or behind the camera).
+    #[must_use]
+    pub const fn is_behind(&self, c: &ClipPoint) -> bool {
+        c.w < self.w_floor
+    }
+
+    /// Where the segment from `front` (not behind) to `behind` meets the
+    /// near plane: the point `(front (f - wb) + behind (wa - f)) / (wa -
+    /// wb)` of `Wc = f`, the near plane's `Wc`, its rows rounded to the
+    /// nearest integer (exact 128-bit products, one division each).
+    /// Returns the point and the two weights (of `front`, of `behind`,
+    /// both >= 0, summing to `wa - wb`) by which the segment's normals
+    /// mix there; `None` unless `front` is in front and `behind` behind.
+    #[must_use]
+    pub fn near_cut(&self, front: &ClipPoint, behind: &ClipPoint) -> Option<(ClipPoint, [i64; 2])> {
+        let f = self.w_floor;
+        if self.is_behind(front) || !self.is_behind(behind) {
+            return None;
+        }
+        let weights = [f - behind.w, front.w - f];
+        let span = i128::from(front.w - behind.w);
+        let mix = |a: i64, b: i64| -> i64 {
+            let n = i128::from(a) * i128::from(weights[0]) + i128::from(b) * i128::from(weights[1]);
+            // Rounded half away from zero; between a and b, so it fits.
+            let q = (n.abs() + span / 2) / span;
+            (if n < 0 { -q } else { q }) as i64
+        };
+        let cut = ClipPoint {
+            x: mix(front.x, behind.x),
+            y: mix(front.y, behind.y),
+            w: f,
+        };
+        Some((cut, weights))
+    }
+
+    /// The point `c` on screen, or `None` when it is behind the near plane
+    /// or beyond the guard band.
+    #[must_use]
+    pub fn project(&self, c: ClipPoint) -> Option<ProjectedVertex> {
+        let [xr, yr, wr] = &self.rows;
+        let wc = c.w;
         if wc < self.w_floor {
             return None;
         }
@@ -314,7 +407,7 @@ impl Projection {
             let limit = (GUARD_BAND_PX as u64) << SUBPIXEL_BITS;
             (p <= limit).then(|| if v < 0 { -(p as i32) } else { p as i32 })
         };
-        let position = SubpixelPoint::new(snap(xr.at(q), xr)?, snap(yr.at(q), yr)?);
+        let position = SubpixelPoint::new(snap(c.x, xr)?, snap(c.y, yr)?);
         // (Wc - floor) / Wc in [0, 1) as Q0.31 from the same reciprocal,
         // then times the depth scale: two 32 x 32 products.
         let (tm, te) = top32(wc - self.w_floor);
@@ -343,5 +436,56 @@ impl Projection {
         Vec3q(self.rotation.map(|r| {
             ((mul_32x16(r[0], n[0]) + mul_32x16(r[1], n[1]) + mul_32x16(r[2], n[2])) >> 18) as i32
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::pack_positions;
+
+    /// A camera at the origin's side looking down -z, near plane at 1, and
+    /// the projection of a box around the points.
+    fn projection(points: &[[f32; 3]], packed: &mut [[i16; 3]]) -> Projection {
+        let camera = Camera::builder()
+            .eye([0.0, 0.0, 0.0])
+            .target([0.0, 0.0, -1.0])
+            .depth_range(1.0, 100.0)
+            .viewport(64, 64)
+            .build()
+            .unwrap();
+        let bounds = pack_positions(points, packed).unwrap();
+        Projection::new(&camera, &bounds)
+    }
+
+    #[test]
+    fn a_cut_lies_on_the_near_plane_and_on_its_segment() {
+        let points = [[0.5, 0.25, -3.0], [-0.5, -0.25, 1.0], [0.0, 0.0, -2.0]];
+        let mut packed = [[0i16; 3]; 3];
+        let p = projection(&points, &mut packed);
+        let (front, behind) = (
+            p.clip_point(packed[0]).unwrap(),
+            p.clip_point(packed[1]).unwrap(),
+        );
+        assert!(!p.is_behind(&front) && p.is_behind(&behind));
+        assert_eq!(p.classify(packed[1]), Err(Unprojected::Behind));
+        let (cut, [wf, wb]) = p.near_cut(&front, &behind).unwrap();
+        assert_eq!(cut.w, p.w_floor);
+        assert_eq!(wf + wb, front.w - behind.w);
+        // On the segment: the cut's rows are its ends' mixed, to within
+        // the rounding of each.
+        let s = wb as f64 / (wf + wb) as f64;
+        let on = |a: i64, b: i64| a as f64 + s * (b - a) as f64;
+        assert!((cut.x as f64 - on(front.x, behind.x)).abs() <= 0.51);
+        assert!((cut.y as f64 - on(front.y, behind.y)).abs() <= 0.51);
+        // z = -1 on the segment from z = -3 to z = 1: half way, x = 0, y = 0.
+        let v = p.project(cut).unwrap();
+        assert_eq!(v.depth, 0, "the near plane has depth 0");
+        let centre = 32 << SUBPIXEL_BITS;
+        assert!((v.position.x - centre).abs() <= 1, "{v:?}");
+        assert!((v.position.y - centre).abs() <= 1, "{v:?}");
+        // Not a crossing: no cut.
+        assert!(p.near_cut(&behind, &front).is_none());
+        assert!(p.near_cut(&front, &front).is_none());
     }
 }
