@@ -21,9 +21,10 @@ use crate::error::{FrameError, LightError, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
 use crate::light::{Light, Lighting, Lit, Material, ReflectionModel};
 use crate::mesh::Mesh;
+use crate::num::mul_full;
 use crate::placement::Placement;
 use crate::point::{GridTriangle, SubpixelPoint};
-use crate::projection::{DepthRange, ProjectedVertex, Projection};
+use crate::projection::{DepthRange, ProjectedVertex, Projection, Unprojected};
 use crate::raster::{self, Bounds, Cull, Reject};
 use crate::vector::Vec3q;
 
@@ -51,8 +52,9 @@ pub struct FrameStorage<'m, 's> {
 pub struct VertexNode {
     /// Snapped screen position (meaningful when the depth is valid).
     position: SubpixelPoint,
-    /// Depth, Q15.15, or [`INVALID_DEPTH`] when the vertex is invalid,
-    /// nearer than the near plane or outside the guard band.
+    /// Depth, Q15.15, or [`INVALID_DEPTH`] when the vertex is invalid or
+    /// outside the guard band, [`BEHIND_DEPTH`] when it is nearer than
+    /// the near plane.
     depth: i32,
     /// Unit normal in the screen frame, once lit.
     normal: Vec3q,
@@ -62,6 +64,10 @@ pub struct VertexNode {
 
 /// The depth of a vertex that projects nowhere: depths are never negative.
 const INVALID_DEPTH: i32 = -1;
+
+/// The depth of a vertex nearer than the near plane: its triangles are
+/// clipped there ([`Frame::near_pieces`]).
+const BEHIND_DEPTH: i32 = -2;
 
 impl VertexNode {
     /// A node not projected yet (for static storage).
@@ -73,22 +79,27 @@ impl VertexNode {
     };
 
     /// The node of a projection, not lit.
-    const fn of(projected: Option<ProjectedVertex>) -> VertexNode {
+    const fn of(projected: Result<ProjectedVertex, Unprojected>) -> VertexNode {
         match projected {
-            Some(p) => VertexNode {
+            Ok(p) => VertexNode {
                 position: p.position,
                 depth: p.depth,
                 ..VertexNode::EMPTY
             },
-            None => VertexNode::EMPTY,
+            Err(Unprojected::Behind) => VertexNode {
+                depth: BEHIND_DEPTH,
+                ..VertexNode::EMPTY
+            },
+            Err(Unprojected::Outside) => VertexNode::EMPTY,
         }
     }
 
-    /// Where the vertex projects, or `None` when it is invalid.
+    /// Where the vertex projects, or `None` when it is invalid or nearer
+    /// than the near plane.
     #[must_use]
     #[inline]
     pub const fn projected(&self) -> Option<ProjectedVertex> {
-        if self.depth == INVALID_DEPTH {
+        if self.depth < 0 {
             None
         } else {
             Some(ProjectedVertex {
@@ -136,6 +147,13 @@ pub struct MidpointLight<'a> {
 }
 
 impl MidpointLight<'_> {
+    /// The three midpoint intensities of a piece of a triangle cut at the
+    /// near plane ([`Frame::near_pieces`]): lit now, from its nodes.
+    #[must_use]
+    pub fn of_piece(&self, nodes: &TriangleNodes) -> [Intensity; 3] {
+        [0, 1, 2].map(|k| nodes.midpoint_light(self.lighting, k))
+    }
+
     /// The three midpoint intensities of triangle `t` (edges 01, 12, 20),
     /// each lit once per render: those of the cache lit now if they are
     /// not yet (without a cache, lit now).
@@ -188,7 +206,7 @@ impl TriangleNodes {
     /// The light at the midpoint of edge `k` (from vertex `k` to `k + 1`)
     /// under `lighting`, from the two vertex normals.
     #[inline]
-    fn midpoint_light(&self, lighting: &Lighting, k: usize) -> Intensity {
+    pub(crate) fn midpoint_light(&self, lighting: &Lighting, k: usize) -> Intensity {
         lighting.midpoint_intensity(self.normal[k], self.normal[(k + 1) % 3])
     }
 }
@@ -256,7 +274,7 @@ impl<'m, 's> Frame<'m, 's> {
         let projection = Projection::placed(camera, mesh.bounds(), &view.placement, view.depth);
         let vertices = &mut storage.vertices[..nv];
         for (node, &q) in vertices.iter_mut().zip(mesh.positions()) {
-            *node = VertexNode::of(projection.vertex(q));
+            *node = VertexNode::of(projection.classify(q));
         }
         let edges = match storage.edges {
             Some(EdgeCache { map, midpoints }) => {
@@ -324,7 +342,11 @@ impl<'m, 's> Frame<'m, 's> {
         StorageTooSmall::check(Storage::Vertices, nv, storage.vertices.len())?;
         let vertices = &mut storage.vertices[..nv];
         for (node, from) in vertices.iter_mut().zip(first.vertices.iter()) {
-            *node = VertexNode::of(from.projected());
+            *node = VertexNode {
+                position: from.position,
+                depth: from.depth,
+                ..VertexNode::EMPTY
+            };
         }
         Ok(Frame {
             mesh: first.mesh,
@@ -382,25 +404,127 @@ impl<'m, 's> Frame<'m, 's> {
         let tri = self.mesh.triangles().get(t)?;
         let p = |k: usize| {
             let v = &self.vertices[usize::from(tri[k])];
-            (v.depth != INVALID_DEPTH).then_some(v.position)
+            (v.depth >= 0).then_some(v.position)
         };
         Some([p(0)?, p(1)?, p(2)?])
     }
 
     /// Culls triangle `t` for the frame's target ([`raster::cull`]); its
-    /// corners are projected, so within the guard band, unchecked.
+    /// corners are projected, so within the guard band, unchecked. A
+    /// triangle cut at the near plane is culled piece by piece
+    /// ([`Frame::near_pieces`]), its bounds those of its pieces together.
     ///
     /// # Errors
     /// [`Reject`] says why the triangle has no pixels; an invalid corner
-    /// is [`Reject::Outside`].
+    /// (or a cut beyond the guard band) is [`Reject::Outside`].
     #[inline]
     pub fn cull(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
+        let size = (self.width, self.height);
         match self.positions(t) {
-            Some(p) => {
-                raster::cull_within_band(&GridTriangle::new(p), self.width, self.height, cull)
-            }
-            None => Err(Reject::Outside),
+            Some(p) => raster::cull_within_band(&GridTriangle::new(p), size.0, size.1, cull),
+            None => self.cull_cut(t, cull),
         }
+    }
+
+    /// [`Frame::cull`] of a triangle cut at the near plane.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    fn cull_cut(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
+        let polygon = self.near_polygon(t).ok_or(Reject::Outside)?;
+        let mut all: Result<Bounds, Reject> = Err(Reject::Outside);
+        for piece in polygon.pieces() {
+            let p = piece.map(|k| polygon.corners[k].0.position);
+            let b = raster::cull_within_band(&GridTriangle::new(p), self.width, self.height, cull);
+            all = match (all, b) {
+                (Ok(a), Ok(b)) => Ok(Bounds {
+                    area2: a.area2 + b.area2,
+                    x_first: a.x_first.min(b.x_first),
+                    x_last: a.x_last.max(b.x_last),
+                    y_first: a.y_first.min(b.y_first),
+                    y_last: a.y_last.max(b.y_last),
+                }),
+                (Ok(a), Err(_)) | (Err(_), Ok(a)) => Ok(a),
+                (Err(_), Err(e)) => Err(e),
+            };
+        }
+        all
+    }
+
+    /// The part of triangle `t` in front of the near plane, when `t` has a
+    /// corner behind it and none invalid: its corners in order (the
+    /// triangle's turn kept), each a projected corner of `t` or a cut of
+    /// one of its edges.
+    fn near_polygon(&self, t: usize) -> Option<NearPolygon> {
+        let tri = self.mesh.triangles().get(t)?.map(usize::from);
+        let node = |k: usize| &self.vertices[tri[k]];
+        if (0..3).any(|k| node(k).depth == INVALID_DEPTH)
+            || (0..3).all(|k| node(k).depth != BEHIND_DEPTH)
+        {
+            return None;
+        }
+        let positions = self.mesh.positions();
+        let clip = |k: usize| self.projection.clip_point(positions[tri[k]]);
+        let mut corners = heapless::Vec::new();
+        for a in 0..3 {
+            let b = (a + 1) % 3;
+            let (front_a, front_b) = (node(a).depth >= 0, node(b).depth >= 0);
+            if front_a {
+                let _ = corners.push((node(a).projected()?, PolygonCorner::Vertex(a)));
+            }
+            if front_a != front_b {
+                let (f, r) = if front_a { (a, b) } else { (b, a) };
+                let (cut, weights) = self.projection.near_cut(&clip(f)?, &clip(r)?)?;
+                let corner = PolygonCorner::Cut {
+                    front: f,
+                    behind: r,
+                    weights,
+                };
+                let _ = corners.push((self.projection.project(cut)?, corner));
+            }
+        }
+        (corners.len() >= 3).then_some(NearPolygon { corners })
+    }
+
+    /// The part of triangle `t` in front of the near plane as one or two
+    /// triangles, lit (the vertices of `t` lit in this render), when `t`
+    /// has a corner behind the near plane and none invalid. A cut's normal
+    /// is the mix of its edge's unit normals by the cut's weights,
+    /// normalised, and lit like any node; its midpoints are lit per piece.
+    #[must_use]
+    pub fn near_pieces(&self, t: usize) -> heapless::Vec<TriangleNodes, 2> {
+        let mut out = heapless::Vec::new();
+        let Some(polygon) = self.near_polygon(t) else {
+            return out;
+        };
+        let tri = self.mesh.triangles()[t].map(usize::from);
+        let node = |k: usize| &self.vertices[tri[k]];
+        if (0..3).any(|k| node(k).intensity == UNLIT) {
+            return out;
+        }
+        let lit: heapless::Vec<(Vec3q, Intensity), 4> = polygon
+            .corners
+            .iter()
+            .map(|(_, c)| match *c {
+                PolygonCorner::Vertex(k) => (node(k).normal, node(k).intensity),
+                PolygonCorner::Cut {
+                    front,
+                    behind,
+                    weights,
+                } => {
+                    let n = mix_normals(node(front).normal, node(behind).normal, weights);
+                    (n, self.lighting.intensity(n))
+                }
+            })
+            .collect();
+        for piece in polygon.pieces() {
+            let c = piece.map(|k| polygon.corners[k].0);
+            let _ = out.push(TriangleNodes {
+                position: c.map(|v| v.position),
+                depth: c.map(|v| v.depth),
+                normal: piece.map(|k| lit[k].0),
+                vertex: piece.map(|k| lit[k].1),
+            });
+        }
+        out
     }
 
     /// Lights the vertices of triangle `t` that this render has not lit.
@@ -476,7 +600,7 @@ impl<'m, 's> Frame<'m, 's> {
     pub fn triangle(&self, t: usize) -> Option<TriangleNodes> {
         let tri = self.mesh.triangles().get(t)?;
         let [a, b, c] = tri.map(|i| &self.vertices[usize::from(i)]);
-        let valid = |n: &VertexNode| n.depth != INVALID_DEPTH && n.intensity != UNLIT;
+        let valid = |n: &VertexNode| n.depth >= 0 && n.intensity != UNLIT;
         if !(valid(a) && valid(b) && valid(c)) {
             return None;
         }
@@ -524,6 +648,48 @@ impl<'m, 's> Frame<'m, 's> {
     }
 }
 
+/// A corner of a triangle's part in front of the near plane.
+#[derive(Clone, Copy, Debug)]
+enum PolygonCorner {
+    /// Corner `k` of the triangle.
+    Vertex(usize),
+    /// The cut of the edge from corner `front` to corner `behind`; its
+    /// point mixes them by `weights` ([`Projection::near_cut`]).
+    Cut {
+        front: usize,
+        behind: usize,
+        weights: [i64; 2],
+    },
+}
+
+/// A triangle's part in front of the near plane: three or four corners.
+#[derive(Debug)]
+struct NearPolygon {
+    corners: heapless::Vec<(ProjectedVertex, PolygonCorner), 4>,
+}
+
+impl NearPolygon {
+    /// Its triangles: a fan from the first corner.
+    fn pieces(&self) -> impl Iterator<Item = [usize; 3]> {
+        (2..self.corners.len()).map(|k| [0, k - 1, k])
+    }
+}
+
+/// The unit normal of `a w0 + b w1` (`a`, `b` unit normals, `w0`, `w1 >=
+/// 0`): the weights cut to 30 bits, exact 32 x 32-bit products, the sum
+/// cut to 30 bits and normalised; zero when it vanishes.
+fn mix_normals(a: Vec3q, b: Vec3q, weights: [i64; 2]) -> Vec3q {
+    let top = weights[0].max(weights[1]).max(1);
+    let cut = (64 - top.leading_zeros()).saturating_sub(30);
+    let [w0, w1] = weights.map(|w| (w >> cut) as i32);
+    let sum: [i64; 3] = core::array::from_fn(|k| mul_full(a.0[k], w0) + mul_full(b.0[k], w1));
+    let big = sum.iter().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    let down = (64 - big.leading_zeros()).saturating_sub(30);
+    Vec3q(sum.map(|c| (c >> down) as i32))
+        .normalised()
+        .unwrap_or(Vec3q::ZERO)
+}
+
 /// The lighting of `lit` on `material` as `camera` sees it: every light's
 /// direction turned into the screen frame ([`Lighting::of_lit`]).
 ///
@@ -548,6 +714,25 @@ fn normalise_f32(v: [f32; 3]) -> Option<[f32; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::vector::VEC_ONE;
+
+    #[test]
+    fn a_cut_normal_mixes_its_edge_normals_by_its_weights() {
+        let (x, y) = (Vec3q([VEC_ONE, 0, 0]), Vec3q([0, VEC_ONE, 0]));
+        let half = mix_normals(x, y, [1 << 40, 1 << 40]);
+        let r = f64::from(half.0[0]) / f64::from(VEC_ONE);
+        assert!(
+            (r - core::f64::consts::FRAC_1_SQRT_2).abs() < 1e-8,
+            "{half:?}"
+        );
+        assert_eq!(half.0[0], half.0[1]);
+        // Weights 3 : 1 point a quarter of the way from x to y.
+        let quarter = mix_normals(x, y, [3, 1]);
+        let (a, b) = (f64::from(quarter.0[0]), f64::from(quarter.0[1]));
+        assert!((b / a - 1.0 / 3.0).abs() < 1e-8, "{quarter:?}");
+        assert_eq!(mix_normals(x, y, [1, 0]), x);
+        assert_eq!(mix_normals(x, Vec3q([-VEC_ONE, 0, 0]), [1, 1]), Vec3q::ZERO);
+    }
 
     #[test]
     fn the_memory_table_is_true() {

@@ -83,6 +83,9 @@ impl Plan {
         }
     }
 
+    /// The most surfaces any plan draws: four children, each split again.
+    pub const MOST_SURFACES: usize = 16;
+
     /// How many surfaces the plan draws at most.
     #[must_use]
     pub fn surfaces(self) -> usize {
@@ -101,7 +104,17 @@ impl Plan {
 
 #[cfg(test)]
 mod tests {
+
     use super::*;
+
+    #[test]
+    fn no_plan_draws_more_than_the_most_surfaces() {
+        let most = (0..=u16::MAX)
+            .filter_map(Plan::decode)
+            .map(Plan::surfaces)
+            .max();
+        assert_eq!(most, Some(Plan::MOST_SURFACES));
+    }
 
     #[test]
     fn every_plan_survives_its_code() {

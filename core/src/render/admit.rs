@@ -6,6 +6,7 @@ use super::dark::is_dark;
 use super::rows::{draw_rows, StripRows};
 use super::storage::{Active, StripBuffers};
 use super::{FrameRenderer, LayerColours, Phase, PhaseClock};
+use crate::adaptive::plan::Plan;
 use crate::adaptive::{self, AdaptiveCounts, Choice, TriangleLayers};
 use crate::frame::TriangleNodes;
 use crate::intensity::Intensity;
@@ -24,7 +25,9 @@ where
     /// drawn at once; one that goes on joins the active list if the list
     /// has room for every piece the mode can make, else it is drawn for
     /// this strip alone and the triangle is binned again at the next
-    /// strip's first row.
+    /// strip's first row. A triangle cut at the near plane is set up as
+    /// its one or two pieces in front of it ([`Frame::near_pieces`]),
+    /// their midpoints lit per piece and decided afresh at each setup.
     ///
     /// Out of line on ARMv6-M, so its frame is not added to its caller's
     /// (the micro:bit's stack budget, `docs/design.md`).
@@ -32,6 +35,43 @@ where
     pub(super) fn admit(
         &mut self,
         t: u16,
+        rows: (i32, i32),
+        buf: &mut StripBuffers<'_, M::Colour>,
+    ) {
+        match self.frames[0].triangle(usize::from(t)) {
+            Some(nodes) => self.admit_pieces(t, (&[nodes], None), rows, buf),
+            None => self.admit_cut(t, rows, buf),
+        }
+    }
+
+    /// [`FrameRenderer::admit`] of a triangle with a corner that does not
+    /// project: its pieces in front of the near plane, if it has any.
+    /// Out of line, so that the common path's frame holds one triangle.
+    #[inline(never)]
+    fn admit_cut(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
+        let pieces = self.frames[0].near_pieces(usize::from(t));
+        if pieces.is_empty() {
+            self.stats.rejected += 1;
+            return;
+        }
+        // Every layer's light at the pieces' corners.
+        let mut vertex = [[pieces[0].vertex; L]; 2];
+        for (k, frame) in self.frames.iter().enumerate() {
+            for (p, n) in frame.near_pieces(usize::from(t)).iter().enumerate() {
+                vertex[p][k] = n.vertex;
+            }
+        }
+        self.admit_pieces(t, (&pieces, Some(&vertex[..pieces.len()])), rows, buf);
+    }
+
+    /// [`FrameRenderer::admit`] of the pieces of triangle `t`: the whole
+    /// (no `cut`), or its pieces in front of the near plane, `cut` holding
+    /// every layer's light at each piece's corners.
+    #[cfg_attr(thumb_v6m, inline(never))]
+    fn admit_pieces(
+        &mut self,
+        t: u16,
+        (pieces, cut): (&[TriangleNodes], Option<&[CornerLight<L>]>),
         rows: (i32, i32),
         buf: &mut StripBuffers<'_, M::Colour>,
     ) {
@@ -49,10 +89,6 @@ where
             ..
         } = self;
         let t_index = usize::from(t);
-        let Some(nodes) = frames[0].triangle(t_index) else {
-            stats.rejected += 1;
-            return;
-        };
         let (width, height) = (frames[0].width(), frames[0].height());
         let window = Window {
             size: (width, height),
@@ -61,11 +97,16 @@ where
         };
         // Each later layer's nodes (the same corners, its own light), and
         // whether it is drawn: a layer 0 at every pixel is decided with,
-        // not drawn, so the others keep their bits.
+        // not drawn, so the others keep their bits. A cut triangle is
+        // never proven dark.
         let count = frames.len();
-        let mut vertex = [nodes.vertex; L];
+        let mut vertex = [pieces[0].vertex; L];
         let mut drawn = 1u32;
         for k in 1..count {
+            if cut.is_some() {
+                drawn |= 1 << k;
+                continue;
+            }
             let Some(n) = frames[k].triangle(t_index) else {
                 continue;
             };
@@ -77,6 +118,14 @@ where
         let mut lit: heapless::Vec<_, L> = frames.iter_mut().map(|f| f.split_lighting()).collect();
         let lightings: [&Lighting; L] = core::array::from_fn(|k| lit.get(k).unwrap_or(&lit[0]).0);
         let free = active.len() - *active_len;
+        // A cut triangle's pieces go to the list together: room for the
+        // most surfaces each can have.
+        let adaptive_rule = matches!(style.mode.rule(), SurfaceRule::Adaptive { .. });
+        let reserve = match (cut.is_some(), adaptive_rule) {
+            (false, _) => 0,
+            (true, false) => pieces.len(),
+            (true, true) => pieces.len() * Plan::MOST_SURFACES,
+        };
         // Whether this triangle's surfaces go to the active list: all of
         // them or none, decided at the first (which knows how many).
         let mut to_list = None;
@@ -94,7 +143,7 @@ where
             if let Some(c) = choice {
                 stats.adaptive.count(c);
             }
-            let list = *to_list.get_or_insert(free >= total);
+            let list = *to_list.get_or_insert(free >= total.max(reserve));
             if list && shaded.last_row() > rows.1 {
                 active[*active_len].0 = Some(Active {
                     shaded: *shaded,
@@ -110,40 +159,50 @@ where
                 again += 1;
             }
         };
-        let plan = plans.as_deref_mut().and_then(|p| p.get_mut(t_index));
-        let light = core::array::from_fn(|k| LayerLight {
-            vertex: vertex[k],
-            lighting: lightings[k],
-        });
         // Adaptive shading decides once for every layer, on their
         // lighting together.
-        let adaptive_layers =
-            count > 1 && matches!(style.mode.rule(), SurfaceRule::Adaptive { .. });
+        let adaptive_layers = count > 1 && adaptive_rule;
         let whole = adaptive_layers.then(|| {
             (1..count).fold(*lightings[0], |w, k| {
                 let both = w.material().with_specular_of(lightings[k].material());
                 w.with_material(both)
             })
         });
-        let layers = TriangleLayers {
-            light,
-            count,
-            drawn,
-            whole: whole.as_ref().unwrap_or(lightings[0]),
-        };
-        let midpoints = |k: usize| match lit.get_mut(k) {
-            Some((_, mids)) => mids.lit(t_index, &nodes),
-            None => [Intensity::ZERO; 3],
-        };
-        let shaded = shade_layers(
-            (&nodes, CornerSource::Projected),
-            &layers,
-            midpoints,
-            (style.mode, window),
-            (plan, decisions),
-            &mut place,
-        );
-        if shaded.is_err() {
+        let mut plan = plans.as_deref_mut().and_then(|p| p.get_mut(t_index));
+        let mut shown = false;
+        for (p, nodes) in pieces.iter().enumerate() {
+            let light = core::array::from_fn(|k| LayerLight {
+                vertex: cut.map_or(vertex[k], |c| c[p][k]),
+                lighting: lightings[k],
+            });
+            let layers = TriangleLayers {
+                light,
+                count,
+                drawn,
+                whole: whole.as_ref().unwrap_or(lightings[0]),
+            };
+            let midpoints = |k: usize| match lit.get_mut(k) {
+                Some((_, mids)) if cut.is_some() => mids.of_piece(nodes),
+                Some((_, mids)) => mids.lit(t_index, nodes),
+                None => [Intensity::ZERO; 3],
+            };
+            // A cut triangle's pieces keep no plan: one code cannot hold two.
+            let kept = if cut.is_some() {
+                None
+            } else {
+                plan.as_deref_mut()
+            };
+            let shaded = shade_layers(
+                (nodes, CornerSource::Projected),
+                &layers,
+                midpoints,
+                (style.mode, window),
+                (kept, decisions),
+                &mut place,
+            );
+            shown |= shaded.is_ok();
+        }
+        if !shown {
             stats.rejected += 1;
             return;
         }
@@ -156,6 +215,9 @@ where
         }
     }
 }
+
+/// Every layer's light at the three corners of a piece.
+type CornerLight<const L: usize> = [[Intensity; 3]; L];
 
 /// What a setup hands each surface to: the triangle's surfaces, adaptive
 /// shading's choice, and how many surfaces the triangle has.
