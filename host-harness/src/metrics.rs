@@ -18,6 +18,7 @@ use crate::scenes::Scene;
 use quadshade::camera::Camera;
 use quadshade::frame::Frame;
 use quadshade::light::ReflectionModel;
+use quadshade::mesh::PACKED_ONE;
 use quadshade::placement::Placement;
 use serde::Serialize;
 
@@ -31,8 +32,8 @@ pub struct FrameReference {
     pub height: u32,
     /// The f64 lighting.
     pub lighting: Lighting,
-    /// Per triangle.
-    pub tris: Vec<Option<ScreenTri>>,
+    /// Per triangle, its pieces.
+    pub tris: Vec<Pieces>,
 }
 
 fn to_f64(v: [f32; 3]) -> Vec3 {
@@ -52,35 +53,128 @@ pub fn screen_direction(camera: &Camera, d: [f32; 3]) -> Vec3 {
 /// Per triangle of `mesh`, placed by `placement`, its snapped screen
 /// triangle as `frame` projected it and its normals as the core reads
 /// them (packed), turned by the placement in `f32` (exact for the
-/// identity) and into the screen frame in f64; `None` for a triangle
-/// with a vertex the core cannot draw.
+/// identity) and into the screen frame in f64. A triangle with a corner
+/// nearer than the camera's near plane is clipped there in f64 (the
+/// core's way: the corners in front, then the cut of each edge that
+/// crosses, fanned from the first), its cuts projected and their
+/// normals mixed in f64; none for a triangle with a corner the core
+/// cannot draw.
 #[must_use]
 pub fn screen_triangles(
     mesh: &HostMesh,
     placement: &Placement,
     camera: &Camera,
     frame: &Frame<'_, '_>,
-) -> Vec<Option<ScreenTri>> {
+) -> Vec<Pieces> {
     let turn = placement.rotation();
+    let near = f64::from(camera.near());
     mesh.triangles
         .iter()
         .map(|t| {
-            let mut s = ScreenTri {
-                p: [[0.0; 2]; 3],
-                n: [[0.0; 3]; 3],
-            };
+            let mut corners = [([0.0; 2], [0.0; 3], [0.0; 4], true); 3];
             for (k, &index) in t.iter().enumerate() {
                 let v = usize::from(index);
-                let p = frame.vertices()[v].projected()?.position;
-                s.p[k] = [f64::from(p.x) / 256.0, f64::from(p.y) / 256.0];
                 let m = mesh.packed_normal(v);
                 let world: [f32; 3] =
                     core::array::from_fn(|i| (0..3).map(|j| turn[i][j] * m[j]).sum());
-                s.n[k] = reference::normalise(screen_direction(camera, world));
+                let normal = reference::normalise(screen_direction(camera, world));
+                let clip = clip_coordinates(mesh, placement, camera, v);
+                match frame.vertices()[v].projected() {
+                    Some(p) => {
+                        let p = [
+                            f64::from(p.position.x) / 256.0,
+                            f64::from(p.position.y) / 256.0,
+                        ];
+                        corners[k] = (p, normal, clip, true);
+                    }
+                    None if clip[3] < near => corners[k] = ([0.0; 2], normal, clip, false),
+                    None => return Vec::new(),
+                }
             }
-            Some(s)
+            if corners.iter().all(|c| c.3) {
+                return vec![ScreenTri {
+                    p: corners.map(|c| c.0),
+                    n: corners.map(|c| c.1),
+                }];
+            }
+            let (w, h) = (f64::from(camera.width()), f64::from(camera.height()));
+            let mut polygon: Vec<([f64; 2], Vec3)> = Vec::new();
+            for a in 0..3 {
+                let b = (a + 1) % 3;
+                let (ca, cb) = (&corners[a], &corners[b]);
+                if ca.3 {
+                    polygon.push((ca.0, ca.1));
+                }
+                if ca.3 != cb.3 {
+                    let (f, r) = if ca.3 { (ca, cb) } else { (cb, ca) };
+                    let weights = [near - r.2[3], f.2[3] - near];
+                    let mix =
+                        |x: f64, y: f64| (x * weights[0] + y * weights[1]) / (f.2[3] - r.2[3]);
+                    let cut: [f64; 4] = core::array::from_fn(|i| mix(f.2[i], r.2[i]));
+                    let p = [
+                        w / 2.0 * (cut[0] / cut[3] + 1.0),
+                        h / 2.0 * (1.0 - cut[1] / cut[3]),
+                    ];
+                    let n = reference::normalise(core::array::from_fn(|i| mix(f.1[i], r.1[i])));
+                    polygon.push((p, n));
+                }
+            }
+            (2..polygon.len())
+                .map(|k| ScreenTri {
+                    p: [polygon[0].0, polygon[k - 1].0, polygon[k].0],
+                    n: [polygon[0].1, polygon[k - 1].1, polygon[k].1],
+                })
+                .collect()
         })
         .collect()
+}
+
+/// A triangle's pieces on screen: one, two for a triangle clipped at the
+/// near plane, none for one the core cannot draw.
+pub type Pieces = Vec<ScreenTri>;
+
+/// The piece of `pieces` that holds `q`: the one whose top-left rule
+/// covers it, else (a pixel the core's rounding gave to the triangle) the
+/// one it lies least outside of.
+#[must_use]
+pub fn piece_at(pieces: &[ScreenTri], q: [f64; 2]) -> Option<&ScreenTri> {
+    if pieces.len() < 2 {
+        return pieces.first();
+    }
+    pieces
+        .iter()
+        .find(|t| reference::covers(&t.p, q))
+        .or_else(|| {
+            pieces.iter().max_by(|a, b| {
+                let inside = |t: &ScreenTri| {
+                    reference::barycentric(&t.p, q).map_or(f64::NEG_INFINITY, |l| {
+                        l.into_iter().fold(f64::INFINITY, f64::min)
+                    })
+                };
+                inside(a).total_cmp(&inside(b))
+            })
+        })
+}
+
+/// Clip coordinates of vertex `v` of `mesh` (its packed position),
+/// placed by `placement`, in f64.
+fn clip_coordinates(mesh: &HostMesh, placement: &Placement, camera: &Camera, v: usize) -> [f64; 4] {
+    let (rotation, scale, translation) = placement.parts();
+    let q = mesh.packed_positions[v];
+    let model: [f64; 3] = core::array::from_fn(|k| {
+        f64::from(mesh.packing.centre[k])
+            + f64::from(q[k]) * f64::from(mesh.packing.half[k]) / f64::from(PACKED_ONE)
+    });
+    let world: [f64; 3] = core::array::from_fn(|i| {
+        (0..3)
+            .map(|k| f64::from(rotation[i][k]) * f64::from(scale) * model[k])
+            .sum::<f64>()
+            + f64::from(translation[i])
+    });
+    core::array::from_fn(|i| {
+        let r = camera.clip_row(i);
+        (0..3).map(|k| f64::from(r[k]) * world[k]).sum::<f64>() + f64::from(r[3])
+    })
 }
 
 impl FrameReference {
@@ -168,8 +262,8 @@ pub fn pixel_errors(reference: &FrameReference, probe: &[Probe]) -> Vec<Option<f
         .enumerate()
         .map(|(idx, p)| {
             let (i, t) = (*p)?;
-            let tri = reference.tris[t as usize].as_ref()?;
             let centre = [(idx % w) as f64 + 0.5, (idx / w) as f64 + 0.5];
+            let tri = piece_at(&reference.tris[t as usize], centre)?;
             let truth =
                 255.0 * reference::phong_value(tri, &reference.lighting, centre)?.clamp(0.0, 1.0);
             Some((f64::from(i.to_u8()) - truth).abs())
@@ -194,9 +288,9 @@ pub fn accuracy(reference: &FrameReference, probe: &[Probe], arith: bool) -> Acc
             .enumerate()
             .filter_map(|(idx, p)| {
                 let (i, t) = (*p)?;
-                let tri = reference.tris[t as usize].as_ref()?;
-                let (vertex, midpoint) = reference::node_intensities(tri, &reference.lighting);
                 let centre = [(idx % w) as f64 + 0.5, (idx / w) as f64 + 0.5];
+                let tri = piece_at(&reference.tris[t as usize], centre)?;
+                let (vertex, midpoint) = reference::node_intensities(tri, &reference.lighting);
                 let truth = 255.0 * reference::quadric_value(&tri.p, vertex, midpoint, centre)?;
                 Some((f64::from(i.to_bits()) / 65536.0 - truth).abs())
             })

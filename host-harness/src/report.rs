@@ -182,13 +182,13 @@ pub fn run_scene(
         .enumerate()
         .map(|(idx, p)| {
             let Some((_, t)) = p else { return [0, 0, 0] };
-            let Some(tri) = reference.tris[*t as usize].as_ref() else {
-                return [0, 0, 0];
-            };
             let c = [
                 (idx % w as usize) as f64 + 0.5,
                 (idx / w as usize) as f64 + 0.5,
             ];
+            let Some(tri) = crate::metrics::piece_at(&reference.tris[*t as usize], c) else {
+                return [0, 0, 0];
+            };
             let i = reference::phong_value(tri, &reference.lighting, c)
                 .unwrap_or(0.0)
                 .clamp(0.0, 1.0);

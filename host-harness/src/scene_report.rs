@@ -10,7 +10,7 @@
 
 use crate::images;
 use crate::metrics::{screen_direction, screen_triangles};
-use crate::reference::{self, Lighting, Model, ScreenTri};
+use crate::reference::{self, Lighting, Model};
 use crate::scene_file::fine_maps::{FineMaps, SceneMap};
 use crate::scene_file::{self, FileScene, FramePlan};
 use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
@@ -70,7 +70,7 @@ impl ColourMap for ObjectProbe<'_> {
 /// The f64 reference of one object: its screen triangles, and per light
 /// its diffuse and specular lighting and colour.
 struct ObjectReference {
-    tris: Vec<Option<ScreenTri>>,
+    tris: Vec<crate::metrics::Pieces>,
     lights: Vec<(Lighting, Lighting, [f64; 3])>,
     ambient: [f64; 3],
     colour: [f64; 3],
@@ -200,8 +200,8 @@ pub fn run(
             .map(|(idx, p)| {
                 let (shown, t, o) = (*p)?;
                 let r = &refs[o as usize];
-                let tri = r.tris[t as usize].as_ref()?;
                 let q = [(idx as u32 % w) as f64 + 0.5, (idx as u32 / w) as f64 + 0.5];
+                let tri = crate::metrics::piece_at(&r.tris[t as usize], q)?;
                 let mut truth: [f64; 3] = core::array::from_fn(|c| r.ambient[c] * r.colour[c]);
                 for (diffuse, specular, lcol) in &r.lights {
                     let d = reference::phong_value(tri, diffuse, q)?;
