@@ -52,6 +52,7 @@ fn scene() -> impl Strategy<Value = ArbitraryScene> {
             prop::collection::vec(([index.clone(), index.clone(), index], any::<bool>()), 1..8),
             prop::sample::select(vec![0.0f32, 1.0, 20.0, 200.0]),
             vector(),
+            prop::sample::select(vec![3.0f32, 3.0, 1.5, 0.5, -0.5]),
         )
             .prop_map(
                 |(
@@ -63,6 +64,7 @@ fn scene() -> impl Strategy<Value = ArbitraryScene> {
                     tris,
                     shininess,
                     light,
+                    eye_z,
                 )| {
                     // A triangle marked is drawn again wound the other way.
                     let mut triangles = Vec::new();
@@ -82,6 +84,7 @@ fn scene() -> impl Strategy<Value = ArbitraryScene> {
                         triangles,
                         shininess,
                         light,
+                        eye_z,
                     }
                 },
             )

@@ -2,8 +2,9 @@
 //! of arbitrary bytes.
 //!
 //! Shading may change a pixel's intensity, never its owner: adaptive
-//! shading's pieces use their whole triangle's edges and depth plane, and
-//! setting a triangle up again (a short active list) changes nothing. So
+//! shading's pieces use their whole triangle's edges and depth plane,
+//! setting a triangle up again (a short active list) changes nothing, and
+//! a triangle cut at the near plane is cut the same way in every mode. So
 //! the owner map of every mode, at every strip height and active-list
 //! size, equals Gouraud's. The `render` fuzz target and the regression
 //! tests run [`check`]; the property test builds [`ArbitraryScene`]s of
@@ -75,6 +76,10 @@ pub struct ArbitraryScene {
     pub shininess: f32,
     /// Direction towards the light, any length (zero included).
     pub light: [f32; 3],
+    /// Where the camera stands on the z axis, looking down it: 3, in
+    /// front of the small coordinates, or among them, where its near
+    /// plane cuts triangles.
+    pub eye_z: f32,
 }
 
 /// Reads bytes as little-endian fields, zero past their end.
@@ -122,6 +127,11 @@ impl ArbitraryScene {
                 .collect(),
             shininess: SHININESS[usize::from(b.u8() % 5)],
             light: [b.small_f32(), b.small_f32(), b.small_f32()],
+            // Last, so that shorter inputs keep their meaning: 0 is 3.
+            eye_z: match b.u8() {
+                0 => 3.0,
+                k => f32::from(k) / 32.0 - 2.0,
+            },
         }
     }
 }
@@ -273,6 +283,8 @@ pub fn check_modes(scene: &ArbitraryScene, modes: &[ShadingMode]) -> Result<Agre
         return Ok(Agreed::Refused);
     };
     let Ok(camera) = Camera::builder()
+        .eye([0.0, 0.0, scene.eye_z])
+        .target([0.0, 0.0, scene.eye_z - 1.0])
         .fov_y(1.0)
         .depth_range(0.1, 10.0)
         .viewport(scene.width, scene.height)
