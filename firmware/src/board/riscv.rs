@@ -4,6 +4,7 @@
 //! marker instructions).
 
 use core::fmt::{self, Write as _};
+use core::sync::atomic::{AtomicUsize, Ordering};
 
 core::arch::global_asm!(
     ".option arch, +zicsr",
@@ -57,8 +58,12 @@ fn panic(info: &core::panic::PanicInfo) -> ! {
     stop(ADP_STOPPED_RUN_TIME_ERROR)
 }
 
-/// Semihosting operation: write a NUL-terminated string to the console.
-const SYS_WRITE0: usize = 0x04;
+/// Semihosting operation: open a file (`:tt`, the host's standard streams).
+const SYS_OPEN: usize = 0x01;
+/// `SYS_OPEN`'s mode "w": `:tt` opened so is the host's standard output.
+const OPEN_W: usize = 4;
+/// Semihosting operation: write to an open file.
+const SYS_WRITE: usize = 0x05;
 /// Semihosting operation: the application stops.
 const SYS_EXIT: usize = 0x18;
 /// `SYS_EXIT`'s reason for a normal end (QEMU exits with 0).
@@ -88,7 +93,25 @@ fn semihost(op: usize, arg: usize) -> usize {
     result
 }
 
-/// A line's bytes, sent in pieces of at most 127 with their NUL.
+/// The host's standard output as a semihosting handle, plus one (0: not
+/// open yet), as the ARM boards' `hprintln!` writes to it.
+static STDOUT: AtomicUsize = AtomicUsize::new(0);
+
+/// The handle of the host's standard output, opened at first use.
+fn stdout() -> usize {
+    match STDOUT.load(Ordering::Relaxed) {
+        0 => {
+            let name = b":tt\0";
+            let args = [name.as_ptr() as usize, OPEN_W, name.len() - 1];
+            let handle = semihost(SYS_OPEN, args.as_ptr() as usize);
+            STDOUT.store(handle + 1, Ordering::Relaxed);
+            handle
+        }
+        h => h - 1,
+    }
+}
+
+/// A line's bytes, sent in pieces of at most 128.
 struct Console {
     buf: [u8; 128],
     len: usize,
@@ -96,8 +119,8 @@ struct Console {
 
 impl Console {
     fn flush(&mut self) {
-        self.buf[self.len] = 0;
-        semihost(SYS_WRITE0, self.buf.as_ptr() as usize);
+        let args = [stdout(), self.buf.as_ptr() as usize, self.len];
+        semihost(SYS_WRITE, args.as_ptr() as usize);
         self.len = 0;
     }
 }
@@ -105,7 +128,7 @@ impl Console {
 impl fmt::Write for Console {
     fn write_str(&mut self, s: &str) -> fmt::Result {
         for &b in s.as_bytes() {
-            if self.len == self.buf.len() - 1 {
+            if self.len == self.buf.len() {
                 self.flush();
             }
             self.buf[self.len] = b;
