@@ -26,8 +26,7 @@ where
     /// has room for every piece the mode can make, else it is drawn for
     /// this strip alone and the triangle is binned again at the next
     /// strip's first row. A triangle cut at the near plane is set up as
-    /// its one or two pieces in front of it ([`Frame::near_pieces`]),
-    /// their midpoints lit per piece and decided afresh at each setup.
+    /// its one or two pieces in front of it ([`Frame::near_pieces`]).
     ///
     /// Out of line on ARMv6-M, so its frame is not added to its caller's
     /// (the micro:bit's stack budget, `docs/design.md`).
@@ -38,48 +37,86 @@ where
         rows: (i32, i32),
         buf: &mut StripBuffers<'_, M::Colour>,
     ) {
-        match self.frames[0].triangle(usize::from(t)) {
-            Some(nodes) => self.admit_pieces(t, (&[nodes], None), rows, buf),
-            None => self.admit_cut(t, rows, buf),
+        let Some(nodes) = self.frames[0].triangle(usize::from(t)) else {
+            return self.admit_cut(t, rows, buf);
+        };
+        let mut listing = Listing::new(0);
+        match self.set_up(t, (&nodes, None), &mut listing, rows, buf) {
+            Ok(()) => self.bin_again(t, listing.again, rows),
+            Err(_) => self.stats.rejected += 1,
         }
     }
 
     /// [`FrameRenderer::admit`] of a triangle with a corner that does not
-    /// project: its pieces in front of the near plane, if it has any.
-    /// Out of line, so that the common path's frame holds one triangle.
+    /// project: its pieces in front of the near plane, their midpoints lit
+    /// per piece and decided afresh at each setup (one plan cannot hold
+    /// two). Out of line, so that the common path's frame does not hold
+    /// them.
     #[inline(never)]
     fn admit_cut(&mut self, t: u16, rows: (i32, i32), buf: &mut StripBuffers<'_, M::Colour>) {
         let pieces = self.frames[0].near_pieces(usize::from(t));
-        if pieces.is_empty() {
+        let Some(first) = pieces.first() else {
             self.stats.rejected += 1;
             return;
-        }
+        };
         // Every layer's light at the pieces' corners.
-        let mut vertex = [[pieces[0].vertex; L]; 2];
+        let mut vertex = [[first.vertex; L]; 2];
         for (k, frame) in self.frames.iter().enumerate() {
             for (p, n) in frame.near_pieces(usize::from(t)).iter().enumerate() {
                 vertex[p][k] = n.vertex;
             }
         }
-        self.admit_pieces(t, (&pieces, Some(&vertex[..pieces.len()])), rows, buf);
+        // The pieces go to the list together: room for the most surfaces
+        // each can have.
+        let most = match self.style.mode.rule() {
+            SurfaceRule::Adaptive { .. } => Plan::MOST_SURFACES,
+            SurfaceRule::Fixed(_) => 1,
+        };
+        let mut listing = Listing::new(pieces.len() * most);
+        let mut shown = false;
+        for (nodes, light) in pieces.iter().zip(&vertex) {
+            shown |= self
+                .set_up(t, (nodes, Some(light)), &mut listing, rows, buf)
+                .is_ok();
+        }
+        match shown {
+            true => self.bin_again(t, listing.again, rows),
+            false => self.stats.rejected += 1,
+        }
     }
 
-    /// [`FrameRenderer::admit`] of the pieces of triangle `t`: the whole
-    /// (no `cut`), or its pieces in front of the near plane, `cut` holding
-    /// every layer's light at each piece's corners.
-    #[cfg_attr(thumb_v6m, inline(never))]
-    fn admit_pieces(
+    /// Bins triangle `t` again at the next strip's first row when `again`
+    /// of its surfaces were drawn for this strip alone (no room in the
+    /// active list): the rest from a new setup.
+    #[inline(always)]
+    fn bin_again(&mut self, t: u16, again: u32, rows: (i32, i32)) {
+        let next = rows.1 + 1;
+        if again > 0 && (next as u32) < self.frames[0].height() {
+            self.stats.resetups += again;
+            self.bins[usize::from(t)] = self.heads[next as usize];
+            self.heads[next as usize] = t;
+        }
+    }
+
+    /// Sets up `nodes`, triangle `t` or a piece of it, with a surface for
+    /// each layer, drawing or listing each as `listing` decides. A piece
+    /// (`light`: every layer's light at its corners) has its midpoints
+    /// lit from its nodes and keeps no plan.
+    ///
+    /// # Errors
+    /// [`Reject`] when it has no pixels.
+    #[inline(always)]
+    fn set_up(
         &mut self,
         t: u16,
-        (pieces, cut): (&[TriangleNodes], Option<&[CornerLight<L>]>),
+        (nodes, piece): (&TriangleNodes, Option<&[[Intensity; 3]; L]>),
+        listing: &mut Listing,
         rows: (i32, i32),
         buf: &mut StripBuffers<'_, M::Colour>,
-    ) {
+    ) -> Result<(), Reject> {
         let FrameRenderer {
             frames,
             style,
-            bins,
-            heads,
             active,
             active_len,
             plans,
@@ -97,13 +134,13 @@ where
         };
         // Each later layer's nodes (the same corners, its own light), and
         // whether it is drawn: a layer 0 at every pixel is decided with,
-        // not drawn, so the others keep their bits. A cut triangle is
-        // never proven dark.
+        // not drawn, so the others keep their bits. A piece is never
+        // proven dark.
         let count = frames.len();
-        let mut vertex = [pieces[0].vertex; L];
+        let mut vertex = piece.copied().unwrap_or([nodes.vertex; L]);
         let mut drawn = 1u32;
         for k in 1..count {
-            if cut.is_some() {
+            if piece.is_some() {
                 drawn |= 1 << k;
                 continue;
             }
@@ -118,23 +155,16 @@ where
         let mut lit: heapless::Vec<_, L> = frames.iter_mut().map(|f| f.split_lighting()).collect();
         let lightings: [&Lighting; L] = core::array::from_fn(|k| lit.get(k).unwrap_or(&lit[0]).0);
         let free = active.len() - *active_len;
-        // A cut triangle's pieces go to the list together: room for the
-        // most surfaces each can have.
-        let adaptive_rule = matches!(style.mode.rule(), SurfaceRule::Adaptive { .. });
-        let reserve = match (cut.is_some(), adaptive_rule) {
-            (false, _) => 0,
-            (true, false) => pieces.len(),
-            (true, true) => pieces.len() * Plan::MOST_SURFACES,
-        };
-        // Whether this triangle's surfaces go to the active list: all of
-        // them or none, decided at the first (which knows how many).
-        let mut to_list = None;
-        let mut again = 0;
         let strip = StripRows {
             top: rows.0,
             bottom: rows.1,
             width: width as usize,
         };
+        let Listing {
+            to_list,
+            again,
+            reserve,
+        } = listing;
         let mut place = |shaded: &mut ShadedTriangle<L>, choice: Option<Choice>, total: usize| {
             stats.setups += 1;
             if shaded.fallback != Fallback::None {
@@ -143,7 +173,7 @@ where
             if let Some(c) = choice {
                 stats.adaptive.count(c);
             }
-            let list = *to_list.get_or_insert(free >= total.max(reserve));
+            let list = *to_list.get_or_insert(free >= total.max(*reserve));
             if list && shaded.last_row() > rows.1 {
                 active[*active_len].0 = Some(Active {
                     shaded: *shaded,
@@ -156,68 +186,69 @@ where
             draw_rows((shaded, t), &lightings, style.palette, strip, buf, stats);
             clock.enter(Phase::Setup);
             if !shaded.is_done() {
-                again += 1;
+                *again += 1;
             }
         };
+        let plan = match piece {
+            None => plans.as_deref_mut().and_then(|p| p.get_mut(t_index)),
+            Some(_) => None,
+        };
+        let light = core::array::from_fn(|k| LayerLight {
+            vertex: vertex[k],
+            lighting: lightings[k],
+        });
         // Adaptive shading decides once for every layer, on their
         // lighting together.
-        let adaptive_layers = count > 1 && adaptive_rule;
+        let adaptive_layers =
+            count > 1 && matches!(style.mode.rule(), SurfaceRule::Adaptive { .. });
         let whole = adaptive_layers.then(|| {
             (1..count).fold(*lightings[0], |w, k| {
                 let both = w.material().with_specular_of(lightings[k].material());
                 w.with_material(both)
             })
         });
-        let mut plan = plans.as_deref_mut().and_then(|p| p.get_mut(t_index));
-        let mut shown = false;
-        for (p, nodes) in pieces.iter().enumerate() {
-            let light = core::array::from_fn(|k| LayerLight {
-                vertex: cut.map_or(vertex[k], |c| c[p][k]),
-                lighting: lightings[k],
-            });
-            let layers = TriangleLayers {
-                light,
-                count,
-                drawn,
-                whole: whole.as_ref().unwrap_or(lightings[0]),
-            };
-            let midpoints = |k: usize| match lit.get_mut(k) {
-                Some((_, mids)) if cut.is_some() => mids.of_piece(nodes),
-                Some((_, mids)) => mids.lit(t_index, nodes),
-                None => [Intensity::ZERO; 3],
-            };
-            // A cut triangle's pieces keep no plan: one code cannot hold two.
-            let kept = if cut.is_some() {
-                None
-            } else {
-                plan.as_deref_mut()
-            };
-            let shaded = shade_layers(
-                (nodes, CornerSource::Projected),
-                &layers,
-                midpoints,
-                (style.mode, window),
-                (kept, decisions),
-                &mut place,
-            );
-            shown |= shaded.is_ok();
-        }
-        if !shown {
-            stats.rejected += 1;
-            return;
-        }
-        // No room: the rest from a new setup.
-        let next = rows.1 + 1;
-        if again > 0 && (next as u32) < height {
-            stats.resetups += again;
-            bins[usize::from(t)] = heads[next as usize];
-            heads[next as usize] = t;
-        }
+        let layers = TriangleLayers {
+            light,
+            count,
+            drawn,
+            whole: whole.as_ref().unwrap_or(lightings[0]),
+        };
+        let midpoints = |k: usize| match lit.get_mut(k) {
+            Some((_, mids)) if piece.is_some() => mids.of_piece(nodes),
+            Some((_, mids)) => mids.lit(t_index, nodes),
+            None => [Intensity::ZERO; 3],
+        };
+        shade_layers(
+            (nodes, CornerSource::Projected),
+            &layers,
+            midpoints,
+            (style.mode, window),
+            (plan, decisions),
+            &mut place,
+        )
     }
 }
 
-/// Every layer's light at the three corners of a piece.
-type CornerLight<const L: usize> = [[Intensity; 3]; L];
+/// Whether a triangle's surfaces go to the active list: all of them or
+/// none, decided at the first, which knows how many the triangle has
+/// (`reserve`: how many its pieces may have); and how many were drawn
+/// for the strip alone, to set up again.
+#[derive(Debug)]
+struct Listing {
+    to_list: Option<bool>,
+    again: u32,
+    reserve: usize,
+}
+
+impl Listing {
+    const fn new(reserve: usize) -> Listing {
+        Listing {
+            to_list: None,
+            again: 0,
+            reserve,
+        }
+    }
+}
 
 /// What a setup hands each surface to: the triangle's surfaces, adaptive
 /// shading's choice, and how many surfaces the triangle has.
