@@ -306,6 +306,7 @@ impl Projection {
     /// The vertex at packed coordinates `q` on screen, or `None` when it is
     /// invalid, nearer than the near plane, or beyond the guard band.
     #[must_use]
+    #[inline(always)]
     pub fn vertex(&self, q: [i16; 3]) -> Option<ProjectedVertex> {
         self.project(self.clip_point(q)?)
     }
@@ -318,6 +319,7 @@ impl Projection {
     ///
     /// # Errors
     /// [`Unprojected`], as above.
+    #[inline(always)]
     pub fn classify(&self, q: [i16; 3]) -> Result<ProjectedVertex, Unprojected> {
         let c = self.clip_point(q).ok_or(Unprojected::Outside)?;
         if self.is_behind(&c) {
@@ -329,6 +331,7 @@ impl Projection {
     /// The rows at packed coordinates `q`, or `None` when `q` is the
     /// invalid position or the projection is not finite.
     #[must_use]
+    #[inline(always)]
     pub fn clip_point(&self, q: [i16; 3]) -> Option<ClipPoint> {
         if q == INVALID_POSITION || !self.finite {
             return None;
@@ -379,6 +382,7 @@ impl Projection {
     /// The point `c` on screen, or `None` when it is behind the near plane
     /// or beyond the guard band.
     #[must_use]
+    #[inline(always)]
     pub fn project(&self, c: ClipPoint) -> Option<ProjectedVertex> {
         let [xr, yr, wr] = &self.rows;
         let wc = c.w;
