@@ -56,12 +56,17 @@ const SMALL: [Shot; 2] = [
 ];
 
 /// The AN386's frames.
-const LARGE: [Shot; 4] = [
+const LARGE: [Shot; 5] = [
     Shot::at("icosphere-2", (240, 240), 16, 128),
     Shot::at("icosphere-3", (240, 240), 16, 128),
     Shot::at("torus", (240, 240), 16, 128),
     Shot::at("bunny", (240, 240), 16, 128),
+    NEAR_CUT,
 ];
+
+/// A camera inside a torus's tube, its walls beside it clipped at the
+/// near plane.
+const NEAR_CUT: Shot = Shot::at("torus-inside", (240, 240), 16, 128);
 
 /// What `examples/rp2040-st7789` draws, for its frame-rate prediction on
 /// the M0 instruction set.
@@ -92,10 +97,11 @@ fn board(target: &str, an385: bool, layered: bool, stack_probe: bool) -> Board {
     } else if target.starts_with("thumbv6m") {
         // MPS2 AN385 (Cortex-M3 running ARMv6-M code): 4 MiB + 4 MiB.
         // icosphere-2 as on the micro:bit (the counts must match), the
-        // bunny as on the AN386, and the RP2040 example's torus.
+        // bunny as on the AN386, the RP2040 example's torus, and the
+        // camera inside a torus.
         Board {
             memory: "MEMORY { FLASH : ORIGIN = 0x00000000, LENGTH = 4M\n RAM : ORIGIN = 0x20000000, LENGTH = 4M }\n",
-            shots: &[SMALL[1], LARGE[3], RP2040_EXAMPLE],
+            shots: &[SMALL[1], LARGE[3], RP2040_EXAMPLE, NEAR_CUT],
             ram_bytes: 4 << 20,
             layered,
         }

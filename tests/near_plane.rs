@@ -12,9 +12,12 @@ use quadshade::span::{SpanMethod, MAX_K};
 use quadshade_harness::mesh::HostMesh;
 use quadshade_harness::metrics::{accuracy, FrameReference, Pieces};
 use quadshade_harness::render::{prepare, render_frame, HostStorage, Probe, ProbeMap};
-use quadshade_harness::scenes::{torus, Scene};
+use quadshade_harness::scenes::Scene;
+use quadshade_harness::scenes::{built_in, TORUS_INSIDE};
 
+/// The floor's picture; the torus's is square, as its view needs.
 const SIZE: (u32, u32) = (160, 120);
+const SQUARE: (u32, u32) = (120, 120);
 
 fn all_modes() -> Vec<ShadingMode> {
     let mut m = ShadingMode::NAMED.to_vec();
@@ -22,19 +25,6 @@ fn all_modes() -> Vec<ShadingMode> {
         m.push(ShadingMode::Quadric(SpanMethod::Segments { k }));
     }
     m
-}
-
-/// The torus turned inside out: its faces and normals point into the tube,
-/// so a camera inside it sees front faces everywhere.
-fn inside_out_torus() -> HostMesh {
-    let t = torus(32, 16, 1.0, 0.3);
-    let normals = t.normals.iter().map(|n| n.map(|c| -c)).collect();
-    let tris = t
-        .triangles
-        .iter()
-        .map(|&[a, b, c]| [a, c, b].map(usize::from))
-        .collect();
-    HostMesh::new("torus-inside", t.positions.clone(), normals, tris).unwrap()
 }
 
 /// A square floor at y = 0, 4 x 4, of 8 x 8 quads facing up.
@@ -62,14 +52,14 @@ fn floor() -> HostMesh {
     HostMesh::new("floor", pos, normals, tris).unwrap()
 }
 
-fn camera(eye: [f32; 3], target: [f32; 3], near: f32) -> Camera {
+fn camera(eye: [f32; 3], target: [f32; 3], near: f32, size: (u32, u32)) -> Camera {
     Camera::builder()
         .eye(eye)
         .target(target)
         .up([0.0, 1.0, 0.0])
         .fov_y_deg(60.0)
         .depth_range(near, 50.0)
-        .viewport(SIZE.0, SIZE.1)
+        .viewport(size.0, size.1)
         .build()
         .unwrap()
 }
@@ -118,7 +108,7 @@ fn look(scene: &Scene, camera: &Camera, mode: ShadingMode) -> Seen {
         })
         .collect();
     let expected = reference.coverage();
-    let w = SIZE.0 as usize;
+    let w = camera.width() as usize;
     let mut seen = Seen {
         covered: 0,
         by_cut: 0,
@@ -143,12 +133,11 @@ fn look(scene: &Scene, camera: &Camera, mode: ShadingMode) -> Seen {
 
 #[test]
 fn a_camera_inside_a_torus_sees_its_tube_all_round() {
-    let scene = Scene::standard(inside_out_torus());
-    // On the ring, looking along it: the tube's walls fill the view (every
-    // wall a ray meets lies beyond the near plane), and the walls beside
-    // the camera cross the near plane at the picture's sides.
-    let camera = camera([1.0, 0.0, 0.0], [1.0, 0.0, -1.0], 0.25);
-    let pixels = (SIZE.0 * SIZE.1) as usize;
+    // Inside the tube, looking along it: its walls fill the view, and the
+    // outer wall beside the camera crosses the near plane.
+    let scene = built_in(TORUS_INSIDE).unwrap();
+    let camera = scene.camera(SQUARE.0, SQUARE.1).unwrap();
+    let pixels = (SQUARE.0 * SQUARE.1) as usize;
     for mode in all_modes() {
         let seen = look(&scene, &camera, mode);
         assert_eq!(seen.covered, pixels, "{mode:?}: a hole in a closed tube");
@@ -172,7 +161,7 @@ fn a_camera_whose_near_plane_cuts_a_floor_sees_it_up_to_the_cut() {
     let scene = Scene::standard(floor());
     // Low over the floor, looking down ahead: the floor under the camera
     // is nearer than the near plane, the rest beyond it.
-    let camera = camera([0.0, 0.25, 1.0], [0.0, -0.5, -1.0], 0.5);
+    let camera = camera([0.0, 0.25, 1.0], [0.0, -0.5, -1.0], 0.5, SIZE);
     for mode in all_modes() {
         let seen = look(&scene, &camera, mode);
         assert_eq!(

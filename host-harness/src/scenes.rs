@@ -33,6 +33,9 @@ pub struct Scene {
     pub coefficients: [f32; 4],
     /// Colour of the material.
     pub colour: [u8; 3],
+    /// Where it is seen from, its viewport not yet set; `None` frames the
+    /// mesh from +z ([`Scene::camera_builder`]).
+    pub view: Option<CameraBuilder>,
 }
 
 impl Scene {
@@ -46,6 +49,7 @@ impl Scene {
             model: ReflectionModel::Blinn,
             coefficients: [0.1, 0.6, 0.3, 40.0],
             colour: [255, 196, 128],
+            view: None,
         }
     }
 
@@ -60,10 +64,13 @@ impl Scene {
         Material::new(ka, kd, ks, n, self.colour).expect("scene coefficients are validated")
     }
 
-    /// The camera, its viewport not yet set: it frames the mesh looking
-    /// from +z (and a little above).
+    /// The camera, its viewport not yet set: the scene's own view, else
+    /// one that frames the mesh looking from +z (and a little above).
     #[must_use]
     pub fn camera_builder(&self) -> CameraBuilder {
+        if let Some(view) = self.view {
+            return view;
+        }
         let (c, r) = self.mesh.bounds();
         let fov: f32 = 0.8;
         let dist = r / (fov / 2.0).sin() * 0.9;
@@ -89,6 +96,9 @@ impl Scene {
 /// # Errors
 /// An unknown name.
 pub fn built_in(name: &str) -> Result<Scene, String> {
+    if name == TORUS_INSIDE {
+        return Ok(torus_inside());
+    }
     let mesh = match name {
         "torus" => torus(48, 24, 1.0, 0.4),
         // `torus-RxT`: the torus with R segments around and T around the
@@ -129,6 +139,41 @@ pub fn built_in(name: &str) -> Result<Scene, String> {
         },
     };
     Ok(Scene::standard(mesh))
+}
+
+/// The scene seen from inside a torus's tube ([`torus_inside`]): not one
+/// of [`BUILT_IN`], whose scenes are seen from outside.
+pub const TORUS_INSIDE: &str = "torus-inside";
+
+/// A camera inside the tube of `torus-32x16` turned inside out (faces and
+/// normals into the tube), near its outer wall, looking along the ring
+/// with a 90-degree square view: the tube's walls fill the view (every
+/// wall a ray of a square picture meets lies beyond the near plane at
+/// 0.1), and the outer wall beside the camera crosses that plane,
+/// clipped there, on the picture's right.
+#[must_use]
+pub fn torus_inside() -> Scene {
+    let t = torus(32, 16, 1.0, 0.4);
+    let normals = t.normals.iter().map(|n| n.map(|c| -c)).collect();
+    let triangles = t
+        .triangles
+        .iter()
+        .map(|&[a, b, c]| [a, c, b].map(usize::from))
+        .collect();
+    let mesh = HostMesh::new(TORUS_INSIDE, t.positions.clone(), normals, triangles)
+        .expect("a torus turned inside out is a valid mesh");
+    Scene {
+        view: Some(
+            Camera::builder()
+                .eye([1.25, 0.0, 0.0])
+                .target([1.25, 0.0, -1.0])
+                .up([0.0, 1.0, 0.0])
+                .fov_y_deg(90.0)
+                .depth_range(0.1, 10.0),
+        ),
+        light: [0.3, 0.4, 1.0],
+        ..Scene::standard(mesh)
+    }
 }
 
 /// The finest icosphere a mesh holds: level 5 has 20,480 triangles, level
