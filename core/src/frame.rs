@@ -417,7 +417,7 @@ impl<'m, 's> Frame<'m, 's> {
     /// # Errors
     /// [`Reject`] says why the triangle has no pixels; an invalid corner
     /// (or a cut beyond the guard band) is [`Reject::Outside`].
-    #[inline]
+    #[inline(always)]
     pub fn cull(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
         let size = (self.width, self.height);
         match self.positions(t) {
@@ -426,14 +426,15 @@ impl<'m, 's> Frame<'m, 's> {
         }
     }
 
-    /// [`Frame::cull`] of a triangle cut at the near plane.
-    #[cfg_attr(thumb_v6m, inline(never))]
+    /// [`Frame::cull`] of a triangle cut at the near plane: out of line,
+    /// so that the common path stays small where it is inlined.
+    #[inline(never)]
     fn cull_cut(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
         let polygon = self.near_polygon(t).ok_or(Reject::Outside)?;
         let mut all: Result<Bounds, Reject> = Err(Reject::Outside);
         for piece in polygon.pieces() {
             let p = piece.map(|k| polygon.corners[k].0.position);
-            let b = raster::cull_within_band(&GridTriangle::new(p), self.width, self.height, cull);
+            let b = raster::cull(&GridTriangle::new(p), self.width, self.height, cull);
             all = match (all, b) {
                 (Ok(a), Ok(b)) => Ok(Bounds {
                     area2: a.area2 + b.area2,
