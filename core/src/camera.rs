@@ -15,6 +15,7 @@ pub struct Camera {
     view: Mat4,
     view_proj: Mat4,
     near: f32,
+    far: f32,
     width: u32,
     height: u32,
 }
@@ -35,6 +36,13 @@ impl Camera {
     #[must_use]
     pub const fn near(&self) -> f32 {
         self.near
+    }
+
+    /// The far plane's distance: triangles with a corner beyond it are
+    /// not drawn.
+    #[must_use]
+    pub const fn far(&self) -> f32 {
+        self.far
     }
 
     /// Row `i` of the view-projection matrix: clip coordinate `i` of a
@@ -187,7 +195,10 @@ impl CameraBuilder {
         CameraBuilder { fov_y, ..self }
     }
 
-    /// The depth range: nearer and farther points are not drawn.
+    /// The depth range, distances along the view direction: triangles
+    /// are clipped at the near plane, and a triangle with a corner beyond
+    /// the far plane is not drawn (counted in
+    /// [`crate::render::RenderStats::beyond_far`]).
     #[must_use]
     pub const fn depth_range(self, near: f32, far: f32) -> Self {
         CameraBuilder { near, far, ..self }
@@ -215,12 +226,16 @@ impl CameraBuilder {
             Vec3::from(self.up),
         );
         let forward = target - eye;
-        if !(finite(self.eye) && finite(self.target) && finite(self.up))
-            || forward.length_squared() <= f32::MIN_POSITIVE
-            || forward.cross(up).length_squared()
-                <= 1e-12 * forward.length_squared() * up.length_squared()
+        if !(finite(self.eye) && finite(self.target) && finite(self.up)) {
+            return Err(CameraError::NotFinite);
+        }
+        if forward.length_squared() <= f32::MIN_POSITIVE {
+            return Err(CameraError::EyeOnTarget);
+        }
+        if forward.cross(up).length_squared()
+            <= 1e-12 * forward.length_squared() * up.length_squared()
         {
-            return Err(CameraError::Orientation);
+            return Err(CameraError::UpAlongView);
         }
         if !(self.fov_y > 0.0 && self.fov_y < core::f32::consts::PI) {
             return Err(CameraError::FieldOfView);
@@ -238,6 +253,7 @@ impl CameraBuilder {
             view,
             view_proj: proj * view,
             near: self.near,
+            far: self.far,
             width: self.width,
             height: self.height,
         })

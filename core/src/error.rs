@@ -27,6 +27,27 @@ pub enum MeshError {
         /// The mesh's vertex count.
         vertices: usize,
     },
+    /// A position is NaN or infinite.
+    Position {
+        /// The vertex's number.
+        vertex: usize,
+    },
+    /// A normal is NaN, infinite or zero: it has no direction to light.
+    Normal {
+        /// The vertex's number.
+        vertex: usize,
+    },
+    /// Packing the positions into 16 bits per axis over their box would
+    /// flatten half or more of the triangles onto lines or points: one
+    /// vertex lies so far from the others that the box's step (its
+    /// half-size over 32,767) swallows the rest of the mesh.
+    Collapsed {
+        /// The first triangle it merges.
+        triangle: usize,
+        /// The vertex farthest out along the box's widest axis: the
+        /// likely outlier.
+        vertex: usize,
+    },
     /// More triangles than render storage numbers (`u16`).
     TooManyTriangles {
         /// Triangles given.
@@ -50,6 +71,17 @@ impl fmt::Display for MeshError {
             } => write!(
                 f,
                 "triangle {triangle} names vertex {index}, the mesh has {vertices} vertices"
+            ),
+            MeshError::Position { vertex } => {
+                write!(f, "vertex {vertex}: its position is NaN or infinite")
+            }
+            MeshError::Normal { vertex } => write!(
+                f,
+                "vertex {vertex}: its normal is zero, NaN or infinite, so it has no direction"
+            ),
+            MeshError::Collapsed { triangle, vertex } => write!(
+                f,
+                "vertex {vertex} lies so far out that packing the mesh flattens triangle {triangle} and half the others: move or drop it"
             ),
             MeshError::TooManyTriangles { triangles, max } => {
                 write!(
@@ -81,14 +113,22 @@ pub enum LightError {
         /// The light's number.
         light: usize,
     },
-    /// A light is coloured (its three channels differ) or its level is
-    /// outside [0, 1]: one lighting draws one grey intensity.
+    /// A light is coloured (its three channels differ): one lighting
+    /// draws one grey intensity (white highlights and coloured lights are
+    /// layers of their own).
     Colour {
         /// The light's number.
         light: usize,
     },
-    /// The ambient light is coloured or outside [0, 1].
-    Ambient,
+    /// A light's level (its grey channel) is NaN or outside [0, 1].
+    Level {
+        /// The light's number.
+        light: usize,
+    },
+    /// The ambient light is coloured.
+    AmbientColour,
+    /// The ambient light's level is NaN or outside [0, 1].
+    AmbientLevel,
 }
 
 impl fmt::Display for LightError {
@@ -103,9 +143,17 @@ impl fmt::Display for LightError {
             }
             LightError::Colour { light } => write!(
                 f,
-                "light {light}: its colour is not one grey level in [0, 1]"
+                "light {light}: its channels differ; a lighting takes grey lights only"
             ),
-            LightError::Ambient => f.write_str("the ambient light is not one grey level in [0, 1]"),
+            LightError::Level { light } => {
+                write!(f, "light {light}: its level is NaN or outside [0, 1]")
+            }
+            LightError::AmbientColour => f.write_str(
+                "the ambient light's channels differ; a lighting takes a grey ambient only",
+            ),
+            LightError::AmbientLevel => {
+                f.write_str("the ambient light's level is NaN or outside [0, 1]")
+            }
         }
     }
 }
@@ -135,9 +183,12 @@ impl core::error::Error for MaterialError {}
 /// Why a camera was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CameraError {
-    /// A position or direction is not finite, `eye == target`, or `up`
-    /// is parallel to the view direction.
-    Orientation,
+    /// The eye, the target or `up` is NaN or infinite.
+    NotFinite,
+    /// The eye is on the target: no view direction.
+    EyeOnTarget,
+    /// `up` is zero or parallel to the view direction.
+    UpAlongView,
     /// The field of view is not inside (0, 180) degrees.
     FieldOfView,
     /// The depth range is not `0 < near < far`, both finite.
@@ -149,8 +200,10 @@ pub enum CameraError {
 impl fmt::Display for CameraError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            CameraError::Orientation => {
-                "camera: a position or direction is not finite, the eye is the target, or up is the view direction"
+            CameraError::NotFinite => "camera: the eye, the target or up is NaN or infinite",
+            CameraError::EyeOnTarget => "camera: the eye is on the target, so it looks nowhere",
+            CameraError::UpAlongView => {
+                "camera: up is zero or along the view direction, so the picture has no up"
             }
             CameraError::FieldOfView => "camera: the field of view is not inside (0, 180) degrees",
             CameraError::DepthRange => "camera: the depth range is not 0 < near < far, both finite",
@@ -249,7 +302,13 @@ pub enum FrameError {
     Light(LightError),
     /// The frame's storage: see [`StorageTooSmall`].
     Storage(StorageTooSmall),
+    /// The object's placement is NaN or infinite, or its scale is not
+    /// positive: it would stand nowhere.
+    Placement,
 }
+
+/// What [`FrameError::Placement`] says.
+const PLACEMENT: &str = "the object's placement is NaN or infinite, or its scale is not positive";
 
 impl From<LightError> for FrameError {
     fn from(e: LightError) -> Self {
@@ -268,6 +327,7 @@ impl fmt::Display for FrameError {
         match self {
             FrameError::Light(e) => e.fmt(f),
             FrameError::Storage(e) => e.fmt(f),
+            FrameError::Placement => f.write_str(PLACEMENT),
         }
     }
 }
@@ -319,6 +379,8 @@ pub enum Error<E = core::convert::Infallible> {
     /// Owned or caller storage (a const generic too small): see
     /// [`StorageTooSmall`].
     Storage(StorageTooSmall),
+    /// An object's placement: see [`FrameError::Placement`].
+    Placement,
     /// The display, or the camera's viewport, is not the renderer's size.
     TargetSize {
         /// The renderer's width and height.
@@ -368,6 +430,7 @@ impl<E> From<FrameError> for Error<E> {
         match e {
             FrameError::Light(e) => Error::Light(e),
             FrameError::Storage(e) => Error::Storage(e),
+            FrameError::Placement => Error::Placement,
         }
     }
 }
@@ -390,6 +453,7 @@ impl<E: fmt::Debug> fmt::Display for Error<E> {
             Error::Material(e) => e.fmt(f),
             Error::Camera(e) => e.fmt(f),
             Error::Storage(e) => e.fmt(f),
+            Error::Placement => f.write_str(PLACEMENT),
             Error::TargetSize { expected, found } => write!(
                 f,
                 "target is {}x{}, the renderer draws {}x{}",

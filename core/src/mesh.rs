@@ -18,8 +18,11 @@
 //! the box resolves 1/136 px; a non-finite position packs to
 //! [`INVALID_POSITION`] and its triangles are dropped. Normals keep their
 //! direction only: each is scaled so its largest component is ±32767
-//! (within 3e-5 rad), a zero or non-finite one packs to zero and is lit as
-//! ambient.
+//! (within 3e-5 rad), a zero or non-finite one packs to zero and is lit by
+//! the ambient term alone. [`crate::object::Object::new`] refuses both
+//! ([`check_vertices`]), and a mesh that packing would collapse
+//! ([`check_packing`]); programs that pack their own meshes call the same
+//! checks.
 
 use crate::error::{MeshError, Storage, StorageTooSmall};
 
@@ -50,6 +53,155 @@ impl Bounds {
             self.centre[k] + self.half[k] * f32::from(q[k]) / PACKED_ONE as f32
         })
     }
+}
+
+/// The most edges a mesh of `triangles` triangles has: `3 T` (every
+/// triangle alone). The `E` of an [`crate::object::Object`] that takes
+/// any mesh of `T` triangles.
+///
+/// ```
+/// use quadshade::mesh::{edges_at_most, edges_of_closed};
+/// assert_eq!(edges_at_most(2), 6);
+/// // An icosahedron: 20 triangles, 30 edges.
+/// assert_eq!(edges_of_closed(20), 30);
+/// ```
+#[must_use]
+pub const fn edges_at_most(triangles: usize) -> usize {
+    3 * triangles
+}
+
+/// The edges of a closed mesh (every edge shared by two triangles) of
+/// `triangles` triangles: `3 T / 2`, rounded up. An open mesh has more,
+/// up to [`edges_at_most`]; a mesh with a boundary of `b` edges has `(3 T
+/// + b) / 2`.
+#[must_use]
+pub const fn edges_of_closed(triangles: usize) -> usize {
+    (3 * triangles).div_ceil(2)
+}
+
+/// Checks `f32` vertices before they are packed, as
+/// [`crate::object::Object::new`] does: one normal per position, every
+/// position finite, every normal finite and not zero.
+///
+/// ```
+/// use quadshade::error::MeshError;
+/// use quadshade::mesh::check_vertices;
+/// let positions = [[0.0, 0.0, 0.0], [1.0, f32::NAN, 0.0]];
+/// assert_eq!(check_vertices(&positions, &[[0.0, 0.0, 1.0]; 2]), Err(MeshError::Position { vertex: 1 }));
+/// let normals = [[0.0, 0.0, 1.0], [0.0; 3]];
+/// assert_eq!(check_vertices(&[[0.0; 3]; 2], &normals), Err(MeshError::Normal { vertex: 1 }));
+/// ```
+///
+/// # Errors
+/// [`MeshError`] naming the first vertex that is wrong.
+pub fn check_vertices(positions: &[[f32; 3]], normals: &[[f32; 3]]) -> Result<(), MeshError> {
+    if normals.len() != positions.len() {
+        return Err(MeshError::NormalCount {
+            positions: positions.len(),
+            normals: normals.len(),
+        });
+    }
+    let finite = |p: &[f32; 3]| p.iter().all(|c| c.is_finite());
+    if let Some(vertex) = positions.iter().position(|p| !finite(p)) {
+        return Err(MeshError::Position { vertex });
+    }
+    let has_direction = |n: &[f32; 3]| finite(n) && n.iter().any(|&c| c != 0.0);
+    if let Some(vertex) = normals.iter().position(|n| !has_direction(n)) {
+        return Err(MeshError::Normal { vertex });
+    }
+    Ok(())
+}
+
+/// Checks that packing kept the mesh: refuses it when half or more of its
+/// triangles of area in `positions` pack (`packed`, by
+/// [`pack_positions`]) onto a line or a point, where they have no pixel
+/// at any zoom. The packing's step is the box's half-size over 32,767 per
+/// axis, so one far outlier packs every other vertex onto a few points;
+/// a few triangles below one step (at a UV sphere's poles, say) are
+/// lost as they would be at any 16-bit precision, and the mesh is kept.
+///
+/// ```
+/// use quadshade::error::MeshError;
+/// use quadshade::mesh::{check_packing, pack_positions};
+/// let positions = [[0.0, 0.0, 0.0], [1e-3, 0.0, 0.0], [0.0, 1e-3, 0.0], [1e30, 0.0, 0.0]];
+/// let mut packed = [[0i16; 3]; 4];
+/// pack_positions(&positions, &mut packed)?;
+/// assert_eq!(
+///     check_packing(&positions, &packed, &[[0, 1, 2], [0, 1, 3]]),
+///     Err(MeshError::Collapsed { triangle: 0, vertex: 3 })
+/// );
+/// # Ok::<(), quadshade::error::StorageTooSmall>(())
+/// ```
+///
+/// # Errors
+/// [`MeshError::Collapsed`] naming the first collapsed triangle and the
+/// vertex farthest from its first corner (the likely outlier);
+/// [`MeshError::IndexOutOfRange`] for an index beyond the positions.
+pub fn check_packing(
+    positions: &[[f32; 3]],
+    packed: &[[i16; 3]],
+    triangles: &[[u16; 3]],
+) -> Result<(), MeshError> {
+    let vertices = positions.len().min(packed.len());
+    let (mut with_area, mut collapsed, mut first) = (0usize, 0usize, None);
+    for (triangle, t) in triangles.iter().enumerate() {
+        if let Some(&index) = t.iter().find(|&&i| usize::from(i) >= vertices) {
+            return Err(MeshError::IndexOutOfRange {
+                triangle,
+                index,
+                vertices,
+            });
+        }
+        let [a, b, c] = t.map(usize::from);
+        let (p, q) = (positions, packed);
+        let f32_area = cross(
+            core::array::from_fn(|k| p[b][k] - p[a][k]),
+            core::array::from_fn(|k| p[c][k] - p[a][k]),
+        );
+        if f32_area.iter().all(|&x| x == 0.0) {
+            continue;
+        }
+        with_area += 1;
+        let d = |i: usize, k: usize| i64::from(q[i][k]) - i64::from(q[a][k]);
+        let packed_area = cross(
+            core::array::from_fn(|k| d(b, k)),
+            core::array::from_fn(|k| d(c, k)),
+        );
+        if packed_area == [0; 3] {
+            collapsed += 1;
+            first = first.or(Some((triangle, a)));
+        }
+    }
+    match first {
+        Some((triangle, a)) if 2 * collapsed >= with_area => {
+            let from = positions[a];
+            let far = |v: &[f32; 3]| (0..3).fold(0.0f32, |m, k| m.max((v[k] - from[k]).abs()));
+            let vertex = (0..vertices)
+                .max_by(|&i, &j| far(&positions[i]).total_cmp(&far(&positions[j])))
+                .unwrap_or(a);
+            Err(MeshError::Collapsed { triangle, vertex })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// `a x b`.
+fn cross<T: Copy + core::ops::Mul<Output = T> + core::ops::Sub<Output = T>>(
+    a: [T; 3],
+    b: [T; 3],
+) -> [T; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Whether triangle `t` names a vertex twice: no area at any position.
+/// [`crate::object::Object::new`] drops such triangles and counts them.
+#[must_use]
+pub const fn is_degenerate(t: [u16; 3]) -> bool {
+    t[0] == t[1] || t[1] == t[2] || t[2] == t[0]
 }
 
 /// Packs `positions` into `out` (one entry each) and returns the box.

@@ -21,11 +21,14 @@
 //! triangle and 4 per edge in RAM.
 
 use crate::camera::Camera;
-use crate::error::{Error, FrameError, MeshError, Storage, StorageTooSmall};
+use crate::error::{Error, FrameError, Storage, StorageTooSmall};
 use crate::frame::{EdgeCache, Frame, FrameStorage, ObjectView, VertexNode};
 use crate::intensity::Intensity;
 use crate::light::{Layer, Lighting, Lit, Material};
-use crate::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, EdgeKey, Mesh};
+use crate::mesh::{
+    build_edge_map, check_packing, check_vertices, is_degenerate, pack_normals, pack_positions,
+    Bounds, EdgeKey, Mesh,
+};
 use crate::placement::Placement;
 use heapless::Vec;
 
@@ -62,6 +65,8 @@ pub struct Object<const V: usize, const T: usize, const E: usize, const LAYERS: 
     edge_map: [[u32; 3]; T],
     vertex_count: usize,
     triangle_count: usize,
+    /// Triangles dropped at intake: they name a vertex twice.
+    dropped: usize,
     edge_count: usize,
     bounds: Bounds,
     layers: [LayerStorage<V, T, E>; LAYERS],
@@ -110,35 +115,38 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
 
     /// An object from world positions, one normal per position (any
     /// length but zero; the direction is kept), counter-clockwise
-    /// triangles seen from outside, and a material. Builds the edge map
+    /// triangles seen from outside, and a material. Triangles that name a
+    /// vertex twice are dropped and counted
+    /// ([`Object::dropped_triangles`]); `T` and `E` need hold only the
+    /// others ([`crate::mesh::edges_at_most`] and
+    /// [`crate::mesh::edges_of_closed`] give `E`). Builds the edge map
     /// with `24 T` bytes of stack.
     ///
     /// # Errors
+    /// [`Error::Mesh`] naming the vertex or triangle: a NaN or infinite
+    /// position, a zero, NaN or infinite normal, a normal missing, an
+    /// index out of range, or a vertex so far out that packing would
+    /// merge a triangle's corners ([`crate::mesh::check_packing`]);
     /// [`Error::Storage`] when the mesh has more than `V` vertices, `T`
-    /// triangles or `E` edges; [`Error::Mesh`] when a normal is missing or
-    /// an index is out of range.
+    /// triangles or `E` edges, with the size it needs.
     pub fn new(
         positions: &[[f32; 3]],
         normals: &[[f32; 3]],
         triangles: &[[u16; 3]],
         material: Material,
     ) -> Result<Self, Error> {
+        check_vertices(positions, normals)?;
         StorageTooSmall::check(Storage::Vertices, positions.len(), V)?;
-        StorageTooSmall::check(Storage::Triangles, triangles.len(), T)?;
-        if normals.len() != positions.len() {
-            return Err(MeshError::NormalCount {
-                positions: positions.len(),
-                normals: normals.len(),
-            }
-            .into());
-        }
+        let kept = triangles.iter().filter(|&&t| !is_degenerate(t)).count();
+        StorageTooSmall::check(Storage::Triangles, kept, T)?;
         let mut object = Object {
             positions: [[0; 3]; V],
             normals: [[0; 3]; V],
             triangles: [[0; 3]; T],
             edge_map: [[0; 3]; T],
             vertex_count: positions.len(),
-            triangle_count: triangles.len(),
+            triangle_count: kept,
+            dropped: triangles.len() - kept,
             edge_count: 0,
             bounds: Bounds::default(),
             layers: [const { LayerStorage::EMPTY }; LAYERS],
@@ -148,7 +156,11 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         let (nv, nt) = (object.vertex_count, object.triangle_count);
         object.bounds = pack_positions(positions, &mut object.positions[..nv])?;
         pack_normals(normals, &mut object.normals[..nv])?;
-        object.triangles[..nt].copy_from_slice(triangles);
+        check_packing(positions, &object.positions[..nv], triangles)?;
+        let kept = triangles.iter().filter(|&&t| !is_degenerate(t));
+        for (slot, &t) in object.triangles[..nt].iter_mut().zip(kept) {
+            *slot = t;
+        }
         // Validates the indices before the edge map reads them.
         Mesh::new(
             &object.positions[..nv],
@@ -179,6 +191,13 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         self.triangle_count
     }
 
+    /// The triangles [`Object::new`] dropped because they name a vertex
+    /// twice ([`crate::mesh::is_degenerate`]): they have no area.
+    #[must_use]
+    pub const fn dropped_triangles(&self) -> usize {
+        self.dropped
+    }
+
     /// The mesh's edge count.
     #[must_use]
     pub const fn edges(&self) -> usize {
@@ -193,7 +212,9 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
     ///
     /// # Errors
     /// [`FrameError::Light`] for lights [`Lighting::of_lit`] refuses;
-    /// [`FrameError::Storage`] for an object of no layers.
+    /// [`FrameError::Placement`] for a placement that is not valid
+    /// ([`Placement::is_valid`]); [`FrameError::Storage`] for an object of
+    /// no layers.
     pub fn prepare(
         &mut self,
         camera: &Camera,
@@ -221,6 +242,9 @@ impl<const V: usize, const T: usize, const E: usize, const LAYERS: usize> Object
         lighting: &Lighting,
         parts: Vec<(Layer, Material), 2>,
     ) -> Result<Vec<(Layer, PreparedObject<'_>), 2>, FrameError> {
+        if !self.placement.is_valid() {
+            return Err(FrameError::Placement);
+        }
         let view = ObjectView {
             placement: self.placement,
             ..*view
@@ -336,6 +360,7 @@ pub trait SceneObject {
     /// diffuse and the specular layer ([`Layer::of`]).
     ///
     /// # Errors
+    /// [`FrameError::Placement`] for a placement that is not valid;
     /// [`FrameError::Storage`] for an object of no layers.
     fn prepare_layers(
         &mut self,

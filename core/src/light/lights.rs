@@ -114,7 +114,12 @@ impl<const N: usize> Lights<N> {
     /// No lights, under a white ambient.
     #[must_use]
     pub const fn new() -> Self {
-        const { assert!(N >= 1 && N <= MAX_LIGHTS, "1 to MAX_LIGHTS lights") };
+        const {
+            assert!(
+                N >= 1 && N <= MAX_LIGHTS,
+                "Lights<N> holds 1 to 2 lights (MAX_LIGHTS): N must be 1 or 2"
+            )
+        };
         Lights {
             lights: heapless::Vec::new(),
             ambient: [1.0; 3],
@@ -157,6 +162,16 @@ impl<const N: usize> Lit for Lights<N> {
     }
 }
 
+/// Whether the three channels are one value (NaN counts as one value):
+/// a grey colour, whatever its level.
+fn same_channels(c: [f32; 3]) -> bool {
+    let same = |a: f32, b: f32| a == b || (a.is_nan() && b.is_nan());
+    same(c[0], c[1]) && same(c[1], c[2])
+}
+
+// The message of `Lights::new`'s assertion names the maximum.
+const _: () = assert!(MAX_LIGHTS == 2);
+
 /// A level in [0, 1] as Q4.28.
 fn level_q28(level: f32) -> i32 {
     libm::roundf(level * VEC_ONE as f32) as i32
@@ -184,10 +199,18 @@ impl Lighting {
                 max: MAX_LIGHTS,
             });
         }
-        let ambient = grey_level(lit.ambient()).ok_or(LightError::Ambient)?;
+        let ambient = grey_level(lit.ambient()).ok_or(if same_channels(lit.ambient()) {
+            LightError::AmbientLevel
+        } else {
+            LightError::AmbientColour
+        })?;
         let mut lighting: Option<Lighting> = None;
         for (k, light) in lights.iter().enumerate() {
-            let level = level_q28(light.level().ok_or(LightError::Colour { light: k })?);
+            let level = level_q28(light.level().ok_or(if same_channels(light.colour) {
+                LightError::Level { light: k }
+            } else {
+                LightError::Colour { light: k }
+            })?);
             let direction = LightError::Direction { light: k };
             let unit = screen(light.direction).ok_or(direction)?;
             lighting = Some(match lighting {
