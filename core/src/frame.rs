@@ -69,6 +69,9 @@ const INVALID_DEPTH: i32 = -1;
 /// clipped there ([`Frame::near_pieces`]).
 const BEHIND_DEPTH: i32 = -2;
 
+/// The depth of a vertex beyond the far plane: its triangles are dropped.
+const BEYOND_DEPTH: i32 = -3;
+
 impl VertexNode {
     /// A node not projected yet (for static storage).
     pub const EMPTY: VertexNode = VertexNode {
@@ -88,6 +91,10 @@ impl VertexNode {
             },
             Err(Unprojected::Behind) => VertexNode {
                 depth: BEHIND_DEPTH,
+                ..VertexNode::EMPTY
+            },
+            Err(Unprojected::Beyond) => VertexNode {
+                depth: BEYOND_DEPTH,
                 ..VertexNode::EMPTY
             },
             Err(Unprojected::Outside) => VertexNode::EMPTY,
@@ -415,8 +422,10 @@ impl<'m, 's> Frame<'m, 's> {
     /// ([`Frame::near_pieces`]), its bounds those of its pieces together.
     ///
     /// # Errors
-    /// [`Reject`] says why the triangle has no pixels; an invalid corner
-    /// (or a cut beyond the guard band) is [`Reject::Outside`].
+    /// [`Reject`] says why the triangle has no pixels: a corner beyond
+    /// the far plane is [`Reject::BeyondFar`], an invalid corner (NaN, or
+    /// beyond the guard band, or a cut beyond it) is
+    /// [`Reject::BeyondGuardBand`].
     #[inline(always)]
     pub fn cull(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
         let size = (self.width, self.height);
@@ -430,7 +439,7 @@ impl<'m, 's> Frame<'m, 's> {
     /// so that the common path stays small where it is inlined.
     #[inline(never)]
     fn cull_cut(&self, t: usize, cull: Cull) -> Result<Bounds, Reject> {
-        let polygon = self.near_polygon(t).ok_or(Reject::Outside)?;
+        let polygon = self.near_polygon(t).ok_or_else(|| self.unprojected(t))?;
         let mut all: Result<Bounds, Reject> = Err(Reject::Outside);
         for piece in polygon.pieces() {
             let p = piece.map(|k| polygon.corners[k].0.position);
@@ -450,14 +459,28 @@ impl<'m, 's> Frame<'m, 's> {
         all
     }
 
+    /// Why triangle `t`, which has a corner that does not project and is
+    /// not cut at the near plane, is dropped.
+    fn unprojected(&self, t: usize) -> Reject {
+        let Some(tri) = self.mesh.triangles().get(t) else {
+            return Reject::Outside;
+        };
+        let depth = |k: usize| self.vertices[usize::from(tri[k])].depth;
+        if (0..3).any(|k| depth(k) == BEYOND_DEPTH) {
+            Reject::BeyondFar
+        } else {
+            Reject::BeyondGuardBand
+        }
+    }
+
     /// The part of triangle `t` in front of the near plane, when `t` has a
-    /// corner behind it and none invalid: its corners in order (the
+    /// corner behind it and none invalid or beyond the far plane: its corners in order (the
     /// triangle's turn kept), each a projected corner of `t` or a cut of
     /// one of its edges.
     fn near_polygon(&self, t: usize) -> Option<NearPolygon> {
         let tri = self.mesh.triangles().get(t)?.map(usize::from);
         let node = |k: usize| &self.vertices[tri[k]];
-        if (0..3).any(|k| node(k).depth == INVALID_DEPTH)
+        if (0..3).any(|k| matches!(node(k).depth, INVALID_DEPTH | BEYOND_DEPTH))
             || (0..3).all(|k| node(k).depth != BEHIND_DEPTH)
         {
             return None;

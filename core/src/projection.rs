@@ -74,6 +74,8 @@ pub enum Unprojected {
     /// An invalid position, a projection that is not finite, or beyond
     /// the guard band: its triangles are dropped.
     Outside,
+    /// Beyond the camera's far plane: its triangles are dropped.
+    Beyond,
 }
 
 /// One row over packed coordinates: `c0 q0 + c1 q1 + c2 q2 + constant`,
@@ -139,6 +141,9 @@ pub struct Projection {
     rows: [Row; 3],
     /// The smallest `Wc` a vertex may have, in Wc's scale.
     w_floor: i64,
+    /// The far plane's `Wc`, in Wc's scale: a vertex beyond it is
+    /// [`Unprojected::Beyond`].
+    w_far_plane: i64,
     /// `32767 2^15 Wc_far / (Wc_far - w_floor)`: depth is this times
     /// `(Wc - w_floor) / Wc`.
     depth_scale: Scaled,
@@ -264,6 +269,7 @@ impl Projection {
             return Projection {
                 rows: [zero; 3],
                 w_floor: 1,
+                w_far_plane: 1,
                 depth_scale: Scaled::ZERO,
                 rotation,
                 finite: false,
@@ -284,6 +290,8 @@ impl Projection {
             ),
         };
         let near_plane = libm::roundf(camera.near() * scale) as i64;
+        // Saturated by the cast: a far plane beyond i64 drops nothing.
+        let w_far_plane = libm::roundf(camera.far() * scale) as i64;
         let w_floor = w_near.max(near_plane).max(1);
         let depth_scale = if w_far > w_floor {
             let (m, e) = top32(w_far - w_floor);
@@ -297,6 +305,7 @@ impl Projection {
         Projection {
             rows: [x, y, wc],
             w_floor,
+            w_far_plane,
             depth_scale,
             rotation,
             finite: true,
@@ -304,16 +313,18 @@ impl Projection {
     }
 
     /// The vertex at packed coordinates `q` on screen, or `None` when it is
-    /// invalid, nearer than the near plane, or beyond the guard band.
+    /// invalid, nearer than the near plane, beyond the far plane or beyond
+    /// the guard band.
     #[must_use]
     #[inline(always)]
     pub fn vertex(&self, q: [i16; 3]) -> Option<ProjectedVertex> {
-        self.project(self.clip_point(q)?)
+        self.classify(q).ok()
     }
 
     /// The vertex at packed coordinates `q` on screen, or why not:
     /// [`Unprojected::Behind`] when it is nearer than the near plane (a
     /// triangle of it is clipped, [`Projection::near_cut`]),
+    /// [`Unprojected::Beyond`] when it is beyond the far plane,
     /// [`Unprojected::Outside`] when it is invalid or beyond the guard
     /// band.
     ///
@@ -324,6 +335,9 @@ impl Projection {
         let c = self.clip_point(q).ok_or(Unprojected::Outside)?;
         if self.is_behind(&c) {
             return Err(Unprojected::Behind);
+        }
+        if c.w > self.w_far_plane {
+            return Err(Unprojected::Beyond);
         }
         self.project(c).ok_or(Unprojected::Outside)
     }

@@ -67,8 +67,11 @@ pub enum Reject {
     BackFacing,
     /// No pixel centre of the target lies in its bounding box.
     Outside,
-    /// A corner lies beyond the guard band ([`GUARD_BAND_PX`] pixels).
+    /// A corner lies beyond the guard band ([`GUARD_BAND_PX`] pixels), or
+    /// does not project at all (a NaN position, say).
     BeyondGuardBand,
+    /// A corner lies beyond the camera's far plane.
+    BeyondFar,
 }
 
 /// First and last pixel whose centre lies in `[lo, hi]` units of `grid`:

@@ -191,7 +191,7 @@ impl<'a, 'm, 's, M: LayerColours<L>, K: PhaseClock, const L: usize>
                     bins[t] = heads[row];
                     heads[row] = t as u16;
                 }
-                Err(_) => stats.rejected += 1,
+                Err(why) => stats.count_rejected(why),
             }
         }
 

@@ -1,6 +1,7 @@
 //! What a render counts.
 
 use crate::adaptive::AdaptiveCounts;
+use crate::raster::Reject;
 
 /// What a render did, for reports and tests.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -11,8 +12,15 @@ pub struct RenderStats {
     /// Setups repeated because the active list was full.
     pub resetups: u32,
     /// Triangles dropped, once per frame: invalid vertex, zero area, back
-    /// face, outside.
+    /// face, outside, beyond the far plane.
     pub rejected: u32,
+    /// Of [`RenderStats::rejected`]: triangles with a corner beyond the
+    /// camera's far plane.
+    pub beyond_far: u32,
+    /// Of [`RenderStats::rejected`]: triangles with a corner that does not
+    /// project (beyond the guard band of 32,767 px, or a position packed
+    /// as invalid).
+    pub invalid: u32,
     /// Setups whose surface fell back (quadric to Gouraud or flat).
     pub fallbacks: u32,
     /// Spans that took the guarded path.
@@ -28,12 +36,26 @@ pub struct RenderStats {
     pub adaptive: AdaptiveCounts,
 }
 
+impl RenderStats {
+    /// Counts a triangle dropped for `why`.
+    pub(crate) fn count_rejected(&mut self, why: Reject) {
+        self.rejected += 1;
+        match why {
+            Reject::BeyondFar => self.beyond_far += 1,
+            Reject::BeyondGuardBand => self.invalid += 1,
+            Reject::ZeroArea | Reject::BackFacing | Reject::Outside => {}
+        }
+    }
+}
+
 /// The counts of two renders (two objects of a frame) together.
 impl core::ops::AddAssign for RenderStats {
     fn add_assign(&mut self, o: RenderStats) {
         self.setups += o.setups;
         self.resetups += o.resetups;
         self.rejected += o.rejected;
+        self.beyond_far += o.beyond_far;
+        self.invalid += o.invalid;
         self.fallbacks += o.fallbacks;
         self.guarded_spans += o.guarded_spans;
         self.spans += o.spans;
