@@ -133,7 +133,7 @@ fn the_memory_tables_hold() {
     // of two layers per active triangle.
     let slot = core::mem::size_of::<ActiveSlot<2>>();
     assert_eq!(
-        Renderer::<Rgb565, 240, 240, 16, 64>::BYTES,
+        Renderer::<Rgb565, 240, 240, 16, 64, 1>::BYTES,
         240 * 16 * 6 + 240 * 8 + 240 * 2 + 64 * slot + 4 * 4,
         "strips, rows, heads, active list, and the background, mode and cull"
     );

@@ -29,7 +29,7 @@ fn main() -> Result<(), Error> {
         .viewport(240, 240)
         .build()?;
     let light = Light::directional([0.5, 0.6, 1.0]);
-    let mut renderer = Renderer::<Rgb565, 240, 240, 16, 32>::new(Rgb565::BLACK);
+    let mut renderer = Renderer::<Rgb565, 240, 240, 16, 32, 1>::new(Rgb565::BLACK);
     let mut panel = Panel::new();
 
     let stats = renderer.draw(&mut panel, &camera, &light, &mut octahedron)?;

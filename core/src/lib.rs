@@ -94,6 +94,11 @@ pub mod prelude {
     pub use crate::span::SpanMethod;
 }
 
+/// The crate's readme, whose example `cargo test` compiles and runs.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 /// The parts the [`prelude`]'s renderer is made of, with the caller's
 /// storage: for firmware that keeps meshes and edge maps in flash, times
 /// phases, maps colours its own way or draws strip by strip itself. Each

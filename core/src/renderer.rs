@@ -26,7 +26,10 @@
 //! ([`crate::adaptive::TriangleLayers`]).
 //!
 //! [`Renderer::new`] is a `const fn`, so firmware can keep the renderer
-//! in a `static` rather than on the stack.
+//! in a `static` rather than on the stack. A program that names only the
+//! colour and the size, `Renderer<Rgb565, 320, 240>`, gets
+//! [`DEFAULT_ROWS`], [`DEFAULT_ACTIVE`] and [`DEFAULT_OBJECTS`]; a zero
+//! width, height, strip height or frame count does not compile.
 //!
 //! ```
 //! use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565, prelude::*};
@@ -70,6 +73,18 @@ use crate::render::{
 };
 use heapless::Vec;
 
+/// The strip height a [`Renderer`] takes when its type names none: 16
+/// rows.
+pub const DEFAULT_ROWS: usize = 16;
+
+/// The active list a [`Renderer`] takes when its type names none: 32
+/// triangles.
+pub const DEFAULT_ACTIVE: usize = 32;
+
+/// The frames of one draw a [`Renderer`] holds when its type names none:
+/// 4 (four objects, or two drawn with white highlights), `2 H` bytes each.
+pub const DEFAULT_OBJECTS: usize = 4;
+
 /// Draws objects into a `W x H` target of colour `C`, `ROWS` rows at a
 /// time, keeping up to `ACTIVE` triangles set up from strip to strip, up
 /// to `OBJECTS` frames at once: one per object, two for an object drawn
@@ -79,9 +94,9 @@ pub struct Renderer<
     C,
     const W: usize,
     const H: usize,
-    const ROWS: usize,
-    const ACTIVE: usize,
-    const OBJECTS: usize = 1,
+    const ROWS: usize = DEFAULT_ROWS,
+    const ACTIVE: usize = DEFAULT_ACTIVE,
+    const OBJECTS: usize = DEFAULT_OBJECTS,
 > {
     colour: [[C; W]; ROWS],
     depth: [[u32; W]; ROWS],
@@ -111,6 +126,17 @@ where
     /// and culls back faces.
     #[must_use]
     pub const fn new(background: C) -> Self {
+        const {
+            assert!(
+                W >= 1 && W <= 32767 && H >= 1 && H <= 32767,
+                "Renderer<C, W, H>: W and H from 1 to 32767 pixels"
+            );
+            assert!(ROWS >= 1, "Renderer: ROWS (the strip height) at least 1");
+            assert!(
+                OBJECTS >= 1,
+                "Renderer: OBJECTS (frames of one draw) at least 1"
+            );
+        };
         Renderer {
             colour: [[background; W]; ROWS],
             depth: [[DEPTH_CLEAR; W]; ROWS],
@@ -188,8 +214,8 @@ where
     /// let mut renderer = Renderer::<Rgb565, 16, 16, 4, 4, 2>::new(Rgb565::BLACK);
     /// let mut display = MockDisplay::<Rgb565>::new();
     /// let mut screen = display.cropped(&embedded_graphics::primitives::Rectangle::new(Point::zero(), Size::new(16, 16)));
-    /// let objects: &mut [&mut dyn SceneObject] = &mut [&mut far, &mut near];
-    /// renderer.draw_scene(&mut screen, &camera, &light, objects)?;
+    /// // The objects, of any sizes, as a slice: no annotation needed.
+    /// renderer.draw_scene(&mut screen, &camera, &light, &mut [&mut far, &mut near])?;
     /// // The small red square in front covers the centre; blue shows around it.
     /// let centre = display.get_pixel(Point::new(8, 8)).unwrap();
     /// let edge = display.get_pixel(Point::new(8, 3)).unwrap();

@@ -39,7 +39,7 @@ const EDGES: usize = 3 * RING * TUBE;
 
 type Torus = Object<VERTICES, TRIANGLES, EDGES>;
 /// 240 x 240 in strips of 16 rows, 64 triangles kept set up.
-type Panel = Renderer<Rgb565, 240, 240, 16, 64>;
+type Panel = Renderer<Rgb565, 240, 240, 16, 64, 1>;
 
 /// A torus of radii 1 and 0.4 around the y axis, normals exact.
 fn torus(material: Material) -> Result<Torus, Error> {
