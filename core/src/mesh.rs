@@ -143,15 +143,9 @@ pub fn check_packing(
     triangles: &[[u16; 3]],
 ) -> Result<(), MeshError> {
     let vertices = positions.len().min(packed.len());
+    check_indices(triangles, vertices)?;
     let (mut with_area, mut collapsed, mut first) = (0usize, 0usize, None);
     for (triangle, t) in triangles.iter().enumerate() {
-        if let Some(&index) = t.iter().find(|&&i| usize::from(i) >= vertices) {
-            return Err(MeshError::IndexOutOfRange {
-                triangle,
-                index,
-                vertices,
-            });
-        }
         let [a, b, c] = t.map(usize::from);
         let (p, q) = (positions, packed);
         let f32_area = cross(
@@ -183,6 +177,24 @@ pub fn check_packing(
         }
         _ => Ok(()),
     }
+}
+
+/// Every index of `triangles` names one of `vertices` vertices.
+///
+/// # Errors
+/// [`MeshError::IndexOutOfRange`] for the first triangle that names
+/// another.
+fn check_indices(triangles: &[[u16; 3]], vertices: usize) -> Result<(), MeshError> {
+    for (triangle, t) in triangles.iter().enumerate() {
+        if let Some(&index) = t.iter().find(|&&i| usize::from(i) >= vertices) {
+            return Err(MeshError::IndexOutOfRange {
+                triangle,
+                index,
+                vertices,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// `a x b`.
@@ -296,16 +308,7 @@ impl<'a> Mesh<'a> {
                 max: MAX_TRIANGLES,
             });
         }
-        let vertices = positions.len();
-        for (triangle, t) in triangles.iter().enumerate() {
-            if let Some(&index) = t.iter().find(|&&i| usize::from(i) >= vertices) {
-                return Err(MeshError::IndexOutOfRange {
-                    triangle,
-                    index,
-                    vertices,
-                });
-            }
-        }
+        check_indices(triangles, positions.len())?;
         Ok(Mesh {
             positions,
             normals,
