@@ -59,11 +59,16 @@ where
             self.stats.rejected += 1;
             return;
         };
-        // Every layer's light at the pieces' corners.
+        // Every layer's light at the pieces' corners: the first frame's
+        // with the pieces, each later layer's from the same unit normals
+        // (its vertices lit from the first frame's normals, so a corner
+        // that is a vertex gets the bits of its node), without cutting
+        // the triangle again.
         let mut vertex = [[first.vertex; L]; 2];
-        for (k, frame) in self.frames.iter().enumerate() {
-            for (p, n) in frame.near_pieces(usize::from(t)).iter().enumerate() {
-                vertex[p][k] = n.vertex;
+        for (p, piece) in pieces.iter().enumerate() {
+            vertex[p][0] = piece.vertex;
+            for (k, frame) in self.frames.iter().enumerate().skip(1) {
+                vertex[p][k] = piece.normal.map(|n| frame.lighting().intensity(n));
             }
         }
         // The pieces go to the list together: room for the most surfaces
