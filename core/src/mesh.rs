@@ -64,10 +64,13 @@ impl Bounds {
 /// assert_eq!(edges_at_most(2), 6);
 /// // An icosahedron: 20 triangles, 30 edges.
 /// assert_eq!(edges_of_closed(20), 30);
+/// assert_eq!(edges_of_closed(3), 5);
+/// assert_eq!(edges_at_most(usize::MAX), usize::MAX);
 /// ```
 #[must_use]
 pub const fn edges_at_most(triangles: usize) -> usize {
-    3 * triangles
+    // Saturated: a count beyond `usize` is no mesh, and no wrap-around.
+    triangles.saturating_mul(3)
 }
 
 /// The edges of a closed mesh (every edge shared by two triangles) of
@@ -76,7 +79,8 @@ pub const fn edges_at_most(triangles: usize) -> usize {
 /// + b) / 2`.
 #[must_use]
 pub const fn edges_of_closed(triangles: usize) -> usize {
-    (3 * triangles).div_ceil(2)
+    // 3 T / 2 rounded up, as T + T / 2 + T % 2, saturated.
+    triangles.saturating_add(triangles / 2 + triangles % 2)
 }
 
 /// Checks `f32` vertices before they are packed, as
