@@ -3,9 +3,10 @@
 //! every refusal a sentence that names its cause; no input that draws
 //! nothing and says nothing.
 
-use embedded_graphics::pixelcolor::Rgb565;
+use embedded_graphics::pixelcolor::{Rgb565, Rgb888};
 use embedded_graphics::prelude::*;
 use quadshade::error::{CameraError, LightError, MeshError};
+use quadshade::light::Lighting;
 use quadshade::mesh::{edges_at_most, edges_of_closed};
 use quadshade::prelude::*;
 use std::error::Error as StdError;
@@ -15,33 +16,33 @@ const W: usize = 320;
 const H: usize = 240;
 
 /// A 320 x 240 target that keeps its pixels.
-struct Screen {
-    pixels: Vec<Rgb565>,
+struct Screen<C = Rgb565> {
+    pixels: Vec<C>,
 }
 
-impl Screen {
-    fn new() -> Screen {
+impl<C: RgbColor> Screen<C> {
+    fn new() -> Screen<C> {
         Screen {
-            pixels: vec![Rgb565::BLACK; W * H],
+            pixels: vec![C::BLACK; W * H],
         }
     }
 
     fn lit(&self) -> usize {
-        self.pixels.iter().filter(|&&p| p != Rgb565::BLACK).count()
+        self.pixels.iter().filter(|&&p| p != C::BLACK).count()
     }
 }
 
-impl OriginDimensions for Screen {
+impl<C> OriginDimensions for Screen<C> {
     fn size(&self) -> Size {
         Size::new(W as u32, H as u32)
     }
 }
 
-impl DrawTarget for Screen {
-    type Color = Rgb565;
+impl<C: PixelColor> DrawTarget for Screen<C> {
+    type Color = C;
     type Error = core::convert::Infallible;
 
-    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb565>>>(
+    fn draw_iter<I: IntoIterator<Item = Pixel<C>>>(
         &mut self,
         pixels: I,
     ) -> Result<(), Self::Error> {
@@ -145,7 +146,7 @@ fn first_picture() -> Result<(Screen, RenderStats), Box<dyn StdError>> {
     let camera = camera()?;
     let light = Light::directional([0.4, 0.7, 1.0]);
     let mut renderer = Renderer::<Rgb565, W, H>::new(Rgb565::BLACK);
-    let mut screen = Screen::new();
+    let mut screen = Screen::<Rgb565>::new();
     let stats = renderer.draw_scene(&mut screen, &camera, &light, &mut [&mut ball, &mut ring])?;
     Ok((screen, stats))
 }
@@ -191,26 +192,14 @@ fn draw(
 ) -> Result<RenderStats, Error> {
     let camera = camera()?;
     let mut renderer = Renderer::<Rgb565, W, H>::new(Rgb565::BLACK);
-    renderer.draw(&mut Screen::new(), &camera, lit, object)
+    renderer.draw(&mut Screen::<Rgb565>::new(), &camera, lit, object)
 }
 
 #[test]
 fn each_light_error_names_its_cause() {
     let mut square = triangle_object(&SQUARE, &UP, &[[0, 1, 2], [0, 2, 3]]).unwrap();
     let white = Light::directional([0.0, 0.0, 1.0]);
-    let cases: [(Lights<2>, LightError, &str); 6] = [
-        (
-            Lights::new()
-                .with(white.with_colour([1.0, 0.5, 0.5]))
-                .unwrap(),
-            LightError::Colour { light: 0 },
-            "light 0: its channels differ",
-        ),
-        (
-            Lights::new().ambient([0.2, 0.1, 0.1]).with(white).unwrap(),
-            LightError::AmbientColour,
-            "ambient light's channels differ",
-        ),
+    let cases: [(Lights<2>, LightError, &str); 4] = [
         (
             Lights::new().with(white.with_colour([1.5; 3])).unwrap(),
             LightError::Level { light: 0 },
@@ -240,6 +229,21 @@ fn each_light_error_names_its_cause() {
         says(&e, sentence);
     }
     assert!(draw(&mut square, &white).unwrap().pixels > 0);
+    // The renderer draws a coloured light and ambient; the one grey
+    // lighting of the caller-storage parts refuses each, by name.
+    let screen = |d: [f32; 3]| quadshade::vector::Vec3q::from_f32(d);
+    let material = Material::builder().build().unwrap();
+    let of_lit = |l: &Lights<2>| Lighting::of_lit(l, screen, material).unwrap_err();
+    let reddish = Lights::new()
+        .with(white.with_colour([1.0, 0.5, 0.5]))
+        .unwrap();
+    assert_eq!(of_lit(&reddish), LightError::Colour { light: 0 });
+    says(&of_lit(&reddish), "light 0: its channels differ");
+    let blue_sky = Lights::new().ambient([0.2, 0.1, 0.1]).with(white).unwrap();
+    assert_eq!(of_lit(&blue_sky), LightError::AmbientColour);
+    says(&of_lit(&blue_sky), "ambient light's channels differ");
+    assert!(draw(&mut square, &reddish).unwrap().pixels > 0);
+    assert!(draw(&mut square, &blue_sky).unwrap().pixels > 0);
 }
 
 #[test]
@@ -405,4 +409,78 @@ fn the_far_plane_drops_what_lies_beyond_it_and_says_so() {
         all.pixels
     );
     assert!(near.pixels > 0);
+}
+
+/// The sphere of [`objects`] drawn alone per-pixel Phong into an Rgb888
+/// screen, in `material`'s colour, under `lit`.
+fn sphere_picture(
+    material: Material,
+    lit: &(impl quadshade::light::Lit + ?Sized),
+) -> Result<Screen<Rgb888>, Error> {
+    let (mut ball, _) = objects().map_err(|_| Error::MixedSizes)?;
+    ball.material = material;
+    let mut renderer = Box::new(Renderer::<Rgb888, W, H>::new(Rgb888::BLACK));
+    renderer.set_mode(ShadingMode::Phong);
+    let mut screen = Screen::<Rgb888>::new();
+    renderer.draw(&mut screen, &camera()?, lit, &mut ball)?;
+    Ok(screen)
+}
+
+#[test]
+fn a_coloured_light_and_ambient_draw_in_their_colours() {
+    let warm = [1.0, 0.75, 0.5];
+    let (key, fill) = (
+        Light::directional([0.4, 0.7, 1.0]),
+        Light::directional([-1.0, 0.2, 0.6]),
+    );
+    let coloured = Lights::<2>::new()
+        .ambient([0.05, 0.1, 0.3])
+        .with(key.with_colour(warm))
+        .unwrap()
+        .with(fill.with_colour(warm.map(|c| c * 0.4)))
+        .unwrap();
+    let (ka, colour) = (0.6, [230u8, 180, 90]);
+    let material = Material::new(ka, 0.7, 0.3, 40.0, colour).unwrap();
+    let shown = sphere_picture(material, &coloured).unwrap();
+    // The same lights grey at their levels, no ambient, on white: each
+    // pixel's channel is the 8-bit intensity the coloured picture maps.
+    let grey = Lights::<2>::new()
+        .ambient([0.0; 3])
+        .with(key)
+        .unwrap()
+        .with(fill.with_colour([0.4; 3]))
+        .unwrap();
+    let white = Material::new(ka, 0.7, 0.3, 40.0, [255; 3]).unwrap();
+    let intensity = sphere_picture(white, &grey).unwrap();
+    let ambient = [0.05, 0.1, 0.3];
+    let mut drawn = 0;
+    for (s, i) in shown.pixels.iter().zip(&intensity.pixels) {
+        if *i == Rgb888::BLACK && *s == Rgb888::BLACK {
+            continue;
+        }
+        drawn += 1;
+        let i = f64::from(i.r());
+        let expect = |c: usize, got: u8| {
+            let base = (f64::from(ka) * ambient[c] * f64::from(colour[c])).round();
+            let tint = (f64::from(colour[c]) * f64::from(warm[c])).round();
+            let want = (base + ((tint * i + 127.0) / 255.0).floor()).min(255.0);
+            assert_eq!(f64::from(got), want, "channel {c} at intensity {i}");
+        };
+        expect(0, s.r());
+        expect(1, s.g());
+        expect(2, s.b());
+    }
+    assert!(drawn > 5_000, "{drawn} px");
+    // Lights of two colours are two intensities per pixel: refused, by name.
+    let two = Lights::<2>::new()
+        .with(key.with_colour(warm))
+        .unwrap()
+        .with(fill.with_colour([0.2, 0.4, 1.0]))
+        .unwrap();
+    let e = sphere_picture(material, &two).err().unwrap();
+    assert_eq!(e, Error::Light(LightError::Colours { light: 1 }));
+    says(
+        &e,
+        "light 1: its colour is not a multiple of the other lights' colour",
+    );
 }

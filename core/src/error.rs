@@ -120,6 +120,13 @@ pub enum LightError {
         /// The light's number.
         light: usize,
     },
+    /// A light's colour is not a multiple of the first coloured light's:
+    /// the renderer draws lights of one colour (at any levels) under an
+    /// ambient of any colour.
+    Colours {
+        /// The light's number.
+        light: usize,
+    },
     /// A light's level (its grey channel) is NaN or outside [0, 1].
     Level {
         /// The light's number.
@@ -144,6 +151,10 @@ impl fmt::Display for LightError {
             LightError::Colour { light } => write!(
                 f,
                 "light {light}: its channels differ; a lighting takes grey lights only"
+            ),
+            LightError::Colours { light } => write!(
+                f,
+                "light {light}: its colour is not a multiple of the other lights' colour; the renderer draws one light colour, at any levels"
             ),
             LightError::Level { light } => {
                 write!(f, "light {light}: its level is NaN or outside [0, 1]")

@@ -19,7 +19,7 @@
 use crate::camera::Camera;
 use crate::error::{FrameError, LightError, Storage, StorageTooSmall};
 use crate::intensity::Intensity;
-use crate::light::{Light, Lighting, Lit, Material, ReflectionModel};
+use crate::light::{Light, Lighting, Lit, Material, ReflectionModel, Tint};
 use crate::mesh::Mesh;
 use crate::num::mul_full;
 use crate::placement::Placement;
@@ -727,6 +727,22 @@ pub fn screen_lighting(
     let screen =
         |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
     Lighting::of_lit(lit, screen, material)
+}
+
+/// The lighting of `lit` on `material` as `camera` sees it, and the
+/// colours it is drawn in when a light or the ambient is coloured
+/// ([`Lighting::of_lit_tinted`]).
+///
+/// # Errors
+/// [`LightError`], as [`Lighting::of_lit_tinted`].
+pub fn screen_lighting_tinted(
+    camera: &Camera,
+    lit: &(impl Lit + ?Sized),
+    material: Material,
+) -> Result<(Lighting, Option<Tint>), LightError> {
+    let screen =
+        |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
+    Lighting::of_lit_tinted(lit, screen, material)
 }
 
 /// `v / |v|` in f32; `None` for zero or non-finite vectors.

@@ -59,7 +59,7 @@ use crate::camera::Camera;
 use crate::display::embedded_graphics::draw_frames_onto;
 use crate::display::highlight::{Channels, LayerMap};
 use crate::error::{Error, Storage, StorageTooSmall};
-use crate::frame::{screen_lighting, ObjectView};
+use crate::frame::{screen_lighting_tinted, ObjectView};
 use crate::intensity::Intensity;
 use crate::light::Lit;
 use crate::mode::ShadingMode;
@@ -169,14 +169,19 @@ where
 
     /// Draws one frame of `object`, seen by `camera` under `lit` (one
     /// [`crate::light::Light`], or [`crate::light::Lights`]: up to
-    /// [`crate::light::MAX_LIGHTS`] grey lights under a grey ambient), into
-    /// `target`, strip by strip from the top, one `fill_contiguous` each.
+    /// [`crate::light::MAX_LIGHTS`] directional lights of one colour, at
+    /// any levels, under an ambient of any colour), into `target`, strip
+    /// by strip from the top, one `fill_contiguous` each. Coloured lights
+    /// are lit at their levels and drawn through the colour maps
+    /// ([`LayerMap::tinted`]): the intensities per pixel are those of grey
+    /// lights.
     ///
     /// # Errors
     /// [`Error::TargetSize`] when the target's bounding box or the
     /// camera's viewport is not `W x H` at the origin; the object's
-    /// [`Error::Light`] (a light [`crate::light::Lighting::of_lit`]
-    /// refuses: zero, coloured, too many); [`Error::Storage`] naming the
+    /// [`Error::Light`] (a light
+    /// [`crate::light::Lighting::of_lit_tinted`] refuses: zero, too many,
+    /// of a second colour, a level outside [0, 1]); [`Error::Storage`] naming the
     /// const generic that is too small; [`Error::Display`] passes the
     /// target's error through.
     pub fn draw<D, const V: usize, const T: usize, const E: usize, const LAYERS: usize>(
@@ -294,15 +299,18 @@ where
         let mut maps: Vec<LayerMap<C>, OBJECTS> = Vec::new();
         let mut prepared: Vec<(PreparedObject<'_>, bool), OBJECTS> = Vec::new();
         for object in objects.iter_mut() {
-            let colour = object.material().colour;
-            let lighting = screen_lighting(camera, lit, object.material())?;
+            let material = object.material();
+            let (lighting, tint) = screen_lighting_tinted(camera, lit, material)?;
             for (k, (layer, p)) in object
                 .prepare_layers(&view, &lighting)?
                 .into_iter()
                 .enumerate()
             {
-                maps.push(LayerMap::of(layer, colour, self.background))
-                    .map_err(|_| frames)?;
+                let map = match &tint {
+                    None => LayerMap::of(layer, material.colour, self.background),
+                    Some(t) => LayerMap::tinted(layer, &material, t, self.background),
+                };
+                maps.push(map).map_err(|_| frames)?;
                 prepared.push((p, k > 0)).map_err(|_| frames)?;
             }
         }

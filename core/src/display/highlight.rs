@@ -10,7 +10,7 @@
 
 use super::Palette;
 use crate::intensity::Intensity;
-use crate::light::Layer;
+use crate::light::{Layer, Material, Tint};
 use crate::render::ColourMap;
 use embedded_graphics::pixelcolor::{Bgr565, Bgr888, Rgb565, Rgb888, RgbColor};
 
@@ -168,6 +168,45 @@ impl<C: Channels + From<Rgb888>> LayerMap<C> {
         match layer {
             Layer::Diffuse => LayerMap::Diffuse(super::palette(colour, background)),
             Layer::Specular => LayerMap::Specular(highlight(background)),
+        }
+    }
+
+    /// The map of `layer` of `material` lit in `tint`'s colours
+    /// ([`crate::light::Lighting::of_lit_tinted`], whose intensities hold
+    /// no ambient term), on `background`: the diffuse layer is `ka
+    /// ambient col + col light i / 255` per channel (`i` the layer's
+    /// 8-bit intensity), the specular layer adds `light i / 255`. Each
+    /// product is rounded to 8 bits once per frame.
+    ///
+    /// ```
+    /// use embedded_graphics::pixelcolor::{Rgb888, RgbColor};
+    /// use quadshade::display::highlight::LayerMap;
+    /// use quadshade::intensity::Intensity;
+    /// use quadshade::light::{Layer, Material, Tint};
+    /// use quadshade::render::ColourMap;
+    /// let material = Material::new(0.5, 0.5, 0.0, 1.0, [200, 100, 255])?;
+    /// let tint = Tint { light: [1.0, 0.5, 0.0], ambient: [0.2, 0.2, 0.4] };
+    /// let map = LayerMap::tinted(Layer::Diffuse, &material, &tint, Rgb888::BLACK);
+    /// // Unlit: the ambient alone, 0.5 * (0.2, 0.2, 0.4) * colour.
+    /// assert_eq!(map.colour(Intensity::ZERO, 0, 0, 0), Rgb888::new(20, 10, 51));
+    /// // Fully lit: 200 + 20 red, 50 + 10 green, the blue light 0.
+    /// assert_eq!(map.colour(Intensity::from_lsb(255), 0, 0, 0), Rgb888::new(220, 60, 51));
+    /// # Ok::<(), quadshade::error::MaterialError>(())
+    /// ```
+    #[must_use]
+    pub fn tinted(layer: Layer, material: &Material, tint: &Tint, background: C) -> LayerMap<C> {
+        let byte = |x: f32| libm::roundf(x.clamp(0.0, 255.0)) as u8;
+        let colour = material.colour.map(f32::from);
+        match layer {
+            Layer::Diffuse => {
+                let ka = material.ka() as f32 / crate::vector::VEC_ONE as f32;
+                let base = core::array::from_fn(|c| byte(ka * tint.ambient[c] * colour[c]));
+                let lit = core::array::from_fn(|c| byte(colour[c] * tint.light[c]));
+                LayerMap::Diffuse(super::lit_palette(base, lit, background))
+            }
+            Layer::Specular => {
+                LayerMap::Specular(tinted(tint.light.map(|c| byte(255.0 * c)), background))
+            }
         }
     }
 }

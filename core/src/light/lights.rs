@@ -4,6 +4,7 @@
 use super::{Lighting, Material, ReflectionModel, MAX_LIGHTS};
 use crate::error::LightError;
 use crate::vector::{Vec3q, VEC_ONE};
+use heapless::Vec;
 
 /// A directional light: the direction towards it in world space, its
 /// colour, and the reflection model of its highlights.
@@ -223,5 +224,116 @@ impl Lighting {
         Ok(lighting
             .ok_or(LightError::NoLight)?
             .with_ambient(level_q28(ambient)))
+    }
+}
+
+/// The colours a lighting of grey levels is drawn in
+/// ([`Lighting::of_lit_tinted`]): every light's colour is its level times
+/// `light`, and the ambient term, constant, is drawn in `ambient`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tint {
+    /// The lights' one colour, its largest channel 1.
+    pub light: [f32; 3],
+    /// The ambient light's colour, each channel in [0, 1].
+    pub ambient: [f32; 3],
+}
+
+/// How far a light's channel may lie from its level times the common
+/// colour and still count as that colour: 1/512, under half an 8-bit
+/// step.
+const SAME_COLOUR: f32 = 1.0 / 512.0;
+
+/// Grey lights for [`Lighting::of_lit`].
+struct GreyLit {
+    lights: Vec<Light, MAX_LIGHTS>,
+    ambient: [f32; 3],
+}
+
+impl Lit for GreyLit {
+    fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    fn ambient(&self) -> [f32; 3] {
+        self.ambient
+    }
+}
+
+impl Lighting {
+    /// The lighting of `lit` on `material` as [`Lighting::of_lit`] gives
+    /// it, and, when a light or the ambient is coloured, the [`Tint`] its
+    /// intensities are drawn in: lights of one colour at any levels (each
+    /// a multiple of the first coloured light's colour), lit at their
+    /// levels without the ambient term, which the tint's ambient colour
+    /// adds as a constant. `None` for grey lights under a grey ambient.
+    ///
+    /// ```
+    /// use quadshade::light::{Light, Lighting, Lights, Material, ReflectionModel};
+    /// use quadshade::vector::Vec3q;
+    /// let warm = [1.0, 0.8, 0.6];
+    /// let lit = Lights::<2>::new()
+    ///     .ambient([0.1, 0.1, 0.3])
+    ///     .with(Light::directional([0.0, 0.0, 1.0]).with_colour(warm))?
+    ///     .with(Light::directional([1.0, 0.0, 1.0]).with_colour(warm.map(|c| c / 2.0)))?;
+    /// let screen = |d: [f32; 3]| Vec3q::from_f32(d);
+    /// let material = Material::builder().build()?;
+    /// let (_, tint) = Lighting::of_lit_tinted(&lit, screen, material)?;
+    /// assert_eq!(tint.unwrap().light, warm);
+    /// # Ok::<(), quadshade::error::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Lighting::of_lit`]; [`LightError::Colours`] for a light whose
+    /// colour is not a multiple of the first coloured light's,
+    /// [`LightError::Level`] or [`LightError::AmbientLevel`] for a
+    /// channel that is NaN or outside [0, 1].
+    pub fn of_lit_tinted(
+        lit: &(impl Lit + ?Sized),
+        screen: impl Fn([f32; 3]) -> Option<Vec3q>,
+        material: Material,
+    ) -> Result<(Lighting, Option<Tint>), LightError> {
+        let lights = lit.lights();
+        let all_grey = lights.iter().all(|l| same_channels(l.colour));
+        if all_grey && same_channels(lit.ambient()) {
+            return Ok((Lighting::of_lit(lit, screen, material)?, None));
+        }
+        if lights.len() > MAX_LIGHTS {
+            return Err(LightError::TooMany {
+                lights: lights.len(),
+                max: MAX_LIGHTS,
+            });
+        }
+        let unit = |c: [f32; 3]| c.iter().all(|x| (0.0..=1.0).contains(x));
+        if !unit(lit.ambient()) {
+            return Err(LightError::AmbientLevel);
+        }
+        let top = |c: [f32; 3]| c[0].max(c[1]).max(c[2]);
+        // The common colour: the first light's that is not black.
+        let colour = lights
+            .iter()
+            .map(|l| l.colour)
+            .find(|&c| unit(c) && top(c) > 0.0)
+            .map_or([1.0; 3], |c| c.map(|x| x / top(c)));
+        let mut grey = GreyLit {
+            lights: Vec::new(),
+            ambient: [0.0; 3],
+        };
+        for (k, light) in lights.iter().enumerate() {
+            if !unit(light.colour) {
+                return Err(LightError::Level { light: k });
+            }
+            let level = top(light.colour);
+            let same = (0..3).all(|c| (light.colour[c] - level * colour[c]).abs() <= SAME_COLOUR);
+            if !same {
+                return Err(LightError::Colours { light: k });
+            }
+            let _ = grey.lights.push(light.with_colour([level; 3]));
+        }
+        let lighting = Lighting::of_lit(&grey, screen, material)?;
+        let tint = Tint {
+            light: colour,
+            ambient: lit.ambient(),
+        };
+        Ok((lighting, Some(tint)))
     }
 }

@@ -109,6 +109,12 @@ impl Material {
         self.shininess
     }
 
+    /// The ambient coefficient, Q4.28.
+    #[must_use]
+    pub const fn ka(&self) -> i32 {
+        self.ka
+    }
+
     /// The diffuse coefficient, Q4.28.
     #[must_use]
     pub const fn kd(&self) -> i32 {

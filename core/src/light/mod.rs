@@ -26,7 +26,7 @@
 mod lights;
 mod material;
 
-pub use lights::{grey_level, Light, Lights, Lit};
+pub use lights::{grey_level, Light, Lights, Lit, Tint};
 pub use material::{Layer, Material, MaterialBuilder, ReflectionModel, MAX_SHININESS};
 
 use crate::intensity::{Intensity, FRAC_BITS};
