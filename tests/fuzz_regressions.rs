@@ -52,3 +52,8 @@ fn tri_inputs_give_a_file_or_one_line() {
 fn scene_inputs_give_a_picture_or_one_line() {
     run_all("scene", hostile_input::scene_bytes);
 }
+
+#[test]
+fn object_inputs_draw_every_pixel_once_or_say_why_not() {
+    run_all("object", hostile_input::object_bytes);
+}
