@@ -55,5 +55,10 @@ fn scene_inputs_give_a_picture_or_one_line() {
 
 #[test]
 fn object_inputs_draw_every_pixel_once_or_say_why_not() {
-    run_all("object", hostile_input::object_bytes);
+    // `denormal-rows-*`: a placement of denormal scale made every
+    // projection row denormal; scaling a row up to 2^45 overflowed the
+    // f32 scale to infinity, and the depth range's sum then overflowed
+    // `i64` (a panic with debug assertions, a wrap without).
+    let n = run_all("object", hostile_input::object_bytes);
+    assert!(n >= 3);
 }

@@ -102,7 +102,9 @@ impl Row {
                 scale *= 0.5;
                 exponent -= 1;
             }
-            while bound * scale * 2.0 <= ROW_LIMIT {
+            // A row of denormal coefficients (a placement scaled by 1e-40,
+            // say) stops where the scale itself would overflow `f32`.
+            while bound * scale * 2.0 <= ROW_LIMIT && (scale * 2.0).is_finite() {
                 scale *= 2.0;
                 exponent += 1;
             }
@@ -283,7 +285,10 @@ impl Projection {
             * i64::from(PACKED_ONE);
         let scale = libm::ldexpf(1.0, wc.exponent);
         let (w_near, w_far) = match depth {
-            None => (wc.constant - spread, wc.constant + spread),
+            None => (
+                wc.constant.saturating_sub(spread),
+                wc.constant.saturating_add(spread),
+            ),
             Some(d) => (
                 libm::roundf(d.near * scale) as i64,
                 libm::roundf(d.far * scale) as i64,
