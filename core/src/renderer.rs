@@ -123,7 +123,18 @@ where
     pub const BYTES: usize = core::mem::size_of::<Self>();
 
     /// A renderer that clears to `background`, shades [`ShadingMode::ADAPTIVE`]
-    /// and culls back faces.
+    /// and culls back faces. A zero width, height or strip height does
+    /// not compile:
+    ///
+    /// ```compile_fail,E0080
+    /// use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+    /// let empty = quadshade::renderer::Renderer::<Rgb565, 0, 240>::new(Rgb565::BLACK);
+    /// ```
+    ///
+    /// ```compile_fail,E0080
+    /// use embedded_graphics::pixelcolor::{Rgb565, RgbColor};
+    /// let no_strip = quadshade::renderer::Renderer::<Rgb565, 320, 240, 0>::new(Rgb565::BLACK);
+    /// ```
     #[must_use]
     pub const fn new(background: C) -> Self {
         const {

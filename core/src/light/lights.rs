@@ -112,7 +112,12 @@ pub struct Lights<const N: usize> {
 }
 
 impl<const N: usize> Lights<N> {
-    /// No lights, under a white ambient.
+    /// No lights, under a white ambient. `N` is 1 or 2
+    /// ([`MAX_LIGHTS`]); any other does not compile:
+    ///
+    /// ```compile_fail,E0080
+    /// let three = quadshade::light::Lights::<3>::new();
+    /// ```
     #[must_use]
     pub const fn new() -> Self {
         const {
