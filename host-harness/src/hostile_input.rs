@@ -33,7 +33,8 @@ fn one_line(what: &str, e: &str) -> Result<(), String> {
     }
 }
 
-/// The OBJ reader on `data`: every index it accepts is in range.
+/// The OBJ reader on `data`: every index it accepts is in range, and the
+/// packing check on what it accepts passes or says why in one line.
 ///
 /// # Errors
 /// What does not hold, in words.
@@ -46,7 +47,10 @@ pub fn obj_bytes(data: &[u8]) -> Result<(), String> {
                     return Err(format!("index out of range accepted: ({p}, {n:?})"));
                 }
             }
-            Ok(())
+            match crate::mesh::check_obj_packing("fuzz.obj", &m) {
+                Ok(()) => Ok(()),
+                Err(e) => one_line("obj packing", &e),
+            }
         }
         Err(e) => one_line("obj", &e.to_string()),
     }

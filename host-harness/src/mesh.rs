@@ -5,7 +5,7 @@
 use crate::fixed_hash::FixedHashMap;
 use crate::obj::{self, Obj, ParseError};
 use quadshade::error::MeshError;
-use quadshade::mesh::{build_edge_map, pack_normals, pack_positions, Bounds, Mesh};
+use quadshade::mesh::{build_edge_map, check_packing, pack_normals, pack_positions, Bounds, Mesh};
 
 /// A mesh the harness owns.
 #[derive(Debug, Clone)]
@@ -54,6 +54,38 @@ fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
 fn normalised(a: [f32; 3]) -> Option<[f32; 3]> {
     let l = dot(a, a).sqrt();
     (l > 0.0 && l.is_finite()).then(|| a.map(|c| c / l))
+}
+
+/// The core's packing check on an OBJ's own positions and faces, its
+/// vertex numbered as the file numbers it (from 1). Faces beyond `u16`
+/// indices are left to [`HostMesh::new`]'s limit.
+///
+/// # Errors
+/// One line naming `name` and the vertex.
+pub fn check_obj_packing(name: &str, obj: &Obj) -> Result<(), String> {
+    let faces: Option<Vec<[u16; 3]>> = obj
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|corner| u16::try_from(corner.0).ok());
+            Some([a?, b?, c?])
+        })
+        .collect();
+    let Some(faces) = faces else {
+        return Ok(());
+    };
+    let mut packed = vec![[0i16; 3]; obj.positions.len()];
+    pack_positions(&obj.positions, &mut packed).map_err(|e| format!("{name}: {e}"))?;
+    match check_packing(&obj.positions, &packed, &faces) {
+        Err(MeshError::Collapsed { triangle, vertex }) => Err(format!(
+            "{name}: vertex {} (v line {}) lies so far out that packing the mesh flattens face {} and half the others",
+            vertex,
+            vertex + 1,
+            triangle + 1
+        )),
+        Err(e) => Err(format!("{name}: {e}")),
+        Ok(()) => Ok(()),
+    }
 }
 
 impl HostMesh {
@@ -143,10 +175,13 @@ impl HostMesh {
     /// Reads an OBJ file.
     ///
     /// # Errors
-    /// I/O and parse errors, naming the file (and line).
+    /// I/O and parse errors, naming the file (and line); a vertex so far
+    /// out that packing would flatten the mesh
+    /// ([`quadshade::mesh::check_packing`], naming the file's vertex).
     pub fn load(path: &str) -> Result<HostMesh, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
         let obj = obj::parse(&text, path).map_err(|e: ParseError| e.to_string())?;
+        check_obj_packing(path, &obj)?;
         let name = std::path::Path::new(path)
             .file_stem()
             .map_or("mesh".into(), |s| s.to_string_lossy().into_owned());

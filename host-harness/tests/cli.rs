@@ -47,6 +47,10 @@ fn malformed_obj_lines_are_named() {
         ("v nan 0 0\n", ":1: vertex: 'nan' is not finite"),
         ("v 0 0 0\n", "no faces"),
         (
+            "v 0 0 0\nv 0.001 0 0\nv 0 0.001 0\nv 1e30 0 0\nf 1 2 3\nf 1 2 4\n",
+            "vertex 3 (v line 4) lies so far out",
+        ),
+        (
             "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n",
             ":4: normal: zero vector",
         ),
