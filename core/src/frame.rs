@@ -474,9 +474,9 @@ impl<'m, 's> Frame<'m, 's> {
     }
 
     /// The part of triangle `t` in front of the near plane, when `t` has a
-    /// corner behind it and none invalid or beyond the far plane: its corners in order (the
-    /// triangle's turn kept), each a projected corner of `t` or a cut of
-    /// one of its edges.
+    /// corner behind it and none invalid or beyond the far plane: its
+    /// corners in order (the triangle's turn kept), each a projected
+    /// corner of `t` or a cut of one of its edges.
     fn near_polygon(&self, t: usize) -> Option<NearPolygon> {
         let tri = self.mesh.triangles().get(t)?.map(usize::from);
         let node = |k: usize| &self.vertices[tri[k]];
@@ -724,9 +724,7 @@ pub fn screen_lighting(
     lit: &(impl Lit + ?Sized),
     material: Material,
 ) -> Result<Lighting, LightError> {
-    let screen =
-        |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
-    Lighting::of_lit(lit, screen, material)
+    Lighting::of_lit(lit, to_screen(camera), material)
 }
 
 /// The lighting of `lit` on `material` as `camera` sees it, and the
@@ -740,9 +738,13 @@ pub fn screen_lighting_tinted(
     lit: &(impl Lit + ?Sized),
     material: Material,
 ) -> Result<(Lighting, Option<Tint>), LightError> {
-    let screen =
-        |d: [f32; 3]| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32);
-    Lighting::of_lit_tinted(lit, screen, material)
+    Lighting::of_lit_tinted(lit, to_screen(camera), material)
+}
+
+/// A world direction as `camera` sees it: unit, in the screen frame;
+/// `None` for a zero or non-finite one.
+fn to_screen(camera: &Camera) -> impl Fn([f32; 3]) -> Option<Vec3q> + '_ {
+    |d| normalise_f32(camera.direction_to_screen(d)).and_then(Vec3q::from_f32)
 }
 
 /// `v / |v|` in f32; `None` for zero or non-finite vectors.

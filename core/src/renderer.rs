@@ -192,9 +192,9 @@ where
     /// camera's viewport is not `W x H` at the origin; the object's
     /// [`Error::Light`] (a light
     /// [`crate::light::Lighting::of_lit_tinted`] refuses: zero, too many,
-    /// of a second colour, a level outside [0, 1]); [`Error::Storage`] naming the
-    /// const generic that is too small; [`Error::Display`] passes the
-    /// target's error through.
+    /// of a second colour, a level outside [0, 1]); [`Error::Storage`]
+    /// naming the const generic that is too small; [`Error::Display`]
+    /// passes the target's error through.
     pub fn draw<D, const V: usize, const T: usize, const E: usize, const LAYERS: usize>(
         &mut self,
         target: &mut D,

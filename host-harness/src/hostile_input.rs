@@ -265,24 +265,12 @@ pub fn object_bytes(data: &[u8]) -> Result<(), String> {
         Ok(c) => c,
         Err(e) => return one_line("camera", &e.to_string()),
     };
+    let mesh = (&positions[..], &normals[..], &tris[..]);
+    let view = (&camera, &lights as &dyn Lit, mode);
     let drawn = if two_layers {
-        draw_object::<2>(
-            &positions,
-            &normals,
-            &tris,
-            material,
-            placement,
-            (&camera, &lights, mode),
-        )
+        draw_object::<2>(mesh, material, placement, view)
     } else {
-        draw_object::<1>(
-            &positions,
-            &normals,
-            &tris,
-            material,
-            placement,
-            (&camera, &lights, mode),
-        )
+        draw_object::<1>(mesh, material, placement, view)
     };
     match drawn {
         Ok(target) => {
@@ -298,11 +286,12 @@ pub fn object_bytes(data: &[u8]) -> Result<(), String> {
     }
 }
 
+/// A mesh as [`object_bytes`] reads it: positions, normals, triangles.
+type FuzzedMesh<'m> = (&'m [[f32; 3]], &'m [[f32; 3]], &'m [[u16; 3]]);
+
 /// [`object_bytes`]'s object of `LAYERS` layers, drawn.
 fn draw_object<const LAYERS: usize>(
-    positions: &[[f32; 3]],
-    normals: &[[f32; 3]],
-    triangles: &[[u16; 3]],
+    (positions, normals, triangles): FuzzedMesh<'_>,
     material: Material,
     placement: Placement,
     (camera, lit, mode): (&Camera, &dyn Lit, ShadingMode),
